@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+project(Patchwork VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PATCHWORK_BUILD_TESTS "Build the test suite" ON)
+option(PATCHWORK_BUILD_BENCHMARKS "Build the benchmarks in tests/bench" ON)
+option(PATCHWORK_BUILD_GUI "Build the Qt editor (ui/ and the patchwork app)" ON)
+
+# Warnings apply to our targets only; third-party headers come in as SYSTEM.
+add_library(patchwork_warnings INTERFACE)
+target_compile_options(patchwork_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+find_package(glm CONFIG REQUIRED)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent Test)
+qt_standard_project_setup()
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(PATCHWORK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

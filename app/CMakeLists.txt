@@ -1,0 +1,8 @@
+# The command line: a thin main over the libraries.
+add_executable(patchwork-cli
+  cli/main.cpp
+  cli/Commands.cpp
+  cli/InfoCommand.cpp
+  cli/EvalCommand.cpp
+)
+target_link_libraries(patchwork-cli PRIVATE patchwork_core Qt6::Core patchwork_warnings)

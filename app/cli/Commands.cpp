@@ -1,0 +1,55 @@
+#include "Commands.h"
+
+#include "core/S3dReader.h"
+#include "core/S3dWriter.h"
+
+#include <QCommandLineParser>
+#include <QSaveFile>
+
+#include <cstdio>
+
+namespace cli {
+
+core::Scene loadScene(const QString& path) {
+    try {
+        core::S3dReadResult result = core::readS3dFile(path.toStdString());
+        for (const auto& warning : result.warnings)
+            std::fprintf(stderr, "warning: %s\n", warning.c_str());
+        return std::move(result.scene);
+    } catch (const core::S3dError& e) {
+        throw InputError(e.what());
+    }
+}
+
+void saveTextAtomically(const QString& path, const std::string& text) {
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly))
+        throw InputError(path.toStdString() + ": cannot write: " + file.errorString().toStdString());
+    if (file.write(text.data(), static_cast<qint64>(text.size())) !=
+        static_cast<qint64>(text.size()))
+        throw InputError(path.toStdString() + ": write failed: " + file.errorString().toStdString());
+    if (!file.commit())
+        throw InputError(path.toStdString() + ": saving failed: " + file.errorString().toStdString());
+}
+
+int runConvert(const QStringList& args) {
+    QCommandLineParser parser;
+    parser.setApplicationDescription("Read an s3d scene and write it out again (normalised).");
+    parser.addHelpOption();
+    parser.addPositionalArgument("IN", "s3d file to read");
+    parser.addPositionalArgument("OUT", "s3d file to write (replaced atomically)");
+    if (!parser.parse(QStringList{"convert"} + args))
+        throw UsageError(parser.errorText().toStdString());
+    if (parser.isSet("help")) {
+        std::fputs(qPrintable(parser.helpText()), stdout);
+        return kSuccess;
+    }
+    const QStringList files = parser.positionalArguments();
+    if (files.size() != 2)
+        throw UsageError("convert takes exactly two files: IN OUT");
+    const core::Scene scene = loadScene(files[0]);
+    saveTextAtomically(files[1], core::writeS3d(scene));
+    return kSuccess;
+}
+
+} // namespace cli

@@ -1,0 +1,63 @@
+// patchwork-cli: command-line access to Patchwork's libraries. Only argument dispatch and
+// error reporting live here.
+#include "Commands.h"
+
+#include <QCoreApplication>
+
+#include <cstdio>
+#include <exception>
+
+namespace {
+
+void printUsage(FILE* out) {
+    std::fputs("usage: patchwork-cli COMMAND [ARGS...]\n"
+               "\n"
+               "Commands:\n"
+               "  info FILE [--json]          summary of an s3d scene\n"
+               "  convert IN OUT              read an s3d scene and write it again\n"
+               "  eval FILE --patch I (--uv U,V | --uv-file F) [--evaluator deboor|basis]\n"
+               "                              point and partials of patch I\n"
+               "\n"
+               "Run 'patchwork-cli COMMAND --help' for the options of a command.\n"
+               "Exit status: 0 success, 1 bad input, 2 bad usage.\n",
+               out);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName("patchwork-cli");
+    QStringList args = QCoreApplication::arguments();
+    args.removeFirst();
+    if (args.isEmpty()) {
+        printUsage(stderr);
+        return cli::kBadUsage;
+    }
+    const QString command = args.takeFirst();
+    try {
+        if (command == "info")
+            return cli::runInfo(args);
+        if (command == "convert")
+            return cli::runConvert(args);
+        if (command == "eval")
+            return cli::runEval(args);
+        if (command == "--help" || command == "-h" || command == "help") {
+            printUsage(stdout);
+            return cli::kSuccess;
+        }
+        std::fprintf(stderr, "patchwork-cli: unknown command '%s'\n\n", qPrintable(command));
+        printUsage(stderr);
+        return cli::kBadUsage;
+    } catch (const cli::UsageError& e) {
+        std::fprintf(stderr, "patchwork-cli %s: %s\n(see 'patchwork-cli %s --help')\n",
+                     qPrintable(command), e.what(), qPrintable(command));
+        return cli::kBadUsage;
+    } catch (const cli::InputError& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return cli::kBadInput;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "patchwork-cli: %s\n", e.what());
+        return cli::kBadInput;
+    }
+}

@@ -1,0 +1,36 @@
+#pragma once
+// Knot-vector helpers shared by the evaluators and the exact edits.
+#include <span>
+#include <vector>
+
+namespace core {
+
+enum class ParamDir { U = 0, V = 1 };
+
+inline constexpr int kMinDegree = 1;
+inline constexpr int kMaxDegree = 7;
+
+inline constexpr int index(ParamDir dir) { return static_cast<int>(dir); }
+inline constexpr char name(ParamDir dir) { return dir == ParamDir::U ? 'u' : 'v'; }
+
+// The span k with knots[k] <= t < knots[k+1], restricted to degree <= k <= count-1; at or
+// beyond the upper domain end it returns the last non-empty span, below the lower end the first.
+// Precondition: a valid knot vector for `count` control points of `degree`.
+int findSpan(std::span<const double> knots, int degree, int count, double t);
+
+// How often `t` occurs in the knot vector (exact comparison: knots are data, not measurements).
+int multiplicity(std::span<const double> knots, double t);
+
+// Distinct values with their multiplicities, in order.
+struct KnotRun {
+    double value;
+    int multiplicity;
+    bool operator==(const KnotRun&) const = default;
+};
+std::vector<KnotRun> knotRuns(std::span<const double> knots);
+
+// Knot vectors for `count` control points of `degree` over [0, 1].
+std::vector<double> clampedUniformKnots(int degree, int count);
+std::vector<double> uniformKnots(int degree, int count); // unclamped, domain [0, 1]
+
+} // namespace core

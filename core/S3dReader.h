@@ -1,0 +1,27 @@
+#pragma once
+// Reads s3d scenes (../shared/s3d.md plus Patchwork's T blocks). Either the whole scene loads
+// or an S3dError names the file, line and field; nothing is half loaded.
+#include "Scene.h"
+#include "S3dError.h"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace core {
+
+// Resource limits: inputs beyond these are reported, not allocated.
+inline constexpr size_t kMaxLineLength = 1 << 20;
+inline constexpr size_t kMaxFileSize = size_t{1} << 30;
+inline constexpr size_t kMaxControlPoints = 1'000'000; // per patch
+inline constexpr size_t kMaxMeshVertices = 50'000'000; // per M block
+
+struct S3dReadResult {
+    Scene scene;
+    std::vector<std::string> warnings; // "FILE:LINE: ..." for skipped, unsupported blocks
+};
+
+S3dReadResult readS3d(std::string_view text, const std::string& fileName);
+S3dReadResult readS3dFile(const std::string& path); // throws S3dError also when unreadable
+
+} // namespace core

@@ -1,0 +1,5 @@
+find_package(GTest CONFIG REQUIRED)
+add_subdirectory(core)
+if(PATCHWORK_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
