@@ -1,7 +1,7 @@
 #include "BSplineSurface.h"
 
-#include <cmath>
 #include "Text.h"
+#include <cmath>
 
 namespace core {
 
@@ -11,7 +11,8 @@ std::optional<SurfaceError> validateKnotVector(const std::vector<double>& k, int
     const size_t expected = static_cast<size_t>(n + p + 1);
     if (k.size() != expected)
         return SurfaceError{SurfaceErrorCode::KnotCount,
-                            cat("knot vector ", axis, " has ", k.size(), " values, expected n", axis, " + d", axis, " + 1 = ", n, " + ", p, " + 1 = ", expected)};
+                            cat("knot vector ", axis, " has ", k.size(), " values, expected n",
+                                axis, " + d", axis, " + 1 = ", n, " + ", p, " + 1 = ", expected)};
     for (size_t j = 0; j < k.size(); ++j)
         if (!std::isfinite(k[j]))
             return SurfaceError{SurfaceErrorCode::NonFinite,
@@ -19,15 +20,18 @@ std::optional<SurfaceError> validateKnotVector(const std::vector<double>& k, int
     for (size_t j = 1; j < k.size(); ++j)
         if (k[j] < k[j - 1])
             return SurfaceError{SurfaceErrorCode::DecreasingKnots,
-                                cat("knot vector ", axis, " decreases at index ", j, " (", k[j], " after ", k[j - 1], ")")};
+                                cat("knot vector ", axis, " decreases at index ", j, " (", k[j],
+                                    " after ", k[j - 1], ")")};
     const auto runs = knotRuns(k);
     for (size_t r = 0; r < runs.size(); ++r) {
         const bool atEnd = r == 0 || r + 1 == runs.size();
         const int allowed = atEnd ? p + 1 : p;
         if (runs[r].multiplicity > allowed)
-            return SurfaceError{
-                SurfaceErrorCode::KnotMultiplicity,
-                cat("knot ", runs[r].value, " of vector ", axis, " has multiplicity ", runs[r].multiplicity, ", at most ", allowed, " allowed for ", atEnd ? "an end" : "an interior", " knot of degree ", p)};
+            return SurfaceError{SurfaceErrorCode::KnotMultiplicity,
+                                cat("knot ", runs[r].value, " of vector ", axis,
+                                    " has multiplicity ", runs[r].multiplicity, ", at most ",
+                                    allowed, " allowed for ", atEnd ? "an end" : "an interior",
+                                    " knot of degree ", p)};
     }
     if (!(k[p] < k[n]))
         return SurfaceError{SurfaceErrorCode::EmptyDomain,
@@ -40,15 +44,19 @@ std::optional<SurfaceError> validate(const SurfaceData& d) {
         const int i = index(dir);
         if (d.degree[i] < kMinDegree || d.degree[i] > kMaxDegree)
             return SurfaceError{SurfaceErrorCode::DegreeOutOfRange,
-                                cat("degree ", name(dir), " = ", d.degree[i], " is out of range ", kMinDegree, "..", kMaxDegree)};
+                                cat("degree ", name(dir), " = ", d.degree[i], " is out of range ",
+                                    kMinDegree, "..", kMaxDegree)};
         if (d.count[i] < d.degree[i] + 1)
             return SurfaceError{SurfaceErrorCode::TooFewControlPoints,
-                                cat(d.count[i], " control points along ", name(dir), " cannot carry degree ", d.degree[i], " (needs at least ", d.degree[i] + 1, ")")};
+                                cat(d.count[i], " control points along ", name(dir),
+                                    " cannot carry degree ", d.degree[i], " (needs at least ",
+                                    d.degree[i] + 1, ")")};
     }
     const size_t expected = static_cast<size_t>(d.count[0]) * static_cast<size_t>(d.count[1]);
     if (d.points.size() != expected)
         return SurfaceError{SurfaceErrorCode::ControlPointCount,
-                            cat(d.points.size(), " control points, expected nu * nv = ", d.count[0], " * ", d.count[1], " = ", expected)};
+                            cat(d.points.size(), " control points, expected nu * nv = ", d.count[0],
+                                " * ", d.count[1], " = ", expected)};
     for (ParamDir dir : {ParamDir::U, ParamDir::V})
         if (auto error = validateKnotVector(d.knots[index(dir)], d.degree[index(dir)],
                                             d.count[index(dir)], dir))
@@ -61,15 +69,17 @@ std::optional<SurfaceError> validate(const SurfaceData& d) {
     }
     if (!d.weights.empty()) {
         if (d.weights.size() != d.points.size())
-            return SurfaceError{SurfaceErrorCode::WeightCount,
-                                cat(d.weights.size(), " weights for ", d.points.size(), " control points")};
+            return SurfaceError{
+                SurfaceErrorCode::WeightCount,
+                cat(d.weights.size(), " weights for ", d.points.size(), " control points")};
         for (size_t j = 0; j < d.weights.size(); ++j) {
             if (!std::isfinite(d.weights[j]))
                 return SurfaceError{SurfaceErrorCode::NonFinite,
                                     cat("weight of control point ", j, " is not finite")};
             if (!(d.weights[j] > 0))
-                return SurfaceError{SurfaceErrorCode::NonPositiveWeight,
-                                    cat("weight of control point ", j, " is ", d.weights[j], ", must be > 0")};
+                return SurfaceError{
+                    SurfaceErrorCode::NonPositiveWeight,
+                    cat("weight of control point ", j, " is ", d.weights[j], ", must be > 0")};
         }
     }
     return std::nullopt;
@@ -87,11 +97,28 @@ SurfaceData defaultPatch() {
 }
 } // namespace
 
-BSplineSurface::BSplineSurface() : m_data(defaultPatch()) {}
+BSplineSurface::BSplineSurface() : m_data(defaultPatch()) {
+    computeKnotReciprocals();
+}
 
 BSplineSurface::BSplineSurface(SurfaceData data) : m_data(std::move(data)) {
     if (auto error = validate(m_data))
         throw InvalidSurface(std::move(*error));
+    computeKnotReciprocals();
+}
+
+void BSplineSurface::computeKnotReciprocals() {
+    for (int d = 0; d < 2; ++d) {
+        const auto& k = m_data.knots[d];
+        const size_t m = k.size();
+        auto& r = m_knotReciprocals[d];
+        r.assign(static_cast<size_t>(m_data.degree[d]) * m, 0.0);
+        for (int L = 1; L <= m_data.degree[d]; ++L)
+            for (size_t i = 0; i + L < m; ++i) {
+                const double diff = k[i + L] - k[i];
+                r[(L - 1) * m + i] = diff > 0 ? 1.0 / diff : 0.0;
+            }
+    }
 }
 
 std::pair<double, double> BSplineSurface::domain(ParamDir dir) const {
@@ -101,15 +128,16 @@ std::pair<double, double> BSplineSurface::domain(ParamDir dir) const {
 
 void BSplineSurface::setPoint(int i, int j, const glm::dvec3& p) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-        throw InvalidSurface({SurfaceErrorCode::NonFinite,
-                              cat("control point (", i, ", ", j, ") must be finite")});
+        throw InvalidSurface(
+            {SurfaceErrorCode::NonFinite, cat("control point (", i, ", ", j, ") must be finite")});
     m_data.points[pointIndex(i, j)] = p;
 }
 
 void BSplineSurface::setWeight(int i, int j, double w) {
     if (!std::isfinite(w) || !(w > 0))
-        throw InvalidSurface({SurfaceErrorCode::NonPositiveWeight,
-                              cat("weight of control point (", i, ", ", j, ") is ", w, ", must be > 0")});
+        throw InvalidSurface(
+            {SurfaceErrorCode::NonPositiveWeight,
+             cat("weight of control point (", i, ", ", j, ") is ", w, ", must be > 0")});
     if (!isRational()) {
         if (w == 1.0)
             return;
@@ -123,7 +151,8 @@ bool BSplineSurface::operator==(const BSplineSurface& o) const {
         if (m_data.degree[i] != o.m_data.degree[i] || m_data.count[i] != o.m_data.count[i] ||
             m_data.knots[i] != o.m_data.knots[i])
             return false;
-    return m_data.points == o.m_data.points && m_data.weights == o.m_data.weights;
+    return m_data.points == o.m_data.points &&
+           m_data.weights == o.m_data.weights; // reciprocals follow
 }
 
 } // namespace core

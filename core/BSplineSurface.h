@@ -16,13 +16,13 @@ namespace core {
 // Each way a surface's data can be wrong, so callers (reader, editor) can react specifically.
 enum class SurfaceErrorCode {
     DegreeOutOfRange,
-    TooFewControlPoints,   // fewer than degree + 1 along a direction
-    ControlPointCount,     // points.size() != nu * nv
-    KnotCount,             // knots.size() != n + degree + 1
+    TooFewControlPoints, // fewer than degree + 1 along a direction
+    ControlPointCount,   // points.size() != nu * nv
+    KnotCount,           // knots.size() != n + degree + 1
     DecreasingKnots,
-    KnotMultiplicity,      // interior above degree, end above degree + 1
-    EmptyDomain,           // knots[degree] == knots[n]
-    WeightCount,           // weights given but not one per point
+    KnotMultiplicity, // interior above degree, end above degree + 1
+    EmptyDomain,      // knots[degree] == knots[n]
+    WeightCount,      // weights given but not one per point
     NonPositiveWeight,
     NonFinite,
 };
@@ -71,19 +71,30 @@ public:
     bool isRational() const { return !m_data.weights.empty(); }
     int pointIndex(int i, int j) const { return i + j * count(ParamDir::U); }
     const glm::dvec3& point(int i, int j) const { return m_data.points[pointIndex(i, j)]; }
-    double weight(int i, int j) const { return isRational() ? m_data.weights[pointIndex(i, j)] : 1.0; }
+    double weight(int i, int j) const {
+        return isRational() ? m_data.weights[pointIndex(i, j)] : 1.0;
+    }
     const std::vector<glm::dvec3>& points() const { return m_data.points; }
     const std::vector<double>& weights() const { return m_data.weights; }
     const SurfaceData& data() const { return m_data; }
 
+    // 1 / (knots[i + L] - knots[i]) at [(L - 1) * knots.size() + i] for L = 1..degree (0 where
+    // the difference is 0): the de Boor weights' denominators, computed once per knot vector.
+    const std::vector<double>& knotReciprocals(ParamDir dir) const {
+        return m_knotReciprocals[index(dir)];
+    }
+
     // Moving a control point cannot break validity except by a non-finite coordinate.
     void setPoint(int i, int j, const glm::dvec3& p); // throws InvalidSurface if not finite
-    void setWeight(int i, int j, double w);            // throws InvalidSurface if w <= 0
+    void setWeight(int i, int j, double w);           // throws InvalidSurface if w <= 0
 
     bool operator==(const BSplineSurface& other) const;
 
 private:
+    void computeKnotReciprocals();
+
     SurfaceData m_data;
+    std::vector<double> m_knotReciprocals[2]; // derived from the knots, which never change
 };
 
 } // namespace core

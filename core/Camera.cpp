@@ -9,9 +9,15 @@
 
 namespace core {
 
-glm::dvec3 Camera::forward() const { return glm::normalize(target - eye); }
-glm::dvec3 Camera::right() const { return glm::normalize(glm::cross(forward(), up)); }
-glm::dvec3 Camera::trueUp() const { return glm::cross(right(), forward()); }
+glm::dvec3 Camera::forward() const {
+    return glm::normalize(target - eye);
+}
+glm::dvec3 Camera::right() const {
+    return glm::normalize(glm::cross(forward(), up));
+}
+glm::dvec3 Camera::trueUp() const {
+    return glm::cross(right(), forward());
+}
 
 Ray Camera::ray(double x, double y, int width, int height) const {
     const glm::dvec3 f = forward();
@@ -24,7 +30,9 @@ Ray Camera::ray(double x, double y, int width, int height) const {
     return {eye, glm::normalize(f + sx * r + sy * u)};
 }
 
-glm::dmat4 Camera::viewMatrix() const { return glm::lookAt(eye, target, up); }
+glm::dmat4 Camera::viewMatrix() const {
+    return glm::lookAt(eye, target, up);
+}
 
 glm::dmat4 Camera::projectionMatrix(double aspect, double zNear, double zFar) const {
     return glm::perspective(glm::radians(fovyDegrees), aspect, zNear, zFar);

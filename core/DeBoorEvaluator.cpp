@@ -10,6 +10,8 @@
 #include <glm/vec4.hpp>
 
 #include <algorithm>
+#include <array>
+#include <utility>
 
 namespace core {
 
@@ -17,93 +19,127 @@ namespace {
 
 constexpr int kMaxOrder = kMaxDegree + 1;
 
-// Weights of the de Boor levels 1..degree-1 for span k at t: alpha[r][c] for c = r..degree.
-struct LevelWeights {
-    double alpha[kMaxOrder][kMaxOrder];
-    double last;    // weight of the final level, (t - t_k) / (t_k+1 - t_k)
-    double invSpan; // degree / (t_k+1 - t_k), the derivative factor
+// Weights of the de Boor levels 1..P-1 for span k at t: alpha[r][c] for c = r..P, plus the
+// final level's weight and the derivative factor P / (t_k+1 - t_k).
+template <int P> struct LevelWeights {
+    double alpha[P > 1 ? P : 1][P + 1];
+    double last;
+    double derivativeFactor;
 };
 
-inline void levelWeights(const double* knots, int degree, int k, double t, LevelWeights& w) {
-    for (int r = 1; r < degree; ++r)
-        for (int c = r; c <= degree; ++c) {
-            const int i = k - degree + c;
-            w.alpha[r][c] = (t - knots[i]) / (knots[i + degree + 1 - r] - knots[i]);
+// `recip` holds 1 / (knots[i + L] - knots[i]) at (L - 1) * m + i: no division per evaluation.
+template <int P>
+[[gnu::always_inline]] inline void levelWeights(const double* knots, const double* recip, size_t m,
+                                                int k, double t, LevelWeights<P>& w) {
+#pragma GCC unroll 8
+    for (int r = 1; r < P; ++r)
+#pragma GCC unroll 8
+        for (int c = r; c <= P; ++c) {
+            const int i = k - P + c;
+            w.alpha[r][c] = (t - knots[i]) * recip[(P - r) * m + i];
         }
-    const double span = knots[k + 1] - knots[k];
-    w.last = (t - knots[k]) / span;
-    w.invSpan = degree / span;
+    w.last = (t - knots[k]) * recip[k];
+    w.derivativeFactor = P * recip[k];
 }
 
-// Reduces pts[0..degree] in place to levels degree-1: the two results are pts[degree-1, degree].
-template <class Vec> inline void reduce(Vec* pts, int degree, const LevelWeights& w) {
-    for (int r = 1; r < degree; ++r)
-        for (int c = degree; c >= r; --c) {
-            const double a = w.alpha[r][c];
-            pts[c] = pts[c - 1] + a * (pts[c] - pts[c - 1]);
-        }
+// Reduces pts[0..P] to level P-1; the two results are pts[P-1] and pts[P]. The degree is a
+// template parameter so the loops unroll and the points stay in registers: with a run-time
+// degree the in-place updates went through memory and stalled on store forwarding (2x slower).
+template <int P, class Vec>
+[[gnu::always_inline]] inline void reduce(Vec* pts, const LevelWeights<P>& w) {
+#pragma GCC unroll 8
+    for (int r = 1; r < P; ++r)
+#pragma GCC unroll 8
+        for (int c = P; c >= r; --c)
+            pts[c] = pts[c - 1] + w.alpha[r][c] * (pts[c] - pts[c - 1]);
 }
 
-template <class Vec, bool Rational> struct NetPoint;
-template <> struct NetPoint<glm::dvec3, false> {
-    static glm::dvec3 get(const BSplineSurface& s, int idx) { return s.points()[idx]; }
+template <bool Rational> struct Net;
+template <> struct Net<false> {
+    using Vec = glm::dvec3;
+    static Vec get(const glm::dvec3* points, const double*, int idx) { return points[idx]; }
 };
-template <> struct NetPoint<glm::dvec4, true> {
-    static glm::dvec4 get(const BSplineSurface& s, int idx) {
-        const double w = s.weights()[idx];
-        return glm::dvec4(s.points()[idx] * w, w);
+template <> struct Net<true> {
+    using Vec = glm::dvec4;
+    static Vec get(const glm::dvec3* points, const double* weights, int idx) {
+        const double w = weights[idx];
+        return Vec(points[idx] * w, w);
     }
 };
 
-template <class Vec, bool Rational>
-void deBoorHomogeneous(const BSplineSurface& s, double u, double v, Vec& S, Vec& Su, Vec& Sv) {
-    const int p = s.degree(ParamDir::U), q = s.degree(ParamDir::V);
+template <bool Rational> struct Homogeneous { typename Net<Rational>::Vec S, Su, Sv; };
+
+template <int P, int Q, bool Rational>
+Homogeneous<Rational> deBoorFixed(const BSplineSurface& s, double u, double v) {
+    using Vec = typename Net<Rational>::Vec;
     const int nu = s.count(ParamDir::U), nv = s.count(ParamDir::V);
-    const auto& uk = s.knots(ParamDir::U);
-    const auto& vk = s.knots(ParamDir::V);
-    u = std::clamp(u, uk[p], uk[nu]);
-    v = std::clamp(v, vk[q], vk[nv]);
-    const int ku = findSpan(uk, p, nu, u);
-    const int kv = findSpan(vk, q, nv, v);
+    const double* uk = s.knots(ParamDir::U).data();
+    const double* vk = s.knots(ParamDir::V).data();
+    u = std::clamp(u, uk[P], uk[nu]);
+    v = std::clamp(v, vk[Q], vk[nv]);
+    const int ku = findSpan(s.knots(ParamDir::U), P, nu, u);
+    const int kv = findSpan(s.knots(ParamDir::V), Q, nv, v);
 
-    LevelWeights wu, wv;
-    levelWeights(uk.data(), p, ku, u, wu);
-    levelWeights(vk.data(), q, kv, v, wv);
+    LevelWeights<P> wu;
+    LevelWeights<Q> wv;
+    levelWeights<P>(uk, s.knotReciprocals(ParamDir::U).data(), s.knots(ParamDir::U).size(), ku, u,
+                    wu);
+    levelWeights<Q>(vk, s.knotReciprocals(ParamDir::V).data(), s.knots(ParamDir::V).size(), kv, v,
+                    wv);
 
-    Vec colA[kMaxOrder], colB[kMaxOrder];
-    Vec row[kMaxOrder];
-    for (int j = 0; j <= q; ++j) {
-        const int base = (ku - p) + (kv - q + j) * nu;
-        for (int c = 0; c <= p; ++c)
-            row[c] = NetPoint<Vec, Rational>::get(s, base + c);
-        reduce(row, p, wu);
-        colA[j] = row[p - 1];
-        colB[j] = row[p];
+    const glm::dvec3* points = s.points().data();
+    const double* weights = s.weights().data();
+    Vec colA[Q + 1], colB[Q + 1];
+#pragma GCC unroll 8
+    for (int j = 0; j <= Q; ++j) {
+        Vec row[P + 1];
+        const int base = (ku - P) + (kv - Q + j) * nu;
+#pragma GCC unroll 8
+        for (int c = 0; c <= P; ++c)
+            row[c] = Net<Rational>::get(points, weights, base + c);
+        reduce<P>(row, wu);
+        colA[j] = row[P - 1];
+        colB[j] = row[P];
     }
-    reduce(colA, q, wv);
-    reduce(colB, q, wv);
-    const Vec& A0 = colA[q - 1];
-    const Vec& A1 = colA[q];
-    const Vec& B0 = colB[q - 1];
-    const Vec& B1 = colB[q];
+    reduce<Q>(colA, wv);
+    reduce<Q>(colB, wv);
+    const Vec& A0 = colA[Q - 1];
+    const Vec& A1 = colA[Q];
+    const Vec& B0 = colB[Q - 1];
+    const Vec& B1 = colB[Q];
     const Vec A = A0 + wv.last * (A1 - A0);
     const Vec B = B0 + wv.last * (B1 - B0);
-    S = A + wu.last * (B - A);
-    Su = wu.invSpan * (B - A);
     const Vec dA = A1 - A0, dB = B1 - B0;
-    Sv = wv.invSpan * (dA + wu.last * (dB - dA));
+    return {A + wu.last * (B - A), wu.derivativeFactor * (B - A),
+            wv.derivativeFactor * (dA + wu.last * (dB - dA))};
+}
+
+// Dispatch table over both degrees: one fully unrolled instance per (P, Q).
+template <bool Rational>
+using DeBoorFunction = Homogeneous<Rational> (*)(const BSplineSurface&, double, double);
+
+template <bool Rational, int... Is> constexpr auto makeTable(std::integer_sequence<int, Is...>) {
+    return std::array<DeBoorFunction<Rational>, sizeof...(Is)>{
+        &deBoorFixed<Is / kMaxDegree + 1, Is % kMaxDegree + 1, Rational>...};
+}
+
+template <bool Rational>
+constexpr auto
+    kTable = makeTable<Rational>(std::make_integer_sequence<int, kMaxDegree * kMaxDegree>{});
+
+template <bool Rational> Homogeneous<Rational> deBoor(const BSplineSurface& s, double u, double v) {
+    const int p = s.degree(ParamDir::U), q = s.degree(ParamDir::V);
+    return kTable<Rational>[(p - 1) * kMaxDegree + (q - 1)](s, u, v);
 }
 
 } // namespace
 
 SurfacePoint evaluateDeBoor(const BSplineSurface& surface, double u, double v) {
     if (!surface.isRational()) {
-        glm::dvec3 S, Su, Sv;
-        deBoorHomogeneous<glm::dvec3, false>(surface, u, v, S, Su, Sv);
-        return {S, Su, Sv};
+        const auto h = deBoor<false>(surface, u, v);
+        return {h.S, h.Su, h.Sv};
     }
-    glm::dvec4 S, Su, Sv;
-    deBoorHomogeneous<glm::dvec4, true>(surface, u, v, S, Su, Sv);
+    const auto [S, Su, Sv] = deBoor<true>(surface, u, v);
     const double invW = 1.0 / S.w;
     const glm::dvec3 P = glm::dvec3(S) * invW;
     return {P, (glm::dvec3(Su) - P * Su.w) * invW, (glm::dvec3(Sv) - P * Sv.w) * invW};

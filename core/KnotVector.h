@@ -10,8 +10,12 @@ enum class ParamDir { U = 0, V = 1 };
 inline constexpr int kMinDegree = 1;
 inline constexpr int kMaxDegree = 7;
 
-inline constexpr int index(ParamDir dir) { return static_cast<int>(dir); }
-inline constexpr char name(ParamDir dir) { return dir == ParamDir::U ? 'u' : 'v'; }
+inline constexpr int index(ParamDir dir) {
+    return static_cast<int>(dir);
+}
+inline constexpr char name(ParamDir dir) {
+    return dir == ParamDir::U ? 'u' : 'v';
+}
 
 // The span k with knots[k] <= t < knots[k+1], restricted to degree <= k <= count-1; at or
 // beyond the upper domain end it returns the last non-empty span, below the lower end the first.

@@ -9,8 +9,8 @@ namespace core {
 class S3dError : public std::runtime_error {
 public:
     S3dError(std::string file, int line, std::string message)
-        : std::runtime_error(format(file, line, message)),
-          m_file(std::move(file)), m_line(line), m_message(std::move(message)) {}
+        : std::runtime_error(format(file, line, message)), m_file(std::move(file)), m_line(line),
+          m_message(std::move(message)) {}
     const std::string& file() const { return m_file; }
     int line() const { return m_line; }
     const std::string& message() const { return m_message; }

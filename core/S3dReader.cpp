@@ -36,8 +36,8 @@ private:
     }
     double number(const Line& l, size_t field) const;
     int wholeNumber(const Line& l, size_t field) const;
-    void requireFields(const Line& l, size_t count) const;      // exactly count fields
-    void requireAtLeast(const Line& l, size_t count) const;     // headers: unused fields ignored
+    void requireFields(const Line& l, size_t count) const;  // exactly count fields
+    void requireAtLeast(const Line& l, size_t count) const; // headers: unused fields ignored
     glm::dvec3 vec3(const Line& l, size_t first) const;
     glm::dvec3 colour(const Line& l) const; // three fields in 0..1
 
@@ -62,7 +62,9 @@ private:
     S3dReadResult m_result;
 };
 
-bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+bool isSpace(char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
 
 bool Parser::next(Line& line) {
     while (m_pos < m_text.size()) {
@@ -71,8 +73,8 @@ bool Parser::next(Line& line) {
         m_pos = end + 1;
         ++m_lineNo;
         if (raw.size() > kMaxLineLength)
-            fail(m_lineNo, cat("line is ", raw.size(), " characters long, the limit is ",
-                               kMaxLineLength));
+            fail(m_lineNo,
+                 cat("line is ", raw.size(), " characters long, the limit is ", kMaxLineLength));
         for (size_t i = 0; i < raw.size(); ++i) {
             const auto c = static_cast<unsigned char>(raw[i]);
             if (c < 0x20 && !isSpace(raw[i]))
@@ -135,8 +137,8 @@ int Parser::wholeNumber(const Line& l, size_t field) const {
 
 void Parser::requireFields(const Line& l, size_t count) const {
     if (l.tokens.size() - 1 != count)
-        fail(l.number, cat("'", l.tokens[0], "' has ", l.tokens.size() - 1, " field(s), expected ",
-                           count));
+        fail(l.number,
+             cat("'", l.tokens[0], "' has ", l.tokens.size() - 1, " field(s), expected ", count));
 }
 
 void Parser::requireAtLeast(const Line& l, size_t count) const {
@@ -263,8 +265,8 @@ void Parser::polygon(const Line& open) {
     if (pendingNormal)
         fail(normalLine, "'n' normal with no 'v' after it");
     if (list.positions.size() < 3)
-        fail(open.number, cat("polygon has ", list.positions.size(),
-                              " vertices, needs at least 3"));
+        fail(open.number,
+             cat("polygon has ", list.positions.size(), " vertices, needs at least 3"));
 
     auto& meshes = m_result.scene.meshes;
     const bool withNormals = !list.normals.empty();
@@ -304,8 +306,8 @@ void Parser::polyline(const Line& open) {
         }
     }
     if (mesh.positions.size() < 2)
-        fail(open.number, cat("polyline has ", mesh.positions.size(),
-                              " vertices, needs at least 2"));
+        fail(open.number,
+             cat("polyline has ", mesh.positions.size(), " vertices, needs at least 2"));
     m_result.scene.addMesh(std::move(mesh), m_material, std::exchange(m_pendingName, {}));
 }
 
@@ -314,9 +316,9 @@ void Parser::triangleMesh(const Line& open) {
     const int nv = wholeNumber(open, 1), nf = wholeNumber(open, 2);
     if (nv < 0 || nf < 0 || static_cast<size_t>(nv) > kMaxMeshVertices ||
         static_cast<size_t>(nf) > 2 * kMaxMeshVertices)
-        fail(open.number, cat("mesh counts ", nv, " vertices, ", nf,
-                              " faces are negative or above the limit of ", kMaxMeshVertices,
-                              " vertices"));
+        fail(open.number,
+             cat("mesh counts ", nv, " vertices, ", nf,
+                 " faces are negative or above the limit of ", kMaxMeshVertices, " vertices"));
     Mesh mesh;
     mesh.kind = Mesh::Kind::Triangles;
     std::optional<glm::dvec3> pendingNormal;
@@ -350,8 +352,8 @@ void Parser::triangleMesh(const Line& open) {
             for (size_t k = 1; k <= 3; ++k) {
                 const int idx = wholeNumber(l, k);
                 if (idx < 0 || idx >= nv)
-                    fail(l.number, cat("face index ", idx, " (field ", k, ") is out of range 0..",
-                                       nv - 1));
+                    fail(l.number,
+                         cat("face index ", idx, " (field ", k, ") is out of range 0..", nv - 1));
                 mesh.faceIndices.push_back(static_cast<uint32_t>(idx));
             }
             mesh.faceSizes.push_back(3);
@@ -360,7 +362,8 @@ void Parser::triangleMesh(const Line& open) {
         }
     }
     if (static_cast<int>(mesh.positions.size()) != nv)
-        fail(open.number, cat("mesh has ", mesh.positions.size(), " vertices, the header says ", nv));
+        fail(open.number,
+             cat("mesh has ", mesh.positions.size(), " vertices, the header says ", nv));
     if (static_cast<int>(mesh.faceSizes.size()) != nf)
         fail(open.number, cat("mesh has ", mesh.faceSizes.size(), " faces, the header says ", nf));
     m_result.scene.addMesh(std::move(mesh), m_material, std::exchange(m_pendingName, {}));
@@ -372,8 +375,8 @@ void Parser::patch(const Line& open) {
     for (int d = 0; d < 2; ++d) {
         degree[d] = wholeNumber(open, 1 + d);
         if (degree[d] < kMinDegree || degree[d] > kMaxDegree)
-            fail(open.number, cat("degree ", d == 0 ? 'u' : 'v', " is ", degree[d],
-                                  ", expected ", kMinDegree, "..", kMaxDegree));
+            fail(open.number, cat("degree ", d == 0 ? 'u' : 'v', " is ", degree[d], ", expected ",
+                                  kMinDegree, "..", kMaxDegree));
     }
     std::optional<int> stated[2];
     std::optional<std::vector<double>> knots[2];
@@ -413,19 +416,17 @@ void Parser::patch(const Line& open) {
                 fail(l.number, cat("'k' direction is ", d, ", expected 0 (u) or 1 (v)"));
             const auto dir = static_cast<ParamDir>(d);
             if (knots[d])
-                fail(l.number, cat("second knot vector ", name(dir), " (first at line ",
-                                   knotLine[d], ")"));
+                fail(l.number,
+                     cat("second knot vector ", name(dir), " (first at line ", knotLine[d], ")"));
             if (l.tokens.size() - 2 > kMaxControlPoints + kMaxDegree + 1)
                 fail(l.number, cat("knot vector ", name(dir), " has more values than the limit"));
             std::vector<double> k;
             for (size_t f = 2; f < l.tokens.size(); ++f)
                 k.push_back(number(l, f));
-            const int count = stated[d] ? *stated[d]
-                                        : static_cast<int>(k.size()) - degree[d] - 1;
+            const int count = stated[d] ? *stated[d] : static_cast<int>(k.size()) - degree[d] - 1;
             if (!stated[d] && count < degree[d] + 1)
-                fail(l.number, cat("knot vector ", name(dir), " has ", k.size(),
-                                   " values: degree ", degree[d], " needs at least ",
-                                   2 * degree[d] + 2));
+                fail(l.number, cat("knot vector ", name(dir), " has ", k.size(), " values: degree ",
+                                   degree[d], " needs at least ", 2 * degree[d] + 2));
             if (auto error = validateKnotVector(k, degree[d], count, dir))
                 fail(l.number, error->message);
             knots[d] = std::move(k);
@@ -434,11 +435,13 @@ void Parser::patch(const Line& open) {
             if (coordinates == 0) {
                 coordinates = l.tokens.size() - 1;
                 if (coordinates != 3 && coordinates != 4)
-                    fail(l.number, cat("'v' has ", coordinates,
-                                       " field(s), expected x y z or x y z w"));
+                    fail(l.number,
+                         cat("'v' has ", coordinates, " field(s), expected x y z or x y z w"));
             } else if (l.tokens.size() - 1 != coordinates) {
-                fail(l.number, cat("'v' has ", l.tokens.size() - 1, " field(s), but the first "
-                                   "control point of this patch has ", coordinates));
+                fail(l.number, cat("'v' has ", l.tokens.size() - 1,
+                                   " field(s), but the first "
+                                   "control point of this patch has ",
+                                   coordinates));
             }
             if (points.size() == kMaxControlPoints)
                 fail(l.number, cat("more than ", kMaxControlPoints, " control points"));

@@ -1,8 +1,8 @@
 #pragma once
 // Reads s3d scenes (../shared/s3d.md plus Patchwork's T blocks). Either the whole scene loads
 // or an S3dError names the file, line and field; nothing is half loaded.
-#include "Scene.h"
 #include "S3dError.h"
+#include "Scene.h"
 
 #include <string>
 #include <string_view>

@@ -231,8 +231,8 @@ template <class Op> BSplineSurface mapLines(const BSplineSurface& s, ParamDir di
 void requireInDomain(const BSplineSurface& s, ParamDir dir, double t) {
     const auto [lo, hi] = s.domain(dir);
     if (!(t >= lo && t <= hi))
-        throw EditRefused(cat("knot ", t, " is outside the ", name(dir), " domain [", lo, ", ", hi,
-                              "]"));
+        throw EditRefused(
+            cat("knot ", t, " is outside the ", name(dir), " domain [", lo, ", ", hi, "]"));
 }
 
 } // namespace
@@ -245,8 +245,8 @@ BSplineSurface insertKnot(const BSplineSurface& s, ParamDir dir, double t, int t
         throw EditRefused("a knot must be inserted at least once");
     if (existing + times > p)
         throw EditRefused(cat("inserting ", t, " ", times, " time(s) along ", name(dir),
-                              " would give multiplicity ", existing + times,
-                              ", above the degree ", p));
+                              " would give multiplicity ", existing + times, ", above the degree ",
+                              p));
     return mapLines(s, dir, [&](Curve c) {
         for (int i = 0; i < times; ++i)
             insertOnce(c, t);
@@ -261,8 +261,7 @@ BSplineSurface elevateDegree(const BSplineSurface& s, ParamDir dir) {
     return mapLines(s, dir, [&](Curve c) { return elevateClamped(extract(std::move(c), lo, hi)); });
 }
 
-BSplineSurface extractRegion(const BSplineSurface& s, double u0, double u1, double v0,
-                             double v1) {
+BSplineSurface extractRegion(const BSplineSurface& s, double u0, double u1, double v0, double v1) {
     for (auto [dir, a, b] : {std::tuple{ParamDir::U, u0, u1}, std::tuple{ParamDir::V, v0, v1}}) {
         requireInDomain(s, dir, a);
         requireInDomain(s, dir, b);

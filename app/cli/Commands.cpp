@@ -24,12 +24,15 @@ core::Scene loadScene(const QString& path) {
 void saveTextAtomically(const QString& path, const std::string& text) {
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
-        throw InputError(path.toStdString() + ": cannot write: " + file.errorString().toStdString());
+        throw InputError(path.toStdString() +
+                         ": cannot write: " + file.errorString().toStdString());
     if (file.write(text.data(), static_cast<qint64>(text.size())) !=
         static_cast<qint64>(text.size()))
-        throw InputError(path.toStdString() + ": write failed: " + file.errorString().toStdString());
+        throw InputError(path.toStdString() +
+                         ": write failed: " + file.errorString().toStdString());
     if (!file.commit())
-        throw InputError(path.toStdString() + ": saving failed: " + file.errorString().toStdString());
+        throw InputError(path.toStdString() +
+                         ": saving failed: " + file.errorString().toStdString());
 }
 
 int runConvert(const QStringList& args) {

@@ -26,7 +26,9 @@ const char* kindName(core::Mesh::Kind kind) {
     return "?";
 }
 
-QJsonArray vec(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+QJsonArray vec(const glm::dvec3& v) {
+    return {v.x, v.y, v.z};
+}
 
 QJsonObject toJson(const core::Scene& scene, const QString& path) {
     QJsonObject root;

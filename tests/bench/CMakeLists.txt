@@ -1,1 +1,15 @@
+# Benchmarks: built with the project, run by hand (not part of the test run).
+find_package(benchmark CONFIG REQUIRED)
 
+add_executable(evaluator_bench EvaluatorBench.cpp)
+target_link_libraries(evaluator_bench PRIVATE patchwork_core benchmark::benchmark_main
+                      patchwork_warnings)
+
+# Open CASCADE is an optional peer: when installed, the same binary times Geom_BSplineSurface::D1.
+find_package(OpenCASCADE CONFIG QUIET)
+if(OpenCASCADE_FOUND)
+  target_compile_definitions(evaluator_bench PRIVATE PATCHWORK_HAVE_OCCT)
+  target_include_directories(evaluator_bench SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+  target_link_libraries(evaluator_bench PRIVATE TKG3d TKGeomBase TKMath TKernel)
+  message(STATUS "evaluator_bench: Open CASCADE ${OpenCASCADE_VERSION} found, timing D1 as a peer")
+endif()

@@ -1,1 +1,15 @@
-add_executable(core_tests placeholder.cpp)
+add_executable(core_tests
+  EvaluatorTests.cpp
+  EditTests.cpp
+  ValidationTests.cpp
+  S3dRoundTripTests.cpp
+  S3dMalformedTests.cpp
+  CameraTests.cpp
+  TessellatorTests.cpp
+)
+target_link_libraries(core_tests PRIVATE patchwork_core GTest::gtest_main patchwork_warnings)
+target_compile_definitions(core_tests PRIVATE
+  PATCHWORK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+  PATCHWORK_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+include(GoogleTest)
+gtest_discover_tests(core_tests)

@@ -1,0 +1,150 @@
+// Knot insertion, degree elevation and region extraction leave the surface unchanged.
+#include "TestSurfaces.h"
+
+#include "core/Bounds.h"
+#include "core/SurfaceEdits.h"
+
+#include <gtest/gtest.h>
+
+using namespace core;
+using namespace testing_support;
+
+namespace {
+
+// Max distance between a and b at `samples` random (u, v), relative to the net size.
+double maxDeviation(const BSplineSurface& a, const BSplineSurface& b, std::mt19937& rng,
+                    int samples = 1000) {
+    double worst = 0;
+    for (int n = 0; n < samples; ++n) {
+        const auto [u, v] = randomParameters(rng, a);
+        worst = std::max(
+            worst, distance(evaluateDeBoor(a, u, v).position, evaluateDeBoor(b, u, v).position));
+    }
+    return worst / netScale(a);
+}
+
+RandomSurfaceOptions variant(int k) {
+    return {k % 2 == 1, k % 3 != 2, k % 4 == 3};
+}
+
+} // namespace
+
+TEST(KnotInsertion, LeavesTheSurfaceUnchanged) {
+    std::mt19937 rng(11);
+    for (int k = 0; k < 60; ++k) {
+        const int du = 1 + k % kMaxDegree, dv = 1 + (k / 3) % kMaxDegree;
+        const BSplineSurface s = randomSurface(rng, du, dv, variant(k));
+        const ParamDir dir = k % 2 ? ParamDir::V : ParamDir::U;
+        const auto [lo, hi] = s.domain(dir);
+        const double t = lo + (hi - lo) * std::uniform_real_distribution<double>(0.05, 0.95)(rng);
+        const BSplineSurface r = insertKnot(s, dir, t);
+        EXPECT_EQ(r.count(dir), s.count(dir) + 1);
+        EXPECT_EQ(multiplicity(r.knots(dir), t), multiplicity(s.knots(dir), t) + 1);
+        EXPECT_EQ(r.domain(dir), s.domain(dir));
+        EXPECT_LT(maxDeviation(s, r, rng), 1e-13) << du << "x" << dv << " case " << k;
+    }
+}
+
+TEST(KnotInsertion, UpToFullMultiplicityAtAnExistingKnot) {
+    std::mt19937 rng(12);
+    const BSplineSurface s = randomSurface(rng, 3, 3);
+    const double t = s.knots(ParamDir::U)[4]; // first interior knot
+    const int have = multiplicity(s.knots(ParamDir::U), t);
+    const BSplineSurface r = insertKnot(s, ParamDir::U, t, 3 - have);
+    EXPECT_EQ(multiplicity(r.knots(ParamDir::U), t), 3);
+    EXPECT_LT(maxDeviation(s, r, rng), 1e-13);
+    EXPECT_THROW(insertKnot(r, ParamDir::U, t), EditRefused);
+}
+
+TEST(KnotInsertion, RefusesOutsideTheDomain) {
+    std::mt19937 rng(13);
+    const BSplineSurface s = randomSurface(rng, 2, 2);
+    const auto [lo, hi] = s.domain(ParamDir::V);
+    EXPECT_THROW(insertKnot(s, ParamDir::V, hi + 1), EditRefused);
+    EXPECT_THROW(insertKnot(s, ParamDir::V, lo - 1), EditRefused);
+}
+
+TEST(DegreeElevation, LeavesTheSurfaceUnchanged) {
+    std::mt19937 rng(14);
+    for (int k = 0; k < 60; ++k) {
+        const int du = 1 + k % (kMaxDegree - 1), dv = 1 + (k / 2) % (kMaxDegree - 1);
+        const BSplineSurface s = randomSurface(rng, du, dv, variant(k));
+        const ParamDir dir = k % 2 ? ParamDir::V : ParamDir::U;
+        const BSplineSurface e = elevateDegree(s, dir);
+        EXPECT_EQ(e.degree(dir), s.degree(dir) + 1);
+        EXPECT_EQ(e.domain(dir), s.domain(dir));
+        EXPECT_LT(maxDeviation(s, e, rng), 1e-12) << du << "x" << dv << " case " << k;
+        // Every distinct knot gains one multiplicity (clamped input keeps its knot values).
+        if (variant(k).clampedKnots) {
+            const auto before = knotRuns(s.knots(dir)), after = knotRuns(e.knots(dir));
+            ASSERT_EQ(before.size(), after.size());
+            for (size_t r = 0; r < before.size(); ++r)
+                EXPECT_EQ(after[r].multiplicity, before[r].multiplicity + 1);
+        }
+    }
+}
+
+TEST(DegreeElevation, RefusedAtTheMaximumDegree) {
+    std::mt19937 rng(15);
+    const BSplineSurface s = randomSurface(rng, kMaxDegree, 2);
+    EXPECT_THROW(elevateDegree(s, ParamDir::U), EditRefused);
+    EXPECT_NO_THROW(elevateDegree(s, ParamDir::V));
+}
+
+TEST(RegionExtraction, PieceEqualsTheSurfaceOnItsRegion) {
+    std::mt19937 rng(16);
+    for (int k = 0; k < 40; ++k) {
+        const int du = 1 + k % kMaxDegree, dv = 1 + (k / 2) % kMaxDegree;
+        const BSplineSurface s = randomSurface(rng, du, dv, variant(k));
+        auto [ua, va] = randomParameters(rng, s);
+        auto [ub, vb] = randomParameters(rng, s);
+        if (ua > ub)
+            std::swap(ua, ub);
+        if (va > vb)
+            std::swap(va, vb);
+        const BSplineSurface piece = extractRegion(s, ua, ub, va, vb);
+        EXPECT_EQ(piece.domain(ParamDir::U), std::make_pair(ua, ub));
+        EXPECT_EQ(piece.domain(ParamDir::V), std::make_pair(va, vb));
+        double worst = 0;
+        for (int n = 0; n < 200; ++n) {
+            const auto [u, v] = randomParameters(rng, piece);
+            worst = std::max(worst, distance(evaluateDeBoor(s, u, v).position,
+                                             evaluateDeBoor(piece, u, v).position));
+        }
+        EXPECT_LT(worst / netScale(s), 1e-12) << "case " << k;
+    }
+}
+
+TEST(RegionExtraction, ControlNetBoundsThePiece) {
+    std::mt19937 rng(17);
+    for (int k = 0; k < 20; ++k) {
+        const BSplineSurface s = randomSurface(rng, 3, 2, variant(k));
+        const auto [u0, u1] = s.domain(ParamDir::U);
+        const auto [v0, v1] = s.domain(ParamDir::V);
+        const double um = 0.5 * (u0 + u1), vm = 0.5 * (v0 + v1);
+        const BSplineSurface piece = extractRegion(s, um, u1, v0, vm);
+        Bounds box;
+        for (const auto& p : piece.points())
+            box.add(p);
+        for (int n = 0; n < 500; ++n) {
+            const auto [u, v] = randomParameters(rng, piece);
+            const glm::dvec3 p = evaluateDeBoor(s, u, v).position;
+            for (int c = 0; c < 3; ++c) {
+                EXPECT_GE(p[c], box.lo[c] - 1e-12);
+                EXPECT_LE(p[c], box.hi[c] + 1e-12);
+            }
+        }
+    }
+}
+
+TEST(Clamping, UnclampedSurfaceBecomesClampedAndStaysTheSame) {
+    std::mt19937 rng(18);
+    const BSplineSurface s = randomSurface(rng, 3, 4, {false, false, false});
+    const BSplineSurface c = clamped(s);
+    for (ParamDir dir : {ParamDir::U, ParamDir::V}) {
+        const auto& k = c.knots(dir);
+        EXPECT_EQ(multiplicity(k, k.front()), c.degree(dir) + 1);
+        EXPECT_EQ(multiplicity(k, k.back()), c.degree(dir) + 1);
+    }
+    EXPECT_LT(maxDeviation(s, c, rng), 1e-12);
+}

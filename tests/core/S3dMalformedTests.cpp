@@ -1,0 +1,114 @@
+// Malformed s3d input: each is rejected with the right line number and a message naming the
+// problem; none loads half a scene or crashes.
+#include "core/S3dReader.h"
+
+#include <gtest/gtest.h>
+
+using namespace core;
+
+namespace {
+
+struct Malformed {
+    const char* name;
+    std::string text;
+    int line;
+    const char* fragment;
+};
+
+const std::string kPatchHead = "T 1 1 0\nk 0 0 0 1 1\nk 1 0 0 1 1\n"; // 2 x 2 bilinear
+const std::string kPatchPoints = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n";
+
+std::vector<Malformed> cases() {
+    using namespace std::string_literals;
+    return {
+        {"unknown command", "d 1 1 1\nX 1 2 3\n", 2, "unknown command 'X'"},
+        {"missing E", "P 3 0 0\nv 0 0 0\nv 1 0 0\nv 0 1 0\n", 1, "missing 'E 0 0 0'"},
+        {"block inside block", "P 3 0 0\nv 0 0 0\nT 1 1 0\n", 3, "inside the 'P' block"},
+        {"non-numeric field", "# x\nd 0.5 0.S 0.5\n", 2, "field 2 of 'd' (0.S) is not a number"},
+        {"trailing garbage in number", "g 40x 0 0\n", 1, "(40x) is not a number"},
+        {"too few control points", kPatchHead + "v 0 0 0\nv 1 0 0\nv 0 1 0\nE 0 0 0\n", 7,
+         "has 3 control points, expected nu * nv = 2 * 2 = 4"},
+        {"too many control points", kPatchHead + kPatchPoints + "v 2 2 2\nE 0 0 0\n", 9,
+         "has 5 control points"},
+        {"decreasing knots", "T 1 1 0\nk 0 0 0.5 0.2 1\n", 2, "decreases at index 2"},
+        {"multiplicity too high", "T 2 2 0\nk 0 0 0 0 0.5 0.5 0.5 1 1 1\n", 2,
+         "multiplicity 3, at most 2"},
+        {"degree 0", "T 0 2 0\n", 1, "degree u is 0, expected 1..7"},
+        {"degree 8", "\n\nT 3 8 0\n", 3, "degree v is 8"},
+        {"fractional degree", "T 2.5 2 0\n", 1, "must be a whole number"},
+        {"weight zero", kPatchHead + "v 0 0 0 1\nv 1 0 0 0\n", 5, "weight is 0, must be > 0"},
+        {"weight negative", kPatchHead + "v 0 0 0 -1\n", 4, "weight is -1"},
+        {"mixed weights", kPatchHead + "v 0 0 0 1\nv 1 0 0\n", 5, "first control point"},
+        {"face index out of range", "M 3 1 0\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 3\nE 0 0 0\n", 5,
+         "face index 3 (field 3) is out of range 0..2"},
+        {"negative face index", "M 3 1 0\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 1 2\nE 0 0 0\n", 5,
+         "face index -1"},
+        {"face count mismatch", "M 3 2 0\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\nE 0 0 0\n", 1,
+         "mesh has 1 faces, the header says 2"},
+        {"nan", "l 0 nan 0 1 1 1\n", 1, "is not finite"},
+        {"infinity", "P 3 0 0\nv 0 0 0\nv inf 0 0\n", 3, "(inf) is not finite"},
+        {"overflow", "a 1e999 0 0\n", 1, "out of range"},
+        {"not text", "d 1 1 1\nP 3\0 0 0\n"s, 2, "not a text file"},
+        {"E without block", "E 0 0 0\n", 1, "'E' without an open block"},
+        {"vertex outside block", "v 1 2 3\n", 1, "'v' outside a block"},
+        {"knot count against c", "T 1 1 0\nc 2 2 0\nk 0 0 0 0.5 1 1\n", 3,
+         "knot vector u has 5 values, expected nu + du + 1 = 2 + 1 + 1 = 4"},
+        {"no knots and no c", "T 1 1 0\n" + kPatchPoints + "E 0 0 0\n", 1, "no knot vector u"},
+        {"c after data", "T 1 1 0\nk 0 0 0 1 1\nc 2 2 0\n", 3, "right after the 'T' header"},
+        {"too few knots", "T 3 3 0\nk 0 0 0 0 1 1 1\n", 2, "degree 3 needs at least 8"},
+        {"duplicate knot vector", "T 1 1 0\nk 0 0 0 1 1\nk 0 0 0 1 1\n", 3,
+         "second knot vector u (first at line 2)"},
+        {"bad knot direction", "T 1 1 0\nk 2 0 0 1 1\n", 2, "expected 0 (u) or 1 (v)"},
+        {"colour out of range", "d 1.5 0 0\n", 1, "colour component 1 of 'd' is 1.5"},
+        {"camera with two vectors", "C 40 0 0\nv 0 0 0\nv 1 0 0\nE 0 0 0\n", 1,
+         "camera has 2 'v' line(s)"},
+        {"degenerate camera", "C 40 0 0\nv 0 0 0\nv 0 0 0\nv 0 0 1\nE 0 0 0\n", 1,
+         "eye and target coincide"},
+        {"polygon with two vertices", "P 2 0 0\nv 0 0 0\nv 1 0 0\nE 0 0 0\n", 1,
+         "polygon has 2 vertices"},
+        {"data line field count", "P 3 0 0\nv 0 0\n", 2, "'v' has 2 field(s), expected 3"},
+        {"mixed normals", "P 3 0 0\nn 0 0 1\nv 0 0 0\nv 1 0 0\n", 4, "without an 'n' normal"},
+        {"light colour negative", "l 0 0 0 1 -1 1\n", 1, "light colour must not be negative"},
+        {"empty domain", "T 2 1 0\nk 0 0 1 2 2 3 4\n", 2, "domain [2, 2] is empty"},
+    };
+}
+
+} // namespace
+
+TEST(S3dMalformed, EachInputIsRejectedAtTheRightLine) {
+    const auto all = cases();
+    ASSERT_GE(all.size(), 25u);
+    for (const Malformed& m : all) {
+        SCOPED_TRACE(m.name);
+        try {
+            readS3d(m.text, "bad.s3d");
+            ADD_FAILURE() << "accepted: " << m.name;
+        } catch (const S3dError& e) {
+            EXPECT_EQ(e.file(), "bad.s3d");
+            EXPECT_EQ(e.line(), m.line) << e.what();
+            EXPECT_NE(e.message().find(m.fragment), std::string::npos) << e.what();
+            const std::string prefix = "bad.s3d:" + std::to_string(m.line) + ": ";
+            EXPECT_EQ(std::string(e.what()).rfind(prefix, 0), 0u) << e.what();
+        }
+    }
+}
+
+TEST(S3dMalformed, MissingFileIsReportedByName) {
+    try {
+        readS3dFile("/nonexistent/scene.s3d");
+        FAIL();
+    } catch (const S3dError& e) {
+        EXPECT_NE(std::string(e.what()).find("/nonexistent/scene.s3d"), std::string::npos);
+    }
+}
+
+TEST(S3dMalformed, OverlongLineIsRefusedNotAllocated) {
+    std::string text = "d 1 1 1 #";
+    text.append(kMaxLineLength, 'x');
+    EXPECT_THROW(readS3d(text, "long.s3d"), S3dError);
+}
+
+TEST(S3dMalformed, HugeHeaderCountsAreRefused) {
+    EXPECT_THROW(readS3d("M 2000000000 1 0\n", "huge.s3d"), S3dError);
+    EXPECT_THROW(readS3d("T 1 1 0\nc 100000 100000 0\n", "huge.s3d"), S3dError);
+}

@@ -1,0 +1,152 @@
+// read(write(s)) == s bit for bit, and write(read(f)) is a fixed point, for every scene.
+#include "core/S3dReader.h"
+#include "core/S3dWriter.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace core;
+
+namespace {
+
+std::vector<std::string> sceneFiles() {
+    std::vector<std::string> files;
+    for (const auto& e : std::filesystem::directory_iterator(PATCHWORK_SCENES_DIR))
+        if (e.path().extension() == ".s3d")
+            files.push_back(e.path().string());
+    files.push_back(std::string(PATCHWORK_TEST_DATA_DIR) + "/pooh-13k-triangles.s3d");
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+} // namespace
+
+TEST(S3dRoundTrip, EverySceneReadsBackIdentically) {
+    const auto files = sceneFiles();
+    ASSERT_GE(files.size(), 5u);
+    for (const auto& file : files) {
+        SCOPED_TRACE(file);
+        const S3dReadResult first = readS3dFile(file);
+        EXPECT_TRUE(first.warnings.empty());
+        const std::string text = writeS3d(first.scene);
+        const S3dReadResult second = readS3d(text, "written");
+        EXPECT_TRUE(second.scene == first.scene);
+        EXPECT_EQ(writeS3d(second.scene), text); // the writer's output is a fixed point
+    }
+}
+
+TEST(S3dRoundTrip, SpecExampleLoadsAsDescribed) {
+    const S3dReadResult r = readS3d(R"(# Patchwork s3d
+d 0.7 0.7 0.2
+s 1 1 1
+g 40 0 0
+T 3 3 0
+k 0 0 0 0 0 0.5 1 1 1 1
+k 1 0 0 0 0 1 1 1 1
+v 0 0 0
+v 1 0 0.5
+v 2 0 0.5
+v 3 0 0.5
+v 4 0 0
+v 0 1 0.5
+v 1 1 1.5
+v 2 1 1.5
+v 3 1 1.5
+v 4 1 0.5
+v 0 2 0.5
+v 1 2 1.5
+v 2 2 1.5
+v 3 2 1.5
+v 4 2 0.5
+v 0 3 0
+v 1 3 0.5
+v 2 3 0.5
+v 3 3 0.5
+v 4 3 0
+E 0 0 0
+C 40 0 0
+v 2 -7 5
+v 2 1.5 0.5
+v 0 0 1
+E 0 0 0
+l 5 -5 10 1 1 1
+)",
+                                    "example.s3d");
+    ASSERT_EQ(r.scene.patches.size(), 1u);
+    const auto& p = r.scene.patches[0];
+    EXPECT_EQ(p.surface.count(ParamDir::U), 5);
+    EXPECT_EQ(p.surface.count(ParamDir::V), 4);
+    EXPECT_EQ(p.surface.point(1, 1), glm::dvec3(1, 1, 1.5)); // u index fastest
+    EXPECT_EQ(p.material.diffuse, glm::dvec3(0.7, 0.7, 0.2));
+    EXPECT_EQ(p.material.phongExponent, 40);
+    ASSERT_TRUE(r.scene.camera.has_value());
+    EXPECT_EQ(r.scene.camera->eye, glm::dvec3(2, -7, 5));
+    EXPECT_EQ(r.scene.camera->fovyDegrees, 40);
+    ASSERT_EQ(r.scene.lights.size(), 1u);
+    EXPECT_EQ(r.scene.lights[0].color, glm::dvec3(1, 1, 1));
+}
+
+TEST(S3dRoundTrip, CountLineGivesClampedUniformBezier) {
+    std::string text = "T 3 3 0\nc 4 4 0\n";
+    for (int k = 0; k < 16; ++k)
+        text += "v " + std::to_string(k % 4) + " " + std::to_string(k / 4) + " 0\n";
+    text += "E 0 0 0\n";
+    const S3dReadResult r = readS3d(text, "bezier.s3d");
+    ASSERT_EQ(r.scene.patches.size(), 1u);
+    EXPECT_EQ(r.scene.patches[0].surface.knots(ParamDir::U), clampedUniformKnots(3, 4));
+}
+
+TEST(S3dRoundTrip, LexicalRules) {
+    // CRLF, trailing comments, '+' signs, exponents, tabs, header fields that are not used.
+    const std::string text = "# comment\r\n\r\nd 0.5 +0.25 2.5e-1 # grey\r\n"
+                             "P 0 0 0\r\nv 0 0 0\r\nv\t1 0 0\r\nv 0 1 -1.5E+0\r\nE 0 0 0\r\n";
+    const S3dReadResult r = readS3d(text, "lex.s3d");
+    ASSERT_EQ(r.scene.meshes.size(), 1u);
+    EXPECT_EQ(r.scene.meshes[0].mesh.positions[2], glm::dvec3(0, 1, -1.5));
+    EXPECT_EQ(r.scene.meshes[0].material.diffuse, glm::dvec3(0.5, 0.25, 0.25));
+}
+
+TEST(S3dRoundTrip, RationalPatchesMeshesPolylinesAndNamesSurvive) {
+    const std::string text = "a 0.2 0.2 0.2\nr 0.5 0 0\n#@name Curved\nT 1 1 0\nk 0 0 0 1 1\n"
+                             "k 1 0 0 1 1\nv 0 0 0 1\nv 1 0 0 2\nv 0 1 0 0.5\nv 1 1 1 1\nE 0 0 0\n"
+                             "M 3 1 0\nn 0 0 1\nv 0 0 0\nn 0 0 1\nv 1 0 0\nn 0 0 1\nv 0 1 0\n"
+                             "f 0 1 2\nE 0 0 0\nL 3 2 0\nv 0 0 0\nv 1 1 1\nv 2 0 0\nE 0 0 0\n";
+    const S3dReadResult r = readS3d(text, "mix.s3d");
+    ASSERT_EQ(r.scene.patches.size(), 1u);
+    EXPECT_EQ(r.scene.patches[0].name, "Curved");
+    EXPECT_TRUE(r.scene.patches[0].surface.isRational());
+    EXPECT_EQ(r.scene.patches[0].material.reflectance, 0.5);
+    ASSERT_EQ(r.scene.meshes.size(), 2u);
+    EXPECT_EQ(r.scene.meshes[0].mesh.kind, Mesh::Kind::Triangles);
+    EXPECT_EQ(r.scene.meshes[1].mesh.kind, Mesh::Kind::Polyline);
+    const S3dReadResult again = readS3d(writeS3d(r.scene), "again.s3d");
+    EXPECT_TRUE(again.scene == r.scene);
+}
+
+TEST(S3dRoundTrip, AwkwardDoublesSurviveBitForBit) {
+    Scene s;
+    SurfaceData d = BSplineSurface().data();
+    d.points[5] = {0.1 + 0.2, 1.0 / 3.0, -5e-324};
+    d.points[6] = {1e300, -2.2250738585072014e-308, 123456789.123456789};
+    s.addPatch(BSplineSurface(d), Material{}, "awkward");
+    const Scene back = readS3d(writeS3d(s), "awkward.s3d").scene;
+    EXPECT_TRUE(back == s);
+    EXPECT_EQ(back.patches[0].surface.point(1, 1), d.points[5]);
+}
+
+TEST(S3dRoundTrip, ConsecutivePolygonsGroupIntoOneMesh) {
+    const S3dReadResult r =
+        readS3dFile(std::string(PATCHWORK_TEST_DATA_DIR) + "/pooh-13k-triangles.s3d");
+    ASSERT_EQ(r.scene.meshes.size(), 1u);
+    EXPECT_EQ(r.scene.meshes[0].mesh.faceSizes.size(), 13314u);
+    EXPECT_EQ(r.scene.meshes[0].mesh.normals.size(), r.scene.meshes[0].mesh.positions.size());
+}
+
+TEST(S3dRoundTrip, TriangularBezierBlocksAreSkippedWithAWarning) {
+    const S3dReadResult r = readS3d(
+        "P 3 0 0\nv 0 0 0\nv 1 0 0\nv 0 1 0\nE 0 0 0\nB 3 2 0\nv 0 0 0\nE 0 0 0\n", "tri.s3d");
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_EQ(r.warnings[0].rfind("tri.s3d:6: ", 0), 0u) << r.warnings[0];
+    EXPECT_EQ(r.scene.meshes.size(), 1u);
+}
