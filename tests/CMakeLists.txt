@@ -3,3 +3,5 @@ add_subdirectory(core)
 if(PATCHWORK_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
+         $<TARGET_FILE:patchwork-cli> ${PROJECT_SOURCE_DIR}/scenes)

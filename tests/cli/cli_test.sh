@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# End-to-end checks of patchwork-cli: exit statuses, messages, eval output against the second
+# evaluator, and convert as a fixed point. Usage: cli_test.sh PATCHWORK_CLI SCENES_DIR
+set -u
+cli=$1
+scenes=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+passes=0
+check() { # description, expected status, command...
+    local what=$1 want=$2
+    shift 2
+    "$@" >"$tmp/out" 2>"$tmp/err"
+    local got=$?
+    if [ "$got" -ne "$want" ]; then
+        echo "FAIL: $what: exit $got, expected $want"; cat "$tmp/err"; failures=$((failures + 1))
+    else
+        passes=$((passes + 1))
+    fi
+}
+expect_in() { # description, file, pattern
+    if grep -q -- "$3" "$2"; then passes=$((passes + 1)); else
+        echo "FAIL: $1: '$3' not in output:"; cat "$2"; failures=$((failures + 1)); fi
+}
+
+check "info" 0 "$cli" info "$scenes/two-patches.s3d"
+expect_in "info lists both patches" "$tmp/out" 'patch 1 "Wall with bend": degree 3 x 3'
+check "info --json" 0 "$cli" info --json "$scenes/rational-sphere.s3d"
+expect_in "json is rational" "$tmp/out" '"rational": true'
+check "info --help" 0 "$cli" info --help
+expect_in "help text" "$tmp/out" "--json"
+check "no command" 2 "$cli"
+check "unknown command" 2 "$cli" frobnicate
+check "unknown option" 2 "$cli" info --colour "$scenes/two-patches.s3d"
+check "missing file" 1 "$cli" info "$tmp/none.s3d"
+expect_in "missing file named" "$tmp/err" "none.s3d"
+
+printf 'T 1 1 0\nk 0 0 0 1 1\nk 1 0 0.5 0.2 1\n' >"$tmp/bad.s3d"
+check "bad file" 1 "$cli" info "$tmp/bad.s3d"
+expect_in "FILE:LINE: message" "$tmp/err" "bad.s3d:3: knot vector v decreases at index 2"
+
+# eval: both evaluators agree to 1e-12 relative on many points of every patch
+printf '0 0\n0.25 0.5\n# comment\n1 1\n0.999 0.001\n0.5 0.5\n' >"$tmp/uv.txt"
+for f in "$scenes"/*.s3d; do
+    n=$("$cli" info --json "$f" | grep -c '"index"')
+    for ((i = 0; i < n; i++)); do
+        check "eval deboor $f $i" 0 "$cli" eval "$f" --patch "$i" --uv-file "$tmp/uv.txt"
+        cp "$tmp/out" "$tmp/a"
+        check "eval basis $f $i" 0 "$cli" eval "$f" --patch "$i" --uv-file "$tmp/uv.txt" --evaluator basis
+        if paste "$tmp/a" "$tmp/out" | awk '{ if (NF != 18) exit 1
+                for (k = 1; k <= 9; k++) { d = $k - $(k + 9); if (d < 0) d = -d
+                    s = ($k < 0 ? -$k : $k); if (s < 1) s = 1; if (d > 1e-12 * s) exit 1 } }'; then
+            passes=$((passes + 1))
+        else
+            echo "FAIL: evaluators disagree on $f patch $i"; paste "$tmp/a" "$tmp/out"; failures=$((failures + 1))
+        fi
+    done
+done
+check "eval single uv" 0 "$cli" eval "$scenes/two-patches.s3d" --patch 0 --uv 0,0
+expect_in "corner interpolates P(0,0)" "$tmp/out" "^-2 -1.6000000000000001 -0.0212 "
+check "eval patch out of range" 1 "$cli" eval "$scenes/two-patches.s3d" --patch 5 --uv 0,0
+check "eval uv outside domain" 1 "$cli" eval "$scenes/two-patches.s3d" --patch 0 --uv 2,0
+check "eval both uv and file" 2 "$cli" eval "$scenes/two-patches.s3d" --patch 0 --uv 0,0 --uv-file "$tmp/uv.txt"
+check "eval bad evaluator" 2 "$cli" eval "$scenes/two-patches.s3d" --patch 0 --uv 0,0 --evaluator fast
+printf '0.5\n' >"$tmp/baduv.txt"
+check "eval bad uv file" 1 "$cli" eval "$scenes/two-patches.s3d" --patch 0 --uv-file "$tmp/baduv.txt"
+expect_in "uv file line" "$tmp/err" "baduv.txt:1:"
+
+# convert: output reads back and is a fixed point
+for f in "$scenes"/*.s3d; do
+    check "convert $f" 0 "$cli" convert "$f" "$tmp/a.s3d"
+    check "convert again" 0 "$cli" convert "$tmp/a.s3d" "$tmp/b.s3d"
+    if cmp -s "$tmp/a.s3d" "$tmp/b.s3d"; then passes=$((passes + 1)); else
+        echo "FAIL: convert is not a fixed point for $f"; failures=$((failures + 1)); fi
+done
+check "convert to unwritable path" 1 "$cli" convert "$scenes/two-patches.s3d" /nonexistent/dir/out.s3d
+cp "$scenes/two-patches.s3d" "$tmp/keep.s3d"
+check "convert bad input keeps output" 1 "$cli" convert "$tmp/bad.s3d" "$tmp/keep.s3d"
+if cmp -s "$scenes/two-patches.s3d" "$tmp/keep.s3d"; then passes=$((passes + 1)); else
+    echo "FAIL: a failed convert changed the output file"; failures=$((failures + 1)); fi
+
+echo "cli: $passes passed, $failures failed"
+[ "$failures" -eq 0 ]
