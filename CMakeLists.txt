@@ -22,6 +22,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets C
 qt_standard_project_setup()
 
 add_subdirectory(core)
+add_subdirectory(render)
 add_subdirectory(app)
 
 if(PATCHWORK_BUILD_TESTS)

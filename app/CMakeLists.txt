@@ -4,5 +4,6 @@ add_executable(patchwork-cli
   cli/Commands.cpp
   cli/InfoCommand.cpp
   cli/EvalCommand.cpp
+  cli/RenderCommand.cpp
 )
-target_link_libraries(patchwork-cli PRIVATE patchwork_core Qt6::Core patchwork_warnings)
+target_link_libraries(patchwork-cli PRIVATE patchwork_core patchwork_render Qt6::Core patchwork_warnings)

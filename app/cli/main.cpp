@@ -17,6 +17,10 @@ void printUsage(FILE* out) {
                "  convert IN OUT              read an s3d scene and write it again\n"
                "  eval FILE --patch I (--uv U,V | --uv-file F) [--evaluator deboor|basis]\n"
                "                              point and partials of patch I\n"
+               "  render FILE -o OUT [--method direct|tessellated] [--evaluator deboor|basis]\n"
+               "         [--size WxH] [--spp N] [--threads N] [--tess N] [--flatness F]\n"
+               "         [--max-depth D] [--aov AOV.exr] [--stats]\n"
+               "                              ray-trace the scene from its camera\n"
                "\n"
                "Run 'patchwork-cli COMMAND --help' for the options of a command.\n"
                "Exit status: 0 success, 1 bad input, 2 bad usage.\n",
@@ -42,6 +46,8 @@ int main(int argc, char** argv) {
             return cli::runConvert(args);
         if (command == "eval")
             return cli::runEval(args);
+        if (command == "render")
+            return cli::runRender(args);
         if (command == "--help" || command == "-h" || command == "help") {
             printUsage(stdout);
             return cli::kSuccess;

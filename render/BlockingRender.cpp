@@ -1,0 +1,59 @@
+#include "BlockingRender.h"
+
+#include <QThreadPool>
+
+#include <chrono>
+#include <mutex>
+
+namespace render {
+
+RenderResult renderBlocking(const RenderScene& scene, const RenderJob& job,
+                            const std::function<void(double)>& progress,
+                            const std::atomic<bool>* cancel) {
+    RenderResult result;
+    result.film = Film(job.width, job.height);
+    result.stats.buildSeconds = scene.buildSeconds();
+    result.stats.boxes = scene.boxCount();
+    result.stats.triangles = scene.triangleCount();
+    const Lighting lighting = effectiveLighting(scene.scene(), job.camera);
+    const int threads = effectiveThreads(job.settings.threads);
+    const std::vector<Tile> tiles = makeTiles(job.width, job.height, threads);
+    const std::vector<Pass> passes = makePasses(job.settings.samplesPerPixel, false);
+
+    QThreadPool pool;
+    pool.setMaxThreadCount(threads);
+    std::mutex mutex;
+    std::atomic<bool> interrupted{false};
+    const auto start = std::chrono::steady_clock::now();
+    size_t done = 0;
+    const size_t total = tiles.size() * passes.size();
+    for (const Pass& pass : passes) {
+        for (const Tile& tile : tiles)
+            pool.start([&, tile, pass] {
+                RayStats local;
+                const bool complete =
+                    renderTile(scene, job, lighting, tile, pass, result.film, local, cancel);
+                std::lock_guard lock(mutex);
+                result.stats.rays += local;
+                if (!complete)
+                    interrupted = true;
+                ++done;
+            });
+        // Progress from this thread while the pool works.
+        while (!pool.waitForDone(100))
+            if (progress) {
+                std::lock_guard lock(mutex);
+                progress(double(done) / total);
+            }
+        if (interrupted)
+            break;
+    }
+    result.stats.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.cancelled = interrupted;
+    if (progress && !interrupted)
+        progress(1.0);
+    return result;
+}
+
+} // namespace render

@@ -1,0 +1,20 @@
+#pragma once
+// A whole render on a thread pool, waiting for it: for the command line, tests and benchmarks.
+#include "TileRenderer.h"
+
+#include <functional>
+
+namespace render {
+
+struct RenderResult {
+    Film film;
+    RenderStats stats;
+    bool cancelled = false;
+};
+
+// `progress` (may be empty) is called from the calling thread with the fraction done.
+RenderResult renderBlocking(const RenderScene& scene, const RenderJob& job,
+                            const std::function<void(double)>& progress = {},
+                            const std::atomic<bool>* cancel = nullptr);
+
+} // namespace render

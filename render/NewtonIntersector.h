@@ -1,0 +1,38 @@
+#pragma once
+// Ray / patch-piece intersection by Newton iteration on the ray written as two planes:
+// F(u,v) = (N1.S(u,v) + d1, N2.S(u,v) + d2) = 0, stepping by the inverse 2x2 Jacobian from the
+// piece's (u,v) centre.
+#include "PatchPieces.h"
+
+#include "core/Camera.h"
+#include "core/Evaluator.h"
+
+namespace render {
+
+// A ray with the two planes that contain it, computed once per ray.
+struct PlaneRay {
+    glm::dvec3 origin, direction; // direction unit length
+    glm::dvec3 n1, n2;            // unit, orthogonal to each other and to direction
+    double d1, d2;                // plane offsets: N.x + d = 0 on the ray
+    explicit PlaneRay(const core::Ray& ray);
+};
+
+struct NewtonSettings {
+    double tolerance = 1e-9; // |F| in world units
+    int maxIterations = 7;
+    double pieceMargin = 1e-7; // accept hits this fraction of the piece size outside it
+};
+
+struct NewtonResult {
+    bool hit = false;
+    bool failed = false; // did not converge (diverged, left the domain, singular, too long)
+    int iterations = 0;  // surface evaluations spent
+    double t = 0, u = 0, v = 0;
+    core::SurfacePoint point{}; // at (u, v), partials included, for shading
+};
+
+NewtonResult intersectPiece(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
+                            const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
+                            const NewtonSettings& settings);
+
+} // namespace render

@@ -1,0 +1,29 @@
+#pragma once
+// The direct method's procedural bounding boxes: each patch's domain split into four, and again
+// while a region is not flat, up to a depth bound. Each box comes from the control net of its
+// sub-rectangle (convex hull property), so it contains its piece of surface for certain.
+#include "RenderSettings.h"
+
+#include "core/BSplineSurface.h"
+#include "core/Bounds.h"
+
+#include <vector>
+
+namespace render {
+
+struct PatchPiece {
+    double u0, u1, v0, v1;
+    core::Bounds bounds;
+    int depth; // 1 = first split
+};
+
+// Flat: the unit normals at both pairs of diagonally opposite corners have a dot product above
+// the threshold.
+bool isFlat(const core::BSplineSurface& surface, core::EvaluatorKind evaluator, double u0,
+            double u1, double v0, double v1, double threshold);
+
+std::vector<PatchPiece> subdividePatch(const core::BSplineSurface& surface,
+                                       core::EvaluatorKind evaluator,
+                                       const SubdivisionSettings& settings);
+
+} // namespace render

@@ -1,0 +1,24 @@
+#pragma once
+// Blinn-Phong with hard shadows and mirror reflection: one code path for both methods, so any
+// difference between them comes from geometry.
+#include "Lighting.h"
+#include "RenderScene.h"
+
+namespace render {
+
+struct ShadingContext {
+    const RenderScene& scene;
+    const Lighting& lighting;
+    int maxReflectionDepth;
+    bool shadows;
+};
+
+// Linear RGB seen along the ray, tracing it first.
+glm::dvec3 radiance(const ShadingContext& context, const core::Ray& ray, RayStats& stats,
+                    int depth = 0);
+
+// Linear RGB for a ray whose nearest hit (or miss) is already known.
+glm::dvec3 shade(const ShadingContext& context, const core::Ray& ray, const std::optional<Hit>& hit,
+                 RayStats& stats, int depth = 0);
+
+} // namespace render
