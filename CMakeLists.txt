@@ -18,6 +18,17 @@ add_library(patchwork_warnings INTERFACE)
 target_compile_options(patchwork_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 find_package(glm CONFIG REQUIRED)
+find_package(embree 3 CONFIG REQUIRED)
+find_package(OpenImageIO CONFIG REQUIRED)
+# Debian's OpenImageIO target lists /usr/include/opencv4, absent without OpenCV: drop it.
+foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+  get_target_property(dirs OpenImageIO::OpenImageIO ${prop})
+  if(dirs)
+    list(FILTER dirs EXCLUDE REGEX "opencv4")
+    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${prop} "${dirs}")
+  endif()
+endforeach()
+
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent Test)
 qt_standard_project_setup()
 

@@ -17,14 +17,16 @@ PlaneRay::PlaneRay(const core::Ray& ray) : origin(ray.origin), direction(ray.dir
     d2 = -glm::dot(n2, origin);
 }
 
-NewtonResult intersectPiece(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
-                            const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
-                            const NewtonSettings& settings) {
+namespace {
+
+// One Newton run from (u, v).
+NewtonResult newtonFrom(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
+                        const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
+                        const NewtonSettings& settings, double u, double v) {
     NewtonResult result;
     const auto [du0, du1] = surface.domain(core::ParamDir::U);
     const auto [dv0, dv1] = surface.domain(core::ParamDir::V);
     const double pu = piece.u1 - piece.u0, pv = piece.v1 - piece.v0;
-    double u = piece.u0 + 0.5 * pu, v = piece.v0 + 0.5 * pv;
     double previousError = INFINITY;
     bool perturbed = false;
     bool wasOutside = false;
@@ -88,8 +90,70 @@ NewtonResult intersectPiece(const core::BSplineSurface& surface, core::Evaluator
     const double mu = settings.pieceMargin * pu, mv = settings.pieceMargin * pv;
     if (u < piece.u0 - mu || u > piece.u1 + mu || v < piece.v0 - mv || v > piece.v1 + mv)
         return result; // converged onto a neighbour's part: that piece reports it
+    result.converged = true;
     result.t = glm::dot(result.point.position - ray.origin, ray.direction);
     result.hit = result.t > tMin && result.t < tMax;
+    return result;
+}
+
+// True when the whole control net lies strictly on one side of one of the ray's planes: then
+// so does the surface piece (convex hull property), and the ray cannot meet it.
+bool missesHull(const PatchPiece& piece, const PlaneRay& ray) {
+    bool above1 = false, below1 = false, above2 = false, below2 = false;
+    for (const glm::dvec3& p : piece.hull) {
+        const double f1 = glm::dot(ray.n1, p) + ray.d1, f2 = glm::dot(ray.n2, p) + ray.d2;
+        above1 |= f1 >= 0;
+        below1 |= f1 <= 0;
+        above2 |= f2 >= 0;
+        below2 |= f2 <= 0;
+        if (above1 && below1 && above2 && below2)
+            return false;
+    }
+    return true;
+}
+
+// A hit this close to tangent may have a second, nearer root in the same piece.
+constexpr double kGrazing = 0.35;
+
+bool grazing(const NewtonResult& r, const PlaneRay& ray) {
+    const glm::dvec3 n = glm::cross(r.point.du, r.point.dv);
+    const double length = glm::length(n);
+    return !(length > 0) || std::abs(glm::dot(n, ray.direction)) < kGrazing * length;
+}
+
+} // namespace
+
+NewtonResult intersectPiece(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
+                            const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
+                            const NewtonSettings& settings) {
+    if (!piece.hull.empty() && missesHull(piece, ray)) {
+        NewtonResult culled;
+        culled.culled = true;
+        return culled;
+    }
+    const double pu = piece.u1 - piece.u0, pv = piece.v1 - piece.v0;
+    NewtonResult result = newtonFrom(surface, evaluator, piece, ray, tMin, tMax, settings,
+                                     piece.u0 + 0.5 * pu, piece.v0 + 0.5 * pv);
+    // A root in the piece settles it, unless the ray meets the surface almost tangentially.
+    // (A root before tMin is usually the surface a secondary ray starts from.)
+    if (result.converged && !grazing(result, ray))
+        return result;
+    if (result.hit)
+        tMax = result.t;
+    static constexpr double kQuarter[4][2] = {
+        {0.25, 0.25}, {0.75, 0.25}, {0.25, 0.75}, {0.75, 0.75}};
+    int iterations = result.iterations;
+    for (const auto& q : kQuarter) {
+        NewtonResult r = newtonFrom(surface, evaluator, piece, ray, tMin, tMax, settings,
+                                    piece.u0 + q[0] * pu, piece.v0 + q[1] * pv);
+        iterations += r.iterations;
+        if (r.hit && (!result.hit || r.t < result.t)) {
+            result = r;
+            tMax = r.t;
+        }
+    }
+    result.iterations = iterations;
+    result.failed = !result.hit && result.failed;
     return result;
 }
 

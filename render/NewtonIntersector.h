@@ -25,12 +25,18 @@ struct NewtonSettings {
 
 struct NewtonResult {
     bool hit = false;
-    bool failed = false; // did not converge (diverged, left the domain, singular, too long)
-    int iterations = 0;  // surface evaluations spent
+    bool culled = false;    // the ray misses the piece's convex hull: no Newton was needed
+    bool converged = false; // found a root inside the piece (hit tells whether t is in range)
+    bool failed = false;    // did not converge (diverged, left the domain, singular, too long)
+    int iterations = 0;     // surface evaluations spent
     double t = 0, u = 0, v = 0;
     core::SurfacePoint point{}; // at (u, v), partials included, for shading
 };
 
+// The nearest root inside the piece: Newton from the centre, then (when that fails, lands
+// outside the piece or meets the surface at a grazing angle, where a nearer second root may
+// hide) from the centres of the piece's quarters. Rays that miss the piece's convex hull are
+// rejected without iterating.
 NewtonResult intersectPiece(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
                             const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
                             const NewtonSettings& settings);

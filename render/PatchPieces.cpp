@@ -28,7 +28,7 @@ void split(const core::BSplineSurface& piece, core::EvaluatorKind kind,
                 split(child, kind, settings, depth + 1, out);
                 continue;
             }
-            PatchPiece p{us[i], us[i + 1], vs[j], vs[j + 1], {}, depth};
+            PatchPiece p{us[i], us[i + 1], vs[j], vs[j + 1], {}, depth, child.points()};
             for (const auto& q : child.points())
                 p.bounds.add(q);
             out.push_back(p);

@@ -14,7 +14,8 @@ namespace render {
 struct PatchPiece {
     double u0, u1, v0, v1;
     core::Bounds bounds;
-    int depth; // 1 = first split
+    int depth;                    // 1 = first split
+    std::vector<glm::dvec3> hull; // the piece's control points: their convex hull holds it
 };
 
 // Flat: the unit normals at both pairs of diagonally opposite corners have a dot product above

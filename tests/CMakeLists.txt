@@ -1,5 +1,7 @@
 find_package(GTest CONFIG REQUIRED)
+include(GoogleTest)
 add_subdirectory(core)
+add_subdirectory(render)
 if(PATCHWORK_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -1,0 +1,134 @@
+// The direct method against analytic truth (an exact rational sphere) and against the
+// tessellated method.
+#include "RenderTestSupport.h"
+
+#include "render/NewtonIntersector.h"
+#include "render/PatchPieces.h"
+
+#include <glm/geometric.hpp>
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace render;
+using namespace render_test;
+
+TEST(DirectMethod, SphereHitsLieOnTheSphereAndCoverageMatchesTheAnalyticTest) {
+    const auto scene = loadScene("rational-sphere.s3d"); // unit sphere at the origin
+    const int W = 160, H = 120;
+    const core::Camera camera = scene->effectiveCamera(double(W) / H);
+    for (core::EvaluatorKind evaluator :
+         {core::EvaluatorKind::DeBoor, core::EvaluatorKind::Basis}) {
+        GeometrySettings settings;
+        settings.evaluator = evaluator;
+        const RenderScene rs(scene, settings);
+        RayStats stats;
+        int mismatches = 0, hits = 0, grazingDepthErrors = 0;
+        double worst = 0;
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) {
+                const core::Ray ray = camera.ray(x + 0.5, y + 0.5, W, H);
+                const auto hit = rs.intersect(ray, 0, 1e30, stats);
+                // Analytic: |o + t d|^2 = 1.
+                const double b = glm::dot(ray.origin, ray.direction);
+                const double c = glm::dot(ray.origin, ray.origin) - 1.0;
+                const double disc = b * b - c;
+                const bool analytic = disc >= 0 && -b - std::sqrt(disc) > 0;
+                if (hit) {
+                    ++hits;
+                    worst = std::max(worst, std::abs(glm::length(hit->position) - 1.0));
+                    const glm::dvec3 onRay = ray.origin + hit->t * ray.direction;
+                    worst = std::max(worst, std::abs(glm::length(onRay) - 1.0));
+                    if (analytic) {
+                        // The nearest root: exact where the ray meets the sphere clearly; at a
+                        // grazing angle the two roots nearly merge and t is ill-conditioned.
+                        const double t = -b - std::sqrt(disc);
+                        const double cosine = std::abs(glm::dot(hit->normal, ray.direction));
+                        if (cosine > 0.2)
+                            EXPECT_NEAR(hit->t, t, 1e-7);
+                        else
+                            grazingDepthErrors += std::abs(hit->t - t) > 1e-6;
+                    }
+                }
+                mismatches += hit.has_value() != analytic;
+            }
+        EXPECT_GT(hits, W * H / 10);
+        EXPECT_LT(worst, 1e-7) << core::toString(evaluator);
+        EXPECT_LE(mismatches, 4) << core::toString(evaluator); // silhouette pixels at most
+        EXPECT_LE(grazingDepthErrors, 12) << core::toString(evaluator);
+        RecordProperty("grazing_depth_errors", grazingDepthErrors);
+    }
+}
+
+TEST(DirectMethod, CoversTheSamePixelsAsTessellation) {
+    const auto scene = loadScene("two-patches.s3d");
+    const int W = 400, H = 300;
+    const core::Camera camera = scene->effectiveCamera(double(W) / H);
+    GeometrySettings direct;
+    GeometrySettings tessellated;
+    tessellated.method = Method::Tessellated;
+    tessellated.tessellationLevel = 16;
+    const auto a = coverage(RenderScene(scene, direct), camera, W, H);
+    const auto b = coverage(RenderScene(scene, tessellated), camera, W, H);
+    const double iou = intersectionOverUnion(a, b);
+    RecordProperty("iou", std::to_string(iou));
+    EXPECT_GT(iou, 0.99);
+}
+
+TEST(PatchPieces, BoxesContainTheirPieceOfSurface) {
+    const auto scene = loadScene("two-patches.s3d");
+    std::mt19937 rng(3);
+    for (const auto& patch : scene->patches) {
+        const auto pieces = subdividePatch(patch.surface, core::EvaluatorKind::DeBoor, {});
+        EXPECT_GE(pieces.size(), 4u);
+        EXPECT_LE(pieces.size(), 256u);
+        for (const PatchPiece& p : pieces) {
+            std::uniform_real_distribution<double> fu(p.u0, p.u1), fv(p.v0, p.v1);
+            for (int k = 0; k < 50; ++k) {
+                const glm::dvec3 q = core::evaluateDeBoor(patch.surface, fu(rng), fv(rng)).position;
+                for (int c = 0; c < 3; ++c) {
+                    ASSERT_GE(q[c], p.bounds.lo[c] - 1e-12);
+                    ASSERT_LE(q[c], p.bounds.hi[c] + 1e-12);
+                }
+            }
+        }
+    }
+}
+
+TEST(PatchPieces, FlatPatchStopsAtTheFirstSplitAndDepthIsBounded) {
+    const core::BSplineSurface flat; // a plane
+    const auto pieces = subdividePatch(flat, core::EvaluatorKind::DeBoor, {});
+    EXPECT_EQ(pieces.size(), 4u);
+    const auto sphere = loadScene("rational-sphere.s3d")->patches[0].surface;
+    for (int depth = 1; depth <= 5; ++depth) {
+        const auto p = subdividePatch(sphere, core::EvaluatorKind::DeBoor, {0.99, depth});
+        size_t expected = 1;
+        for (int d = 0; d < depth; ++d)
+            expected *= 4;
+        EXPECT_EQ(p.size(), expected) << "a sphere is never flat at 0.99 until the bound";
+        for (const auto& piece : p)
+            EXPECT_LE(piece.depth, depth);
+    }
+}
+
+TEST(Newton, ConvergesOnAPlaneAndReportsMisses) {
+    const core::BSplineSurface flat; // z = 0 over [0,1]^2
+    PatchPiece whole{0, 1, 0, 1, {}, 1, flat.points()};
+    const PlaneRay down(core::Ray{{0.3, 0.7, 2.0}, {0, 0, -1}});
+    const NewtonResult r =
+        intersectPiece(flat, core::EvaluatorKind::DeBoor, whole, down, 0, 10, {});
+    ASSERT_TRUE(r.hit);
+    EXPECT_NEAR(r.t, 2.0, 1e-12);
+    EXPECT_NEAR(r.u, 0.3, 1e-12);
+    EXPECT_NEAR(r.v, 0.7, 1e-12);
+    EXPECT_LE(r.iterations, 3);
+    const PlaneRay outside(core::Ray{{3.0, 0.5, 2.0}, {0, 0, -1}});
+    EXPECT_FALSE(intersectPiece(flat, core::EvaluatorKind::DeBoor, whole, outside, 0, 10, {}).hit);
+    const PlaneRay behind(core::Ray{{0.5, 0.5, -2.0}, {0, 0, -1}});
+    EXPECT_FALSE(intersectPiece(flat, core::EvaluatorKind::DeBoor, whole, behind, 0, 10, {}).hit);
+    const PlaneRay parallel(core::Ray{{0.5, 0.5, 1.0}, {1, 0, 0}});
+    const auto p = intersectPiece(flat, core::EvaluatorKind::DeBoor, whole, parallel, 0, 10, {});
+    EXPECT_FALSE(p.hit);
+    EXPECT_TRUE(p.failed || p.culled);
+}
