@@ -13,3 +13,8 @@ if(OpenCASCADE_FOUND)
   target_link_libraries(evaluator_bench PRIVATE TKG3d TKGeomBase TKMath TKernel)
   message(STATUS "evaluator_bench: Open CASCADE ${OpenCASCADE_VERSION} found, timing D1 as a peer")
 endif()
+
+add_executable(render_bench RenderBench.cpp)
+target_link_libraries(render_bench PRIVATE patchwork_render benchmark::benchmark_main
+                      patchwork_warnings)
+target_compile_definitions(render_bench PRIVATE PATCHWORK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

@@ -80,5 +80,24 @@ check "convert bad input keeps output" 1 "$cli" convert "$tmp/bad.s3d" "$tmp/kee
 if cmp -s "$scenes/two-patches.s3d" "$tmp/keep.s3d"; then passes=$((passes + 1)); else
     echo "FAIL: a failed convert changed the output file"; failures=$((failures + 1)); fi
 
+# render: images, statistics, AOVs, bad options
+check "render png" 0 "$cli" render "$scenes/two-patches.s3d" -o "$tmp/r.png" --size 64x48 --stats
+expect_in "stats json" "$tmp/out" '"rays_per_second"'
+expect_in "stats boxes" "$tmp/out" '"boxes"'
+if [ -s "$tmp/r.png" ]; then passes=$((passes + 1)); else echo "FAIL: no PNG written"; failures=$((failures + 1)); fi
+check "render tessellated exr basis" 0 "$cli" render "$scenes/rational-sphere.s3d" -o "$tmp/r.exr" \
+    --size 32x32 --method tessellated --evaluator basis --tess 4 --spp 4 --threads 1
+check "render tif" 0 "$cli" render "$scenes/mixed-degrees.s3d" -o "$tmp/r.tif" --size 32x24 --flatness 0.9 --max-depth 3
+check "render aov" 0 "$cli" render "$scenes/rational-sphere.s3d" -o "$tmp/a.png" --size 40x30 --aov "$tmp/aov.exr"
+if command -v iinfo >/dev/null; then
+    iinfo -v "$tmp/aov.exr" >"$tmp/aovinfo" 2>&1
+    expect_in "aov channels (EXR keeps them sorted)" "$tmp/aovinfo" "channel list: Z, Nx, Ny, Nz, id, u, v"
+fi
+check "render bad method" 2 "$cli" render "$scenes/two-patches.s3d" -o "$tmp/x.png" --method magic
+check "render bad size" 2 "$cli" render "$scenes/two-patches.s3d" -o "$tmp/x.png" --size 0x10
+check "render no output" 2 "$cli" render "$scenes/two-patches.s3d"
+check "render unwritable" 1 "$cli" render "$scenes/two-patches.s3d" -o /nonexistent/x.png --size 8x8
+check "render unknown format" 1 "$cli" render "$scenes/two-patches.s3d" -o "$tmp/x.bmpq" --size 8x8
+
 echo "cli: $passes passed, $failures failed"
 [ "$failures" -eq 0 ]
