@@ -34,6 +34,9 @@ qt_standard_project_setup()
 
 add_subdirectory(core)
 add_subdirectory(render)
+if(PATCHWORK_BUILD_GUI)
+  add_subdirectory(ui)
+endif()
 add_subdirectory(app)
 
 if(PATCHWORK_BUILD_TESTS)

@@ -7,3 +7,9 @@ add_executable(patchwork-cli
   cli/RenderCommand.cpp
 )
 target_link_libraries(patchwork-cli PRIVATE patchwork_core patchwork_render Qt6::Core patchwork_warnings)
+
+if(PATCHWORK_BUILD_GUI)
+  add_executable(patchwork editor/main.cpp)
+  target_link_libraries(patchwork PRIVATE patchwork_ui patchwork_warnings)
+  target_compile_definitions(patchwork PRIVATE PATCHWORK_VERSION="${PROJECT_VERSION}")
+endif()
