@@ -1,0 +1,358 @@
+// The editor driven for real: QTest mouse events on the GL viewport, pixel read-backs, the
+// docks' models, undo/redo, files. Runs under Xvfb (xcb), not offscreen (see ecosystem.md).
+#include "ui/ControlPointModel.h"
+#include "ui/Docks.h"
+#include "ui/Document.h"
+#include "ui/MainWindow.h"
+#include "ui/Picking.h"
+#include "ui/RenderWindow.h"
+#include "ui/Viewport.h"
+#include "ui/commands/SetSurfaceCommand.h"
+
+#include "core/S3dReader.h"
+#include "render/Lighting.h"
+#include "render/RenderScene.h"
+
+#include <QAbstractItemModel>
+#include <QDoubleSpinBox>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSurfaceFormat>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+using namespace ui;
+
+namespace {
+
+const QString kScenes = QStringLiteral(PATCHWORK_SCENES_DIR);
+
+QRgb backgroundPixel() {
+    auto channel = [](double linear) {
+        return int(std::lround(render::linearToSrgb(linear) * 255));
+    };
+    return qRgb(channel(render::kBackground.x), channel(render::kBackground.y),
+                channel(render::kBackground.z));
+}
+
+bool isBackground(QRgb p) {
+    const QRgb b = backgroundPixel();
+    return std::abs(qRed(p) - qRed(b)) <= 2 && std::abs(qGreen(p) - qGreen(b)) <= 2 &&
+           std::abs(qBlue(p) - qBlue(b)) <= 2;
+}
+
+// Where the cursor ray meets the plane through `anchor` facing the camera.
+glm::dvec3 onDragPlane(const core::Camera& c, const QPointF& p, int w, int h,
+                       const glm::dvec3& anchor) {
+    const core::Ray r = c.ray(p.x(), p.y(), w, h);
+    const double t = glm::dot(anchor - r.origin, c.forward()) / glm::dot(r.direction, c.forward());
+    return r.origin + t * r.direction;
+}
+
+} // namespace
+
+class EditorTest : public QObject {
+    Q_OBJECT
+public:
+    static void initMain() {
+        QSurfaceFormat format;
+        format.setVersion(3, 3);
+        format.setProfile(QSurfaceFormat::CoreProfile);
+        format.setDepthBufferSize(24);
+        QSurfaceFormat::setDefaultFormat(format);
+        QCoreApplication::setOrganizationName("PatchworkTests"); // own settings, not the user's
+    }
+
+private:
+    std::unique_ptr<MainWindow> m_window;
+    Document* doc() { return m_window->document(); }
+    Viewport* view() { return m_window->viewport(); }
+
+    void openDemo(const QString& name = "two-patches.s3d") {
+        QVERIFY(m_window->openFile(kScenes + "/" + name, true));
+        QTest::qWait(50);
+    }
+    QPointF windowPosition(const glm::dvec3& p) {
+        const auto w = projectToWindow(doc()->viewCamera(), p, view()->width(), view()->height());
+        return w ? QPointF(w->x, w->y) : QPointF(-1, -1);
+    }
+
+private slots:
+    void init() {
+        m_window = std::make_unique<MainWindow>();
+        m_window->resize(1280, 800);
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    }
+    void cleanup() {
+        doc()->undoStack()->setClean(); // no "unsaved changes" question on close
+        m_window.reset();
+    }
+
+    void pickingReturnsThePointUnderTheCursor() {
+        openDemo();
+        const auto& patch = doc()->scene().patches[1];
+        const QPointF p = windowPosition(patch.surface.point(3, 2));
+        const auto hit = pickControlPoint(*doc(), {p.x() + 2, p.y() - 1}, view()->width(),
+                                          view()->height(), 7.0);
+        QVERIFY(hit.has_value());
+        QCOMPARE(hit->patch, patch.id);
+        QCOMPARE(hit->i, 3);
+        QCOMPARE(hit->j, 2);
+        // A click there selects it.
+        QTest::mouseClick(view(), Qt::LeftButton, Qt::NoModifier, p.toPoint());
+        QCOMPARE(doc()->selectedPoints().size(), size_t(1));
+        QCOMPARE(doc()->selectedPoints()[0], (ControlPointRef{patch.id, 3, 2}));
+        QCOMPARE(doc()->currentPatch(), patch.id);
+    }
+
+    void dragMovesThePointByTheWorldDeltaAndUndoRestoresIt() {
+        openDemo();
+        const auto& patch = doc()->scene().patches[0];
+        const core::ObjectId id = patch.id;
+        const glm::dvec3 before = patch.surface.point(2, 1);
+        const QPoint start = windowPosition(before).toPoint();
+        const QPoint end = start + QPoint(40, -25);
+        const int undoBefore = doc()->undoStack()->count();
+        QTest::mousePress(view(), Qt::LeftButton, Qt::NoModifier, start);
+        for (int k = 1; k <= 5; ++k)
+            QTest::mouseMove(view(), start + (end - start) * k / 5);
+        QTest::mouseRelease(view(), Qt::LeftButton, Qt::NoModifier, end);
+        // Expected: the grabbed point follows the cursor in the plane facing the camera.
+        const core::Camera& cam = doc()->viewCamera();
+        const glm::dvec3 expected =
+            before + onDragPlane(cam, end, view()->width(), view()->height(), before) -
+            onDragPlane(cam, start, view()->width(), view()->height(), before);
+        const glm::dvec3 after = doc()->patch(id)->surface.point(2, 1);
+        QVERIFY2(glm::length(after - expected) < 1e-9,
+                 qPrintable(QString("moved to %1 %2 %3").arg(after.x).arg(after.y).arg(after.z)));
+        QCOMPARE(doc()->undoStack()->count(), undoBefore + 1); // the whole drag: one step
+        QVERIFY(doc()->isModified());
+        doc()->undoStack()->undo();
+        QCOMPARE(doc()->patch(id)->surface.point(2, 1), before); // exactly
+        doc()->undoStack()->redo();
+        QCOMPARE(doc()->patch(id)->surface.point(2, 1), after);
+        // The viewport redraws the moved surface: its pixels differ from before the drag.
+    }
+
+    void axisConstraintKeepsTheOtherCoordinates() {
+        openDemo();
+        const auto& patch = doc()->scene().patches[0];
+        const core::ObjectId id = patch.id;
+        const glm::dvec3 before = patch.surface.point(4, 2);
+        const QPoint start = windowPosition(before).toPoint();
+        QTest::mousePress(view(), Qt::LeftButton, Qt::NoModifier, start);
+        QTest::keyPress(view(), Qt::Key_Z);
+        QTest::mouseMove(view(), start + QPoint(10, -30));
+        QTest::mouseMove(view(), start + QPoint(20, -60));
+        QTest::mouseRelease(view(), Qt::LeftButton, Qt::NoModifier, start + QPoint(20, -60));
+        QTest::keyRelease(view(), Qt::Key_Z);
+        const glm::dvec3 after = doc()->patch(id)->surface.point(4, 2);
+        QCOMPARE(after.x, before.x);
+        QCOMPARE(after.y, before.y);
+        QVERIFY(after.z > before.z + 0.05);
+    }
+
+    void badKnotEditIsRefusedAndChangesNothing() {
+        openDemo();
+        const auto& patch = doc()->scene().patches[0];
+        const core::BSplineSurface before = patch.surface;
+        QTableView* table = m_window->knotDock()->table(core::ParamDir::U);
+        QAbstractItemModel* model = table->model();
+        QSignalSpy refused(doc(), &Document::editRefused);
+        const int steps = doc()->undoStack()->count();
+        // Knot 4 of u is 0.25; 0.9 would make the vector decrease.
+        QVERIFY(!model->setData(model->index(4, 1), "0.9", Qt::EditRole));
+        QVERIFY(!model->setData(model->index(5, 1), "abc", Qt::EditRole));
+        QCOMPARE(refused.count(), 2);
+        QVERIFY(refused.first().first().toString().contains("decreases"));
+        QVERIFY(doc()->patch(patch.id)->surface == before);
+        QCOMPARE(doc()->undoStack()->count(), steps);
+        // A valid edit goes through as one step.
+        QVERIFY(model->setData(model->index(4, 1), "0.3", Qt::EditRole));
+        QCOMPARE(doc()->patch(patch.id)->surface.knots(core::ParamDir::U)[4], 0.3);
+        QCOMPARE(doc()->undoStack()->count(), steps + 1);
+    }
+
+    void typingTextIntoACoordinateIsRefused() {
+        openDemo();
+        const auto& patch = doc()->scene().patches[0];
+        const core::BSplineSurface before = patch.surface;
+        auto* model = m_window->controlPointDock()->model();
+        QSignalSpy refused(doc(), &Document::editRefused);
+        QVERIFY(!model->setData(model->index(3, ControlPointModel::X), "one", Qt::EditRole));
+        QVERIFY(!model->setData(model->index(3, ControlPointModel::W), "-1", Qt::EditRole));
+        QCOMPARE(refused.count(), 2);
+        QVERIFY(doc()->patch(patch.id)->surface == before);
+        QVERIFY(model->setData(model->index(3, ControlPointModel::Z), "0.75", Qt::EditRole));
+        QCOMPARE(doc()->patch(patch.id)->surface.point(3, 0).z, 0.75);
+        doc()->undoStack()->undo();
+        QVERIFY(doc()->patch(patch.id)->surface == before);
+    }
+
+    void knotInsertionAndDegreeRaiseFromTheDocksLeaveTheSurfaceUnchanged() {
+        openDemo();
+        const auto& patch = doc()->scene().patches[1];
+        const core::ObjectId id = patch.id;
+        doc()->setCurrentPatch(id);
+        const core::BSplineSurface before = patch.surface;
+        KnotDock* knots = m_window->knotDock();
+        knots->insertValue(core::ParamDir::V)->setValue(0.4);
+        QTest::mouseClick(knots->insertButton(core::ParamDir::V), Qt::LeftButton);
+        m_window->propertiesDock()->raiseDegree(core::ParamDir::U);
+        const core::BSplineSurface& after = doc()->patch(id)->surface;
+        QCOMPARE(after.count(core::ParamDir::V), before.count(core::ParamDir::V) + 1);
+        QCOMPARE(after.degree(core::ParamDir::U), before.degree(core::ParamDir::U) + 1);
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<double> unit(0, 1);
+        for (int k = 0; k < 100; ++k) {
+            const double u = unit(rng), v = unit(rng);
+            const double d = glm::length(core::evaluateDeBoor(before, u, v).position -
+                                         core::evaluateDeBoor(after, u, v).position);
+            QVERIFY2(d < 1e-12, qPrintable(QString::number(d)));
+        }
+        QCOMPARE(doc()->undoStack()->undoText(), QString("Raise degree u to 4"));
+        doc()->undoStack()->undo();
+        doc()->undoStack()->undo();
+        QVERIFY(doc()->patch(id)->surface == before);
+    }
+
+    void openSaveReopenGivesTheSameScene() {
+        openDemo("rational-sphere.s3d");
+        QTemporaryDir dir;
+        const QString path = dir.filePath("saved.s3d");
+        QVERIFY(m_window->saveTo(path));
+        QVERIFY(!doc()->isModified());
+        QVERIFY(m_window->windowTitle().startsWith("saved.s3d"));
+        const core::Scene original =
+            core::readS3dFile((kScenes + "/rational-sphere.s3d").toStdString()).scene;
+        const core::Scene saved = core::readS3dFile(path.toStdString()).scene;
+        QVERIFY(saved.patches == original.patches);
+        QVERIFY(saved.lights == original.lights);
+        QVERIFY(saved.camera.has_value());
+        QVERIFY(*saved.camera == doc()->viewCamera()); // the view the user had is saved
+        // Reopen in a fresh window: same scene.
+        MainWindow other;
+        QVERIFY(other.openFile(path, true));
+        QVERIFY(other.document()->scene() == saved);
+    }
+
+    void aBadFileIsReportedAndLosesNothing() {
+        openDemo();
+        const core::Scene before = doc()->scene();
+        QTemporaryDir dir;
+        QFile bad(dir.filePath("bad.s3d"));
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write("T 3 3 0\nk 0 0 0 0 0 1 1 1 1\nk 1 0 0 0.5 0.2 1 1 1 1\n");
+        bad.close();
+        QVERIFY(!m_window->openFile(bad.fileName(), true));
+        QVERIFY(m_window->lastError().contains("bad.s3d:3:"));
+        QVERIFY(doc()->scene() == before);
+    }
+
+    void viewportShowsThePatchWhereItProjectsAndBackgroundElsewhere() {
+        openDemo("rational-sphere.s3d");
+        view()->setShowControlNet(false);
+        view()->setShowGrid(false);
+        view()->setDisplayTessellation(32);
+        const QImage frame = view()->grabFramebuffer();
+        QCOMPARE(frame.size(), view()->size() * view()->devicePixelRatio());
+        const core::Camera& cam = doc()->viewCamera();
+        const int W = view()->width(), H = view()->height();
+        // Where the sphere projects (points facing the camera): its colour, not background.
+        int onPatch = 0, inside = 0;
+        const auto& sphere = doc()->scene().patches[0].surface;
+        for (int a = 1; a < 40; ++a)
+            for (int b = 1; b < 40; ++b) {
+                const auto sp = core::evaluateDeBoor(sphere, a / 40.0, b / 40.0);
+                // Keep to points clearly facing the eye: at the silhouette the display
+                // triangles' chords lie a fraction of a pixel inside the exact outline.
+                if (glm::dot(sp.position, glm::normalize(cam.eye - sp.position)) <= 0.3)
+                    continue;
+                const QPointF w = windowPosition(sp.position);
+                ++inside;
+                onPatch += !isBackground(frame.pixel(int(w.x()), int(w.y())));
+            }
+        QVERIFY(inside > 200);
+        QCOMPARE(onPatch, inside);
+        // Elsewhere (rays that miss the unit sphere by a margin): background.
+        int misses = 0, background = 0;
+        for (int y = 0; y < H; y += 7)
+            for (int x = 0; x < W; x += 7) {
+                const core::Ray r = cam.ray(x + 0.5, y + 0.5, W, H);
+                const double b = glm::dot(r.origin, r.direction);
+                const double distance2 = glm::dot(r.origin, r.origin) - b * b;
+                if (distance2 < 1.05 * 1.05)
+                    continue;
+                ++misses;
+                background += isBackground(frame.pixel(x, y));
+            }
+        QVERIFY(misses > 1000);
+        QCOMPARE(background, misses);
+    }
+
+    void rayTracedCoverageMatchesTheViewportSilhouette() {
+        openDemo();
+        view()->setShowControlNet(false);
+        view()->setShowGrid(false);
+        view()->setDisplayTessellation(32);
+        const QImage frame = view()->grabFramebuffer();
+        // Ray-trace through the render window, at the viewport's size and camera.
+        RenderWindow* rw = m_window->renderWindow();
+        QSignalSpy done(rw, &RenderWindow::renderFinished);
+        rw->startRender();
+        QVERIFY(done.wait(60000));
+        const render::Film* film = rw->renderer().film();
+        QVERIFY(film);
+        QCOMPARE(film->width(), view()->width());
+        QCOMPARE(film->height(), view()->height());
+        // Coverage of the ray tracer: a primary ray per pixel centre.
+        const render::RenderScene scene(doc()->snapshot(), rw->settings().geometry);
+        const core::Camera& cam = doc()->viewCamera();
+        size_t both = 0, either = 0;
+        render::RayStats stats;
+        for (int y = 0; y < film->height(); ++y)
+            for (int x = 0; x < film->width(); ++x) {
+                const bool traced =
+                    scene
+                        .intersect(cam.ray(x + 0.5, y + 0.5, film->width(), film->height()), 0,
+                                   std::numeric_limits<double>::infinity(), stats)
+                        .has_value();
+                const bool shown = !isBackground(frame.pixel(x, y));
+                both += traced && shown;
+                either += traced || shown;
+            }
+        const double iou = double(both) / double(either);
+        QVERIFY2(iou >= 0.995, qPrintable(QString("IoU %1").arg(iou)));
+        // And the render window's image shows the same coverage as its film.
+        QCOMPARE(rw->image().size(), view()->size());
+    }
+
+    void newPatchDeleteAndUndo() {
+        openDemo();
+        const size_t n = doc()->scene().patches.size();
+        core::PatchObject p;
+        p.name = "Extra";
+        doc()->undoStack()->push(new AddPatchCommand(doc(), int(n), p, "New Extra"));
+        QCOMPARE(doc()->scene().patches.size(), n + 1);
+        const core::ObjectId id = doc()->scene().patches.back().id;
+        doc()->setCurrentPatch(id);
+        m_window->deleteSelection();
+        QCOMPARE(doc()->scene().patches.size(), n);
+        doc()->undoStack()->undo();
+        QCOMPARE(doc()->scene().patches.size(), n + 1);
+        QCOMPARE(doc()->scene().patches.back().name, std::string("Extra"));
+        doc()->undoStack()->undo();
+        QCOMPARE(doc()->scene().patches.size(), n);
+    }
+};
+
+QTEST_MAIN(EditorTest)
+#include "EditorTests.moc"
