@@ -15,6 +15,7 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QTableView>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -322,6 +323,22 @@ PropertiesDock::PropertiesDock(Document* document, QWidget* parent)
         form->addRow(tr("Degree %1").arg(QChar(core::name(dir))), row);
         connect(m_raise[d], &QPushButton::clicked, this, [this, dir] { raiseDegree(dir); });
     }
+    {
+        auto* row = new QHBoxLayout;
+        for (int d = 0; d < 2; ++d) {
+            m_newDegree[d] = new QSpinBox(body);
+            m_newDegree[d]->setRange(1, 12); // above 7 on purpose: the refusal explains why
+            m_newDegree[d]->setToolTip(tr("New degree along %1").arg(d == 0 ? "u" : "v"));
+            row->addWidget(m_newDegree[d]);
+        }
+        auto* apply = new QPushButton(tr("Set"), body);
+        apply->setToolTip(tr("Give the net these degrees with clamped uniform knots (changes the "
+                             "shape; refused when the net cannot carry the degree)"));
+        row->addWidget(apply);
+        form->addRow(tr("Set degrees"), row);
+        connect(apply, &QPushButton::clicked, this,
+                [this] { setDegrees(m_newDegree[0]->value(), m_newDegree[1]->value()); });
+    }
     m_diffuse = new QPushButton(body);
     m_diffuse->setToolTip(tr("Diffuse colour"));
     m_specular = new QPushButton(body);
@@ -384,6 +401,7 @@ void PropertiesDock::refresh() {
         for (core::ParamDir dir : {core::ParamDir::U, core::ParamDir::V}) {
             m_degree[core::index(dir)]->setText(QString::number(s.degree(dir)));
             m_raise[core::index(dir)]->setEnabled(s.degree(dir) < core::kMaxDegree);
+            m_newDegree[core::index(dir)]->setValue(s.degree(dir));
         }
         paintSwatch(m_diffuse, p->material.diffuse);
         paintSwatch(m_specular, p->material.specular);
@@ -421,6 +439,28 @@ void PropertiesDock::raiseDegree(core::ParamDir dir) {
     } catch (const core::EditRefused& e) {
         m_document->refuse(tr("Refused: %1").arg(QString::fromStdString(e.what())));
     }
+}
+
+void PropertiesDock::setDegrees(int du, int dv) {
+    const auto* p = m_document->patch(m_document->currentPatch());
+    if (!p)
+        return m_document->refuse(tr("Select a patch first"));
+    core::SurfaceData data = p->surface.data();
+    data.degree[0] = du;
+    data.degree[1] = dv;
+    for (int d = 0; d < 2; ++d)
+        if (data.degree[d] >= 1 && data.count[d] >= data.degree[d] + 1)
+            data.knots[d] = core::clampedUniformKnots(data.degree[d], data.count[d]);
+    if (auto error = core::validate(data))
+        return m_document->refuse(tr("Refused degree %1 x %2: %3")
+                                      .arg(du)
+                                      .arg(dv)
+                                      .arg(QString::fromStdString(error->message)));
+    if (du == p->surface.degree(core::ParamDir::U) && dv == p->surface.degree(core::ParamDir::V))
+        return;
+    m_document->undoStack()->push(
+        new SetSurfaceCommand(m_document, p->id, core::BSplineSurface(std::move(data)),
+                              tr("Set degrees to %1 x %2").arg(du).arg(dv)));
 }
 
 } // namespace ui

@@ -8,6 +8,7 @@ class QDoubleSpinBox;
 class QLabel;
 class QListWidget;
 class QPushButton;
+class QSpinBox;
 class QTableView;
 
 namespace ui {
@@ -74,6 +75,9 @@ class PropertiesDock : public QDockWidget {
 public:
     explicit PropertiesDock(Document* document, QWidget* parent = nullptr);
     void raiseDegree(core::ParamDir dir);
+    // Not exact: new degrees with clamped uniform knots on the same net; refused when the net
+    // cannot carry them.
+    void setDegrees(int du, int dv);
 
 private:
     void refresh();
@@ -82,6 +86,7 @@ private:
     QLabel* m_summary;
     QLabel* m_degree[2];
     QPushButton* m_raise[2];
+    QSpinBox* m_newDegree[2];
     QPushButton* m_diffuse;
     QPushButton* m_specular;
     QDoubleSpinBox* m_exponent;

@@ -18,3 +18,9 @@ add_executable(render_bench RenderBench.cpp)
 target_link_libraries(render_bench PRIVATE patchwork_render benchmark::benchmark_main
                       patchwork_warnings)
 target_compile_definitions(render_bench PRIVATE PATCHWORK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+
+if(PATCHWORK_BUILD_GUI)
+  add_executable(edit_bench EditBench.cpp)
+  target_link_libraries(edit_bench PRIVATE patchwork_ui benchmark::benchmark patchwork_warnings)
+  target_compile_definitions(edit_bench PRIVATE PATCHWORK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+endif()

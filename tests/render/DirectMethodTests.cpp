@@ -132,3 +132,25 @@ TEST(Newton, ConvergesOnAPlaneAndReportsMisses) {
     EXPECT_FALSE(p.hit);
     EXPECT_TRUE(p.failed || p.culled);
 }
+
+TEST(RenderScene, ReusesGeometryOfUnchangedPatchesOnly) {
+    auto scene = std::make_shared<core::Scene>(*loadScene("32-patches.s3d"));
+    for (Method method : {Method::Direct, Method::Tessellated}) {
+        GeometrySettings g;
+        g.method = method;
+        const RenderScene first(scene, g);
+        auto edited = std::make_shared<core::Scene>(*scene);
+        auto& moved = edited->patches[5].surface;
+        moved.setPoint(1, 2, moved.point(1, 2) + glm::dvec3(0, 0, 0.5));
+        const RenderScene second(edited, g, &first);
+        for (size_t i = 0; i < scene->patches.size(); ++i) {
+            const bool shared = first.patchGeometry()[i] == second.patchGeometry()[i];
+            EXPECT_EQ(shared, i != 5) << "patch " << i << " " << toString(method);
+        }
+        // Other settings never reuse.
+        g.subdivision.maxDepth = 2;
+        g.tessellationLevel = 3;
+        const RenderScene third(edited, g, &second);
+        EXPECT_NE(third.patchGeometry()[0], second.patchGeometry()[0]);
+    }
+}

@@ -224,6 +224,23 @@ private slots:
         QVERIFY(doc()->patch(id)->surface == before);
     }
 
+    void aDegreeTheNetCannotCarryIsRefused() {
+        openDemo(); // the wall has 7 x 5 control points
+        const auto& patch = doc()->scene().patches[1];
+        doc()->setCurrentPatch(patch.id);
+        const core::BSplineSurface before = patch.surface;
+        QSignalSpy refused(doc(), &Document::editRefused);
+        m_window->propertiesDock()->setDegrees(3, 5); // 5 points along v carry degree 4 at most
+        QCOMPARE(refused.count(), 1);
+        QVERIFY(refused.first().first().toString().contains("cannot carry degree 5"));
+        m_window->propertiesDock()->setDegrees(8, 2);
+        QCOMPARE(refused.count(), 2);
+        QVERIFY(doc()->patch(patch.id)->surface == before);
+        m_window->propertiesDock()->setDegrees(2, 4);
+        QCOMPARE(doc()->patch(patch.id)->surface.degree(core::ParamDir::V), 4);
+        QCOMPARE(doc()->undoStack()->undoText(), QString("Set degrees to 2 x 4"));
+    }
+
     void openSaveReopenGivesTheSameScene() {
         openDemo("rational-sphere.s3d");
         QTemporaryDir dir;
