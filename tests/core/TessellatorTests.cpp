@@ -43,3 +43,72 @@ TEST(Tessellator, TrianglesFaceTheNormalSide) {
         EXPECT_GT(glm::cross(b - a, c - a).z, 0.0);
     }
 }
+
+#include "core/S3dReader.h"
+
+#include <filesystem>
+#include <map>
+
+TEST(Tessellator, AdaptiveMeetsItsToleranceOnEveryScene) {
+    std::mt19937 rng(22);
+    int patches = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(PATCHWORK_SCENES_DIR)) {
+        if (entry.path().extension() != ".s3d")
+            continue;
+        const Scene scene = readS3dFile(entry.path().string()).scene;
+        const double size = glm::length(scene.bounds().extent());
+        for (const auto& patch : scene.patches) {
+            ++patches;
+            const BSplineSurface& s = patch.surface;
+            for (double relative : {1e-2, 1e-3}) {
+                const double tolerance = relative * size;
+                const AdaptiveResult r = tessellateAdaptive(s, tolerance);
+                ASSERT_TRUE(r.converged) << entry.path() << " " << patch.name;
+                EXPECT_LE(r.deviation, tolerance);
+                // Independent check at random points: the triangle under (u, v) at the same
+                // parameters is within the tolerance of the exact surface point.
+                const size_t cols = r.us.size();
+                for (int k = 0; k < 2000; ++k) {
+                    const auto [u, v] = randomParameters(rng, s);
+                    const size_t i = std::min<size_t>(
+                        std::upper_bound(r.us.begin(), r.us.end(), u) - r.us.begin() - 1, cols - 2);
+                    const size_t j = std::min<size_t>(
+                        std::upper_bound(r.vs.begin(), r.vs.end(), v) - r.vs.begin() - 1,
+                        r.vs.size() - 2);
+                    const double x = (u - r.us[i]) / (r.us[i + 1] - r.us[i]);
+                    const double y = (v - r.vs[j]) / (r.vs[j + 1] - r.vs[j]);
+                    const auto& p = r.mesh.positions;
+                    const glm::dvec3 p00 = p[i + j * cols], p10 = p[i + 1 + j * cols];
+                    const glm::dvec3 p01 = p[i + (j + 1) * cols], p11 = p[i + 1 + (j + 1) * cols];
+                    const glm::dvec3 flat = y <= x ? p00 + x * (p10 - p00) + y * (p11 - p10)
+                                                   : p00 + y * (p01 - p00) + x * (p11 - p01);
+                    ASSERT_LE(distance(evaluateDeBoor(s, u, v).position, flat), tolerance)
+                        << entry.path() << " " << patch.name << " at " << u << ", " << v;
+                }
+                // Crack-free: a full grid, every interior edge shared by exactly two triangles.
+                std::map<std::pair<uint32_t, uint32_t>, int> edges;
+                for (size_t t = 0; t < r.mesh.indices.size(); t += 3)
+                    for (int e = 0; e < 3; ++e) {
+                        uint32_t a = r.mesh.indices[t + e], b = r.mesh.indices[t + (e + 1) % 3];
+                        ++edges[{std::min(a, b), std::max(a, b)}];
+                    }
+                const size_t rows = r.vs.size();
+                size_t boundary = 0;
+                for (const auto& [edge, count] : edges) {
+                    ASSERT_LE(count, 2);
+                    boundary += count == 1;
+                }
+                EXPECT_EQ(boundary, 2 * (cols - 1) + 2 * (rows - 1));
+            }
+        }
+    }
+    EXPECT_GE(patches, 40);
+}
+
+TEST(Tessellator, AdaptiveUsesFewerTrianglesWhereTheSurfaceIsFlat) {
+    const BSplineSurface flat; // a plane: the first grid is already exact
+    const AdaptiveResult r = tessellateAdaptive(flat, 1e-6);
+    EXPECT_TRUE(r.converged);
+    EXPECT_EQ(r.mesh.triangleCount(), 2u);
+    EXPECT_LT(r.deviation, 1e-12);
+}
