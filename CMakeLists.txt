@@ -20,6 +20,7 @@ target_compile_options(patchwork_warnings INTERFACE -Wall -Wextra -Wpedantic)
 find_package(glm CONFIG REQUIRED)
 find_package(embree 3 CONFIG REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)
 # Debian's OpenImageIO target lists /usr/include/opencv4, absent without OpenCV: drop it.
 foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
   get_target_property(dirs OpenImageIO::OpenImageIO ${prop})

@@ -5,6 +5,7 @@ add_executable(patchwork-cli
   cli/InfoCommand.cpp
   cli/EvalCommand.cpp
   cli/RenderCommand.cpp
+  cli/ExportCommand.cpp
 )
 target_link_libraries(patchwork-cli PRIVATE patchwork_core patchwork_render Qt6::Core patchwork_warnings)
 

@@ -4,6 +4,7 @@ add_library(patchwork_render STATIC
   BlockingRender.cpp
   ImageOutput.cpp
   Lighting.cpp
+  MeshExport.cpp
   NewtonIntersector.cpp
   PatchPieces.cpp
   ProgressiveRenderer.cpp
@@ -15,4 +16,4 @@ add_library(patchwork_render STATIC
 )
 target_link_libraries(patchwork_render
   PUBLIC patchwork_core Qt6::Core
-  PRIVATE embree OpenImageIO::OpenImageIO patchwork_warnings)
+  PRIVATE embree OpenImageIO::OpenImageIO OpenMeshCore patchwork_warnings)

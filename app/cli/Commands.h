@@ -30,6 +30,7 @@ int runInfo(const QStringList& args);
 int runConvert(const QStringList& args);
 int runEval(const QStringList& args);
 int runRender(const QStringList& args);
+int runExport(const QStringList& args);
 
 // Shared helpers.
 core::Scene loadScene(const QString& path); // prints reader warnings; throws InputError

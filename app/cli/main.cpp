@@ -21,6 +21,8 @@ void printUsage(FILE* out) {
                "         [--size WxH] [--spp N] [--threads N] [--tess N] [--flatness F]\n"
                "         [--max-depth D] [--aov AOV.exr] [--stats]\n"
                "                              ray-trace the scene from its camera\n"
+               "  export FILE -o OUT.(obj|ply|stl|off) [--tess N | --tolerance E] [--patch I]\n"
+               "                              write the tessellated surfaces as a mesh\n"
                "\n"
                "Run 'patchwork-cli COMMAND --help' for the options of a command.\n"
                "Exit status: 0 success, 1 bad input, 2 bad usage.\n",
@@ -48,6 +50,8 @@ int main(int argc, char** argv) {
             return cli::runEval(args);
         if (command == "render")
             return cli::runRender(args);
+        if (command == "export")
+            return cli::runExport(args);
         if (command == "--help" || command == "-h" || command == "help") {
             printUsage(stdout);
             return cli::kSuccess;

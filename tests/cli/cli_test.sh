@@ -99,5 +99,16 @@ check "render no output" 2 "$cli" render "$scenes/two-patches.s3d"
 check "render unwritable" 1 "$cli" render "$scenes/two-patches.s3d" -o /nonexistent/x.png --size 8x8
 check "render unknown format" 1 "$cli" render "$scenes/two-patches.s3d" -o "$tmp/x.bmpq" --size 8x8
 
+# export
+for ext in obj ply stl off; do
+    check "export $ext" 0 "$cli" export "$scenes/two-patches.s3d" -o "$tmp/m.$ext" --tess 4
+    expect_in "export report $ext" "$tmp/out" "triangles, .* vertices, largest measured deviation"
+done
+check "export adaptive patch" 0 "$cli" export "$scenes/rational-sphere.s3d" -o "$tmp/s.obj" --tolerance 0.001 --patch 0
+check "export both tess and tolerance" 2 "$cli" export "$scenes/two-patches.s3d" -o "$tmp/m.obj" --tess 4 --tolerance 0.1
+check "export missing patch" 1 "$cli" export "$scenes/two-patches.s3d" -o "$tmp/m.obj" --patch 9
+check "export unwritable" 1 "$cli" export "$scenes/two-patches.s3d" -o /nonexistent/m.obj
+check "export bad format" 1 "$cli" export "$scenes/two-patches.s3d" -o "$tmp/m.dwg"
+
 echo "cli: $passes passed, $failures failed"
 [ "$failures" -eq 0 ]

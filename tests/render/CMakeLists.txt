@@ -1,5 +1,5 @@
-add_executable(render_tests DirectMethodTests.cpp RendererTests.cpp)
-target_link_libraries(render_tests PRIVATE patchwork_render OpenImageIO::OpenImageIO Qt6::Core
+add_executable(render_tests DirectMethodTests.cpp ExportTests.cpp RendererTests.cpp)
+target_link_libraries(render_tests PRIVATE patchwork_render OpenImageIO::OpenImageIO OpenMeshCore Qt6::Core
                       GTest::gtest_main patchwork_warnings)
 target_compile_definitions(render_tests PRIVATE PATCHWORK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 gtest_discover_tests(render_tests)
