@@ -6,6 +6,7 @@ add_executable(patchwork-cli
   cli/EvalCommand.cpp
   cli/RenderCommand.cpp
   cli/ExportCommand.cpp
+  cli/CompareCommand.cpp
 )
 target_link_libraries(patchwork-cli PRIVATE patchwork_core patchwork_render Qt6::Core patchwork_warnings)
 

@@ -2,6 +2,7 @@
 # image output. Qt Core only (QThreadPool); no widgets, no GL.
 add_library(patchwork_render STATIC
   BlockingRender.cpp
+  Comparison.cpp
   ImageOutput.cpp
   Lighting.cpp
   MeshExport.cpp

@@ -61,6 +61,11 @@ std::vector<uint8_t> toSrgb8(const Film& film) {
     return rgb;
 }
 
+std::string writeRgb8(const std::string& path, int width, int height,
+                      const std::vector<uint8_t>& rgb) {
+    return writePixels(path, OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::UINT8), rgb.data());
+}
+
 std::string writeImage(const std::string& path, const Film& film) {
     const std::string ext = extensionOf(path);
     const int W = film.width(), H = film.height();

@@ -19,6 +19,10 @@ struct Channel {
 std::string writeExrChannels(const std::string& path, int width, int height,
                              const std::vector<Channel>& channels);
 
+// 8-bit RGB pixels (row by row from the top) as PNG or TIFF, atomically.
+std::string writeRgb8(const std::string& path, int width, int height,
+                      const std::vector<uint8_t>& rgb);
+
 // 8-bit sRGB RGB pixels of the film, row by row from the top (for display and comparison).
 std::vector<uint8_t> toSrgb8(const Film& film);
 

@@ -31,6 +31,7 @@ int runConvert(const QStringList& args);
 int runEval(const QStringList& args);
 int runRender(const QStringList& args);
 int runExport(const QStringList& args);
+int runCompare(const QStringList& args);
 
 // Shared helpers.
 core::Scene loadScene(const QString& path); // prints reader warnings; throws InputError

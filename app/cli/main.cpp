@@ -23,6 +23,8 @@ void printUsage(FILE* out) {
                "                              ray-trace the scene from its camera\n"
                "  export FILE -o OUT.(obj|ply|stl|off) [--tess N | --tolerance E] [--patch I]\n"
                "                              write the tessellated surfaces as a mesh\n"
+               "  compare FILE --out DIR [--size WxH] [--threads N]\n"
+               "                              compare methods and evaluators: images, report\n"
                "\n"
                "Run 'patchwork-cli COMMAND --help' for the options of a command.\n"
                "Exit status: 0 success, 1 bad input, 2 bad usage.\n",
@@ -52,6 +54,8 @@ int main(int argc, char** argv) {
             return cli::runRender(args);
         if (command == "export")
             return cli::runExport(args);
+        if (command == "compare")
+            return cli::runCompare(args);
         if (command == "--help" || command == "-h" || command == "help") {
             printUsage(stdout);
             return cli::kSuccess;

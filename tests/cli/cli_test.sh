@@ -110,5 +110,13 @@ check "export missing patch" 1 "$cli" export "$scenes/two-patches.s3d" -o "$tmp/
 check "export unwritable" 1 "$cli" export "$scenes/two-patches.s3d" -o /nonexistent/m.obj
 check "export bad format" 1 "$cli" export "$scenes/two-patches.s3d" -o "$tmp/m.dwg"
 
+# compare
+check "compare" 0 "$cli" compare "$scenes/rational-sphere.s3d" --out "$tmp/cmp" --size 40x30
+expect_in "compare table" "$tmp/out" "reference (direct, converged, 16 spp)"
+for f in report.html report.csv reference.png direct-deboor-difference.png; do
+    if [ -s "$tmp/cmp/$f" ]; then passes=$((passes + 1)); else echo "FAIL: compare wrote no $f"; failures=$((failures + 1)); fi
+done
+check "compare without out" 2 "$cli" compare "$scenes/rational-sphere.s3d"
+
 echo "cli: $passes passed, $failures failed"
 [ "$failures" -eq 0 ]
