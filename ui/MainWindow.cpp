@@ -1,7 +1,9 @@
 #include "MainWindow.h"
 
+#include "ui/CompareDialog.h"
 #include "ui/Docks.h"
 #include "ui/Document.h"
+#include "ui/ExportMeshDialog.h"
 #include "ui/NewPatchDialog.h"
 #include "ui/RenderWindow.h"
 #include "ui/Viewport.h"
@@ -23,6 +25,8 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QUndoView>
+
+#include <glm/geometric.hpp>
 
 namespace ui {
 
@@ -111,6 +115,9 @@ void MainWindow::createActions() {
     add(file, tr("Save &As…"), QKeySequence::SaveAs, tr("Save the scene under a new name"),
         &MainWindow::saveAs);
     file->addSeparator();
+    add(file, tr("&Export Mesh…"), QKeySequence(Qt::CTRL | Qt::Key_E),
+        tr("Write the tessellated surfaces as OBJ, PLY, STL or OFF"), &MainWindow::exportMesh);
+    file->addSeparator();
     add(file, tr("&Quit"), QKeySequence::Quit, tr("Close Patchwork"), &QWidget::close);
 
     auto* edit = menuBar()->addMenu(tr("&Edit"));
@@ -162,6 +169,13 @@ void MainWindow::createActions() {
            [this](bool on) { m_viewport->setShowGrid(on); });
     toggle(tr("&Knot Isolines"), false, tr("Draw the surface curves at every knot"),
            [this](bool on) { m_viewport->setShowIsolines(on); });
+    toggle(tr("&Bounding Boxes"), false,
+           tr("Show the direct method's subdivision boxes, coloured by depth"),
+           [this](bool on) { m_viewport->setShowBoxes(on); })
+        ->setShortcut(QKeySequence(Qt::Key_B));
+    toggle(tr("Tessellation &Wireframe"), false, tr("Show the display mesh's triangles"),
+           [this](bool on) { m_viewport->setShowWireframe(on); })
+        ->setShortcut(QKeySequence(Qt::Key_W));
     auto* quality = view->addMenu(tr("Display &Tessellation"));
     auto* group = new QActionGroup(this);
     for (int steps : {2, 4, 8, 16, 32}) {
@@ -179,6 +193,9 @@ void MainWindow::createActions() {
     auto* renderMenu = menuBar()->addMenu(tr("&Render"));
     add(renderMenu, tr("&Render…"), QKeySequence(Qt::Key_F12),
         tr("Ray-trace the scene from the viewport's camera"), &MainWindow::showRenderWindow);
+    add(renderMenu, tr("&Compare Methods…"), QKeySequence(Qt::SHIFT | Qt::Key_F12),
+        tr("Render with every method and evaluator and compare them with a reference"),
+        &MainWindow::compareMethods);
 
     auto* help = menuBar()->addMenu(tr("&Help"));
     add(help, tr("&Controls"), QKeySequence::HelpContents, tr("Mouse and keyboard controls"),
@@ -205,6 +222,45 @@ void MainWindow::showRenderWindow() {
     w->show();
     w->raise();
     w->startRender();
+}
+
+void MainWindow::exportMesh() {
+    const core::Bounds b = m_document->scene().bounds();
+    ExportMeshDialog dialog(m_document->patch(m_document->currentPatch()) != nullptr,
+                            b.empty() ? 1.0 : glm::length(b.extent()), this);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    QString path = QFileDialog::getSaveFileName(
+        this, tr("Export Mesh"), QSettings().value("files/lastExportDir").toString(),
+        tr("Wavefront OBJ (*.obj);;Binary PLY (*.ply);;STL (*.stl);;OFF (*.off)"));
+    if (path.isEmpty())
+        return;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += ".obj";
+    try {
+        QApplication::setOverrideCursor(Qt::WaitCursor);
+        const render::ExportReport r = render::exportMesh(
+            m_document->scene(), dialog.options(m_document->patchIndex(m_document->currentPatch())),
+            path.toStdString());
+        QApplication::restoreOverrideCursor();
+        QSettings().setValue("files/lastExportDir", QFileInfo(path).absolutePath());
+        showMessage(tr("Exported %1: %2 triangles, largest measured deviation %3")
+                        .arg(path)
+                        .arg(r.triangles)
+                        .arg(r.maxDeviation, 0, 'g', 3),
+                    10000);
+    } catch (const render::ExportError& e) {
+        QApplication::restoreOverrideCursor();
+        m_lastError = QString::fromStdString(e.what());
+        QMessageBox::critical(this, tr("Cannot export mesh"), m_lastError);
+    }
+}
+
+void MainWindow::compareMethods() {
+    auto* dialog = new CompareDialog(m_document->snapshot(), m_document->viewCamera(),
+                                     m_viewport->width(), m_viewport->height(), this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->show();
 }
 
 void MainWindow::showMessage(const QString& text, int timeout) {

@@ -44,6 +44,8 @@ public slots:
     void newPatch();
     void deleteSelection();
     void showRenderWindow();
+    void exportMesh();
+    void compareMethods();
 
 protected:
     void closeEvent(QCloseEvent* event) override;

@@ -79,11 +79,13 @@ RenderWindow::RenderWindow(Document* document, Viewport* viewport, QWidget* pare
     m_flatness->setDecimals(3);
     m_flatness->setSingleStep(0.05);
     m_flatness->setValue(0.8);
+    m_flatness->setObjectName("flatness");
     m_flatness->setToolTip(tr("Subdivide a patch piece while its corner normals' dot product is "
                               "at or below this"));
     m_depth = new QSpinBox(this);
     m_depth->setRange(1, 10);
     m_depth->setValue(4);
+    m_depth->setObjectName("depth");
     m_depth->setToolTip(tr("Subdivision depth bound (direct method)"));
     form->addRow(tr("Method"), m_method);
     form->addRow(tr("Evaluator"), m_evaluator);
@@ -138,6 +140,15 @@ RenderWindow::RenderWindow(Document* document, Viewport* viewport, QWidget* pare
             if (m_live->isChecked())
                 m_liveTimer.start();
         });
+
+    // The viewport's box overlay follows the subdivision settings as they change.
+    auto subdivisionChanged = [this] {
+        m_viewport->setSubdivision({m_flatness->value(), m_depth->value()});
+        if (m_live->isChecked())
+            m_liveTimer.start();
+    };
+    connect(m_flatness, &QDoubleSpinBox::valueChanged, this, subdivisionChanged);
+    connect(m_depth, &QSpinBox::valueChanged, this, subdivisionChanged);
 
     m_liveTimer.setSingleShot(true);
     m_liveTimer.setInterval(30);

@@ -11,6 +11,7 @@
 #include <QOpenGLContext>
 #include <QOpenGLShaderProgram>
 #include <QOpenGLVertexArrayObject>
+#include <QPainter>
 #include <QRubberBand>
 #include <QWheelEvent>
 
@@ -131,17 +132,20 @@ Viewport::Viewport(Document* document, QWidget* parent)
     setMinimumSize(320, 240);
     m_rubberBand = new QRubberBand(QRubberBand::Rectangle, this);
     connect(document, &Document::sceneReset, this, [this] {
+        m_pieces.clear();
         markAllDirty();
         if (m_gl)
             m_gl->meshesUploaded = false;
     });
     connect(document, &Document::structureChanged, this, [this] {
+        m_pieces.clear();
         markAllDirty();
         if (m_gl)
             m_gl->meshesUploaded = false;
     });
     connect(document, &Document::patchChanged, this, [this](core::ObjectId id) {
         m_dirty.insert(id);
+        m_pieces.erase(id);
         update();
     });
     connect(document, &Document::materialChanged, this, qOverload<>(&Viewport::update));
@@ -182,6 +186,40 @@ void Viewport::setDisplayTessellation(int steps) {
         return;
     m_steps = steps;
     markAllDirty();
+}
+
+void Viewport::setShowBoxes(bool show) {
+    m_showBoxes = show;
+    update();
+}
+void Viewport::setShowWireframe(bool show) {
+    m_showWireframe = show;
+    update();
+}
+void Viewport::setSubdivision(const render::SubdivisionSettings& settings) {
+    if (settings == m_subdivision)
+        return;
+    m_subdivision = settings;
+    m_pieces.clear();
+    update();
+}
+
+const std::vector<render::PatchPiece>& Viewport::piecesOf(const core::PatchObject& patch) {
+    auto it = m_pieces.find(patch.id);
+    if (it == m_pieces.end())
+        it = m_pieces
+                 .emplace(patch.id, render::subdividePatch(
+                                        patch.surface, core::EvaluatorKind::DeBoor, m_subdivision))
+                 .first;
+    return it->second;
+}
+
+size_t Viewport::boxCount() {
+    size_t n = 0;
+    for (const auto& p : m_document->scene().patches)
+        if (m_document->isVisible(p.id))
+            n += piecesOf(p).size();
+    return n;
 }
 
 double Viewport::aspect() const {
@@ -462,6 +500,41 @@ void Viewport::paintGL() {
     for (const auto& ref : m_document->selectedPoints())
         if (const auto* p = m_document->patch(ref.patch); p && m_document->isVisible(ref.patch))
             push(selected, p->surface.point(ref.i, ref.j), kSelectedPointColor);
+    if (m_showWireframe)
+        for (const auto& [id, mesh] : meshes)
+            for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+                for (int e = 0; e < 3; ++e) {
+                    push(lines, mesh.positions[mesh.indices[t + e]], kIsolineColor);
+                    push(lines, mesh.positions[mesh.indices[t + (e + 1) % 3]], kIsolineColor);
+                }
+    size_t boxes = 0;
+    if (m_showBoxes) {
+        // Depth 1 green through yellow and orange to red at depth 5 and beyond.
+        static const glm::vec3 kDepthColors[] = {{0.3f, 0.85f, 0.4f},
+                                                 {0.75f, 0.85f, 0.3f},
+                                                 {0.95f, 0.7f, 0.25f},
+                                                 {0.95f, 0.45f, 0.2f},
+                                                 {0.9f, 0.2f, 0.2f}};
+        for (const auto& p : scene.patches) {
+            if (!m_document->isVisible(p.id))
+                continue;
+            for (const render::PatchPiece& piece : piecesOf(p)) {
+                ++boxes;
+                const glm::vec3 color = kDepthColors[std::clamp(piece.depth, 1, 5) - 1];
+                const glm::dvec3 lo = piece.bounds.lo, hi = piece.bounds.hi;
+                auto corner = [&](int k) {
+                    return glm::dvec3(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y,
+                                      k & 4 ? hi.z : lo.z);
+                };
+                for (int k = 0; k < 8; ++k)
+                    for (int bit : {1, 2, 4})
+                        if (!(k & bit)) {
+                            push(lines, corner(k), color);
+                            push(lines, corner(k | bit), color);
+                        }
+            }
+        }
+    }
 
     auto& program = m_gl->lines;
     program.bind();
@@ -487,6 +560,14 @@ void Viewport::paintGL() {
     draw(selected, GL_POINTS, 9.0f, true);
     m_gl->lineVao.release();
     program.release();
+    if (m_showBoxes) { // the count, in the corner
+        QPainter painter(this);
+        painter.setPen(QColor(230, 230, 230));
+        painter.drawText(QRect(8, 6, width() - 16, 20), Qt::AlignLeft,
+                         tr("%n box(es), flatness %1, depth %2", nullptr, int(boxes))
+                             .arg(m_subdivision.flatness)
+                             .arg(m_subdivision.maxDepth));
+    }
 }
 
 // ---------------------------------------------------------------- interaction

@@ -5,6 +5,7 @@
 #include "ui/Picking.h"
 
 #include "core/Tessellator.h"
+#include "render/PatchPieces.h"
 
 #include <QOpenGLFunctions_3_3_Core>
 #include <QOpenGLWidget>
@@ -29,10 +30,17 @@ public:
     void setShowGrid(bool show);
     void setShowIsolines(bool show);
     void setDisplayTessellation(int stepsPerSpan); // per knot span, each direction
+    // Overlays: the direct method's bounding boxes (coloured by depth), the display mesh.
+    void setShowBoxes(bool show);
+    void setShowWireframe(bool show);
+    void setSubdivision(const render::SubdivisionSettings& settings);
+    const render::SubdivisionSettings& subdivision() const { return m_subdivision; }
+    size_t boxCount(); // boxes of the visible patches under the current subdivision
     int displayTessellation() const { return m_steps; }
     bool showControlNet() const { return m_showNet; }
     bool showGrid() const { return m_showGrid; }
     bool showIsolines() const { return m_showIsolines; }
+    bool showBoxes() const { return m_showBoxes; }
 
     void frameAll();
     void frameSelection();
@@ -74,6 +82,10 @@ private:
     bool m_allDirty = true;
     int m_steps = 8;
     bool m_showNet = true, m_showGrid = true, m_showIsolines = false;
+    bool m_showBoxes = false, m_showWireframe = false;
+    render::SubdivisionSettings m_subdivision;
+    std::map<core::ObjectId, std::vector<render::PatchPiece>> m_pieces; // cache for the overlay
+    const std::vector<render::PatchPiece>& piecesOf(const core::PatchObject& patch);
 
     Mode m_mode = Mode::None;
     QPointF m_pressPosition, m_lastPosition;

@@ -1,5 +1,6 @@
 // The editor driven for real: QTest mouse events on the GL viewport, pixel read-backs, the
 // docks' models, undo/redo, files. Runs under Xvfb (xcb), not offscreen (see ecosystem.md).
+#include "ui/CompareDialog.h"
 #include "ui/ControlPointModel.h"
 #include "ui/Docks.h"
 #include "ui/Document.h"
@@ -17,8 +18,10 @@
 #include <QDoubleSpinBox>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QSurfaceFormat>
 #include <QTableView>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -350,6 +353,43 @@ private slots:
         QVERIFY2(iou >= 0.995, qPrintable(QString("IoU %1").arg(iou)));
         // And the render window's image shows the same coverage as its film.
         QCOMPARE(rw->image().size(), view()->size());
+    }
+
+    void boxOverlayShowsTheRayTracersBoxesAndFollowsTheSettings() {
+        openDemo();
+        view()->setShowBoxes(true);
+        const render::RenderScene scene(doc()->snapshot(), render::GeometrySettings{});
+        QCOMPARE(view()->boxCount(), scene.boxCount()); // the same boxes as the ray tracer
+        const QImage with = view()->grabFramebuffer();
+        view()->setShowBoxes(false);
+        const QImage without = view()->grabFramebuffer();
+        QVERIFY(with != without);
+        // Other flatness or depth (as set from the render window) rebuild the boxes.
+        const size_t before = view()->boxCount();
+        view()->setSubdivision({0.95, 6});
+        QVERIFY(view()->boxCount() > before);
+        view()->setSubdivision({0.8, 1});
+        QCOMPARE(view()->boxCount(), size_t(8)); // two patches, four boxes each at depth 1
+        // The render window's controls drive the same settings.
+        RenderWindow* rw = m_window->renderWindow();
+        rw->findChild<QDoubleSpinBox*>("flatness")->setValue(0.9);
+        rw->findChild<QSpinBox*>("depth")->setValue(5);
+        QCOMPARE(view()->subdivision().flatness, 0.9);
+        QCOMPARE(view()->subdivision().maxDepth, 5);
+    }
+
+    void compareMethodsRunsInTheBackgroundAndFillsTheTable() {
+        openDemo("rational-sphere.s3d");
+        QTemporaryDir dir;
+        CompareDialog dialog(doc()->snapshot(), doc()->viewCamera(), 48, 36, m_window.get());
+        dialog.show();
+        QSignalSpy finished(&dialog, &CompareDialog::comparisonFinished);
+        dialog.start(dir.path());
+        QVERIFY(dialog.isRunning()); // returned at once: the GUI thread is free
+        QVERIFY(finished.wait(120000));
+        QCOMPARE(finished.first().first().toBool(), true);
+        QCOMPARE(dialog.table()->rowCount(), 9); // eight variants and the reference
+        QVERIFY(QFileInfo(dir.filePath("report.html")).size() > 1000);
     }
 
     void newPatchDeleteAndUndo() {
