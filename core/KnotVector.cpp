@@ -4,17 +4,6 @@
 
 namespace core {
 
-int findSpan(std::span<const double> knots, int degree, int count, double t) {
-    // Search knots[degree+1 .. count-1] for the first value above t.
-    const auto first = knots.begin() + degree + 1;
-    const auto last = knots.begin() + count;
-    int span = static_cast<int>(std::upper_bound(first, last, t) - knots.begin()) - 1;
-    // At the upper end a repeated knot can leave span empty: step back to a non-empty one.
-    while (span > degree && !(knots[span] < knots[span + 1]))
-        --span;
-    return span;
-}
-
 int multiplicity(std::span<const double> knots, double t) {
     const auto range = std::equal_range(knots.begin(), knots.end(), t);
     return static_cast<int>(range.second - range.first);

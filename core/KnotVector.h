@@ -1,5 +1,6 @@
 #pragma once
 // Knot-vector helpers shared by the evaluators and the exact edits.
+#include <algorithm>
 #include <span>
 #include <vector>
 
@@ -20,7 +21,17 @@ inline constexpr char name(ParamDir dir) {
 // The span k with knots[k] <= t < knots[k+1], restricted to degree <= k <= count-1; at or
 // beyond the upper domain end it returns the last non-empty span, below the lower end the first.
 // Precondition: a valid knot vector for `count` control points of `degree`.
-int findSpan(std::span<const double> knots, int degree, int count, double t);
+// Inline: it runs twice per surface evaluation.
+inline int findSpan(std::span<const double> knots, int degree, int count, double t) {
+    // Search knots[degree+1 .. count-1] for the first value above t.
+    const double* first = knots.data() + degree + 1;
+    const double* last = knots.data() + count;
+    int span = static_cast<int>(std::upper_bound(first, last, t) - knots.data()) - 1;
+    // At the upper end a repeated knot can leave span empty: step back to a non-empty one.
+    while (span > degree && !(knots[span] < knots[span + 1]))
+        --span;
+    return span;
+}
 
 // How often `t` occurs in the knot vector (exact comparison: knots are data, not measurements).
 int multiplicity(std::span<const double> knots, double t);

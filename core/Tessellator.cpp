@@ -59,8 +59,8 @@ struct CellError {
 };
 
 CellError cellError(const BSplineSurface& s, EvaluatorKind kind, double u0, double u1, double v0,
-                    double v1, const glm::dvec3& p00, const glm::dvec3& p10,
-                    const glm::dvec3& p01, const glm::dvec3& p11, int n) {
+                    double v1, const glm::dvec3& p00, const glm::dvec3& p10, const glm::dvec3& p01,
+                    const glm::dvec3& p11, int n) {
     CellError e;
     auto at = [&](double u, double v) { return evaluate(kind, s, u, v).position; };
     for (int a = 0; a < n; ++a)
@@ -90,11 +90,11 @@ double measuredDeviation(const BSplineSurface& s, const std::vector<double>& us,
     for (size_t j = 0; j + 1 < vs.size(); ++j)
         for (size_t i = 0; i + 1 < cols; ++i) {
             const auto& p = grid.positions;
-            worst = std::max(worst, cellError(s, kind, us[i], us[i + 1], vs[j], vs[j + 1],
-                                              p[i + j * cols], p[i + 1 + j * cols],
-                                              p[i + (j + 1) * cols], p[i + 1 + (j + 1) * cols],
-                                              samplesPerCell)
-                                        .worst());
+            worst = std::max(worst,
+                             cellError(s, kind, us[i], us[i + 1], vs[j], vs[j + 1], p[i + j * cols],
+                                       p[i + 1 + j * cols], p[i + (j + 1) * cols],
+                                       p[i + 1 + (j + 1) * cols], samplesPerCell)
+                                 .worst());
         }
     return worst;
 }

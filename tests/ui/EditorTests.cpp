@@ -1,5 +1,6 @@
 // The editor driven for real: QTest mouse events on the GL viewport, pixel read-backs, the
 // docks' models, undo/redo, files. Runs under Xvfb (xcb), not offscreen (see ecosystem.md).
+#include "ui/CameraControl.h"
 #include "ui/CompareDialog.h"
 #include "ui/ControlPointModel.h"
 #include "ui/Docks.h"
@@ -390,6 +391,39 @@ private slots:
         QCOMPARE(finished.first().first().toBool(), true);
         QCOMPARE(dialog.table()->rowCount(), 9); // eight variants and the reference
         QVERIFY(QFileInfo(dir.filePath("report.html")).size() > 1000);
+    }
+
+    void cameraControlsKeepWhatTheyPromise() {
+        const core::Camera c{{1, -6, 3}, {0.5, 0.2, 0.1}, {0, 0, 1}, 40};
+        // Orbit: same distance to the target, target unchanged.
+        const core::Camera o = orbit(c, 0.7, -0.3);
+        QCOMPARE(o.target, c.target);
+        QVERIFY(std::abs(glm::length(o.eye - o.target) - glm::length(c.eye - c.target)) < 1e-12);
+        // Orbit never flips over the pole.
+        const core::Camera top = orbit(c, 0, -10);
+        QVERIFY(glm::length(glm::cross(top.forward(), top.up)) > 1e-3);
+        // Pan: view direction unchanged.
+        const core::Camera p = pan(c, 30, -12, 600);
+        QVERIFY(glm::length(p.forward() - c.forward()) < 1e-12);
+        // Zoom towards a point: it stays where it was on the screen.
+        const glm::dvec3 focus(0.9, 0.4, 0.6);
+        const core::Camera z = zoomToward(c, focus, 0.6);
+        const auto before = projectToWindow(c, focus, 800, 600);
+        const auto after = projectToWindow(z, focus, 800, 600);
+        QVERIFY(before && after);
+        QVERIFY(glm::length(*before - *after) < 1e-9);
+        QVERIFY(glm::length(z.eye - focus) < glm::length(c.eye - focus));
+        // Frame: the box's corners are all in view.
+        core::Bounds b;
+        b.add({-1, -1, 0});
+        b.add({2, 3, 1});
+        const core::Camera f = frame(c, b, 4.0 / 3.0);
+        for (int k = 0; k < 8; ++k) {
+            const glm::dvec3 corner(k & 1 ? b.hi.x : b.lo.x, k & 2 ? b.hi.y : b.lo.y,
+                                    k & 4 ? b.hi.z : b.lo.z);
+            const auto w = projectToWindow(f, corner, 800, 600);
+            QVERIFY(w && w->x >= 0 && w->x <= 800 && w->y >= 0 && w->y <= 600);
+        }
     }
 
     void newPatchDeleteAndUndo() {
