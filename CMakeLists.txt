@@ -17,7 +17,25 @@ option(PATCHWORK_BUILD_GUI "Build the Qt editor (ui/ and the patchwork app)" ON)
 add_library(patchwork_warnings INTERFACE)
 target_compile_options(patchwork_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
+# Sanitizer builds (scripts/test.sh): address+undefined, or thread.
+set(PATCHWORK_SANITIZE "" CACHE STRING "Sanitizers for every target: address,undefined or thread")
+if(PATCHWORK_SANITIZE)
+  add_compile_options(-fsanitize=${PATCHWORK_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${PATCHWORK_SANITIZE})
+endif()
+
 find_package(glm CONFIG REQUIRED)
+
+# The fuzzing build needs only the core and the fuzzer (clang, no Qt or render libraries).
+option(PATCHWORK_FUZZ "Build only core and the s3d reader fuzzer (needs clang)" OFF)
+if(PATCHWORK_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_library(patchwork_warnings_dummy INTERFACE)
+  add_subdirectory(core)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 find_package(embree 3 CONFIG REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)

@@ -17,8 +17,6 @@ namespace core {
 
 namespace {
 
-constexpr int kMaxOrder = kMaxDegree + 1;
-
 // Weights of the de Boor levels 1..P-1 for span k at t: alpha[r][c] for c = r..P, plus the
 // final level's weight and the derivative factor P / (t_k+1 - t_k).
 template <int P> struct LevelWeights {
@@ -69,67 +67,90 @@ template <> struct Net<true> {
 
 template <bool Rational> struct Homogeneous { typename Net<Rational>::Vec S, Su, Sv; };
 
-template <int P, int Q, bool Rational>
-Homogeneous<Rational> deBoorFixed(const BSplineSurface& s, double u, double v) {
+constexpr int kMaxOrder = kMaxDegree + 1;
+
+// Stage u, for degree P: each of the q+1 rows of the span's net reduces to level P-1, giving
+// the columns A and B. Rows are independent, so a run-time q costs nothing here.
+template <int P, bool Rational> struct RowStage {
     using Vec = typename Net<Rational>::Vec;
-    const int nu = s.count(ParamDir::U), nv = s.count(ParamDir::V);
-    const double* uk = s.knots(ParamDir::U).data();
-    const double* vk = s.knots(ParamDir::V).data();
-    u = std::clamp(u, uk[P], uk[nu]);
-    v = std::clamp(v, vk[Q], vk[nv]);
-    const int ku = findSpan(s.knots(ParamDir::U), P, nu, u);
-    const int kv = findSpan(s.knots(ParamDir::V), Q, nv, v);
-
-    LevelWeights<P> wu;
-    LevelWeights<Q> wv;
-    levelWeights<P>(uk, s.knotReciprocals(ParamDir::U).data(), s.knots(ParamDir::U).size(), ku, u,
-                    wu);
-    levelWeights<Q>(vk, s.knotReciprocals(ParamDir::V).data(), s.knots(ParamDir::V).size(), kv, v,
-                    wv);
-
-    const glm::dvec3* points = s.points().data();
-    const double* weights = s.weights().data();
-    Vec colA[Q + 1], colB[Q + 1];
+    static void run(const BSplineSurface& s, double u, int q, int kv, Vec* colA, Vec* colB,
+                    double& last, double& factor) {
+        const int nu = s.count(ParamDir::U);
+        const double* uk = s.knots(ParamDir::U).data();
+        u = std::clamp(u, uk[P], uk[nu]);
+        const int ku = findSpan(s.knots(ParamDir::U), P, nu, u);
+        LevelWeights<P> w;
+        levelWeights<P>(uk, s.knotReciprocals(ParamDir::U).data(), s.knots(ParamDir::U).size(), ku,
+                        u, w);
+        const glm::dvec3* points = s.points().data();
+        const double* weights = s.weights().data();
+        for (int j = 0; j <= q; ++j) {
+            Vec row[P + 1];
+            const int base = (ku - P) + (kv - q + j) * nu;
 #pragma GCC unroll 8
-    for (int j = 0; j <= Q; ++j) {
-        Vec row[P + 1];
-        const int base = (ku - P) + (kv - Q + j) * nu;
-#pragma GCC unroll 8
-        for (int c = 0; c <= P; ++c)
-            row[c] = Net<Rational>::get(points, weights, base + c);
-        reduce<P>(row, wu);
-        colA[j] = row[P - 1];
-        colB[j] = row[P];
+            for (int c = 0; c <= P; ++c)
+                row[c] = Net<Rational>::get(points, weights, base + c);
+            reduce<P>(row, w);
+            colA[j] = row[P - 1];
+            colB[j] = row[P];
+        }
+        last = w.last;
+        factor = w.derivativeFactor;
     }
-    reduce<Q>(colA, wv);
-    reduce<Q>(colB, wv);
-    const Vec& A0 = colA[Q - 1];
-    const Vec& A1 = colA[Q];
-    const Vec& B0 = colB[Q - 1];
-    const Vec& B1 = colB[Q];
-    const Vec A = A0 + wv.last * (A1 - A0);
-    const Vec B = B0 + wv.last * (B1 - B0);
-    const Vec dA = A1 - A0, dB = B1 - B0;
-    return {A + wu.last * (B - A), wu.derivativeFactor * (B - A),
-            wv.derivativeFactor * (dA + wu.last * (dB - dA))};
+};
+
+// Stage v, for degree Q: both columns reduce to level Q-1.
+template <int Q, bool Rational> struct ColumnStage {
+    using Vec = typename Net<Rational>::Vec;
+    static void run(const BSplineSurface& s, double v, int kv, Vec* colA, Vec* colB, double& last,
+                    double& factor) {
+        LevelWeights<Q> w;
+        levelWeights<Q>(s.knots(ParamDir::V).data(), s.knotReciprocals(ParamDir::V).data(),
+                        s.knots(ParamDir::V).size(), kv, v, w);
+        Vec a[Q + 1], b[Q + 1];
+#pragma GCC unroll 8
+        for (int j = 0; j <= Q; ++j) {
+            a[j] = colA[j];
+            b[j] = colB[j];
+        }
+        reduce<Q>(a, w);
+        reduce<Q>(b, w);
+        colA[0] = a[Q - 1];
+        colA[1] = a[Q];
+        colB[0] = b[Q - 1];
+        colB[1] = b[Q];
+        last = w.last;
+        factor = w.derivativeFactor;
+    }
+};
+
+// One instance per degree and stage (28 in all, rather than one per degree pair: that was as
+// fast but took minutes to compile with sanitizers).
+template <template <int, bool> class Stage, bool Rational, int... Is>
+constexpr auto stageTable(std::integer_sequence<int, Is...>) {
+    return std::array{&Stage<Is + 1, Rational>::run...};
 }
-
-// Dispatch table over both degrees: one fully unrolled instance per (P, Q).
-template <bool Rational>
-using DeBoorFunction = Homogeneous<Rational> (*)(const BSplineSurface&, double, double);
-
-template <bool Rational, int... Is> constexpr auto makeTable(std::integer_sequence<int, Is...>) {
-    return std::array<DeBoorFunction<Rational>, sizeof...(Is)>{
-        &deBoorFixed<Is / kMaxDegree + 1, Is % kMaxDegree + 1, Rational>...};
-}
-
-template <bool Rational>
-constexpr auto
-    kTable = makeTable<Rational>(std::make_integer_sequence<int, kMaxDegree * kMaxDegree>{});
 
 template <bool Rational> Homogeneous<Rational> deBoor(const BSplineSurface& s, double u, double v) {
+    using Vec = typename Net<Rational>::Vec;
+    static constexpr auto rows =
+        stageTable<RowStage, Rational>(std::make_integer_sequence<int, kMaxDegree>{});
+    static constexpr auto columns =
+        stageTable<ColumnStage, Rational>(std::make_integer_sequence<int, kMaxDegree>{});
     const int p = s.degree(ParamDir::U), q = s.degree(ParamDir::V);
-    return kTable<Rational>[(p - 1) * kMaxDegree + (q - 1)](s, u, v);
+    const int nv = s.count(ParamDir::V);
+    const auto& vk = s.knots(ParamDir::V);
+    v = std::clamp(v, vk[q], vk[nv]);
+    const int kv = findSpan(vk, q, nv, v);
+    Vec colA[kMaxOrder], colB[kMaxOrder];
+    double a, du, b, dv;
+    rows[p - 1](s, u, q, kv, colA, colB, a, du);
+    columns[q - 1](s, v, kv, colA, colB, b, dv);
+    const Vec &A0 = colA[0], &A1 = colA[1], &B0 = colB[0], &B1 = colB[1];
+    const Vec A = A0 + b * (A1 - A0);
+    const Vec B = B0 + b * (B1 - B0);
+    const Vec dA = A1 - A0, dB = B1 - B0;
+    return {A + a * (B - A), du * (B - A), dv * (dA + a * (dB - dA))};
 }
 
 } // namespace

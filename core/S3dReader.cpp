@@ -85,10 +85,7 @@ bool Parser::next(Line& line) {
         while (start < raw.size() && isSpace(raw[start]))
             ++start;
         if (raw.substr(start).starts_with(kNameComment)) {
-            std::string_view n = raw.substr(start + kNameComment.size());
-            while (!n.empty() && isSpace(n.back()))
-                n.remove_suffix(1);
-            m_pendingName = std::string(n);
+            m_pendingName = normalizedName(raw.substr(start + kNameComment.size()));
             continue;
         }
         if (const size_t hash = raw.find('#'); hash != std::string_view::npos)
@@ -543,6 +540,15 @@ S3dReadResult Parser::parse() {
 }
 
 } // namespace
+
+std::string normalizedName(std::string_view name) {
+    std::string clean(name);
+    for (char& c : clean)
+        if (static_cast<unsigned char>(c) < 0x20)
+            c = ' ';
+    const size_t b = clean.find_first_not_of(' '), e = clean.find_last_not_of(' ');
+    return b == std::string::npos ? std::string() : clean.substr(b, e - b + 1);
+}
 
 S3dReadResult readS3d(std::string_view text, const std::string& fileName) {
     return Parser(text, fileName).parse();

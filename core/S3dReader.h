@@ -22,6 +22,10 @@ struct S3dReadResult {
 };
 
 S3dReadResult readS3d(std::string_view text, const std::string& fileName);
+
+// A block name as the file keeps it: one line, control characters as spaces, no surrounding
+// spaces. Reader and writer both apply it, so names round-trip.
+std::string normalizedName(std::string_view name);
 S3dReadResult readS3dFile(const std::string& path); // throws S3dError also when unreadable
 
 } // namespace core

@@ -1,5 +1,7 @@
 #include "S3dWriter.h"
 
+#include "S3dReader.h"
+
 #include <cstdio>
 
 namespace core {
@@ -47,16 +49,7 @@ public:
             line('r', {m.reflectance, 0, 0});
         m_state = m;
     }
-    // Names are one line without surrounding blanks, which is what the reader gives back.
-    void name(const std::string& n) {
-        std::string clean = n;
-        for (char& c : clean)
-            if (static_cast<unsigned char>(c) < 0x20)
-                c = ' ';
-        const size_t b = clean.find_first_not_of(' '), e = clean.find_last_not_of(' ');
-        m_out += "#@name " + (b == std::string::npos ? std::string() : clean.substr(b, e - b + 1)) +
-                 "\n";
-    }
+    void name(const std::string& n) { m_out += "#@name " + normalizedName(n) + "\n"; }
 
 private:
     std::string m_out;

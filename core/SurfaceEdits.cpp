@@ -257,8 +257,10 @@ BSplineSurface insertKnot(const BSplineSurface& s, ParamDir dir, double t, int t
 BSplineSurface elevateDegree(const BSplineSurface& s, ParamDir dir) {
     if (s.degree(dir) >= kMaxDegree)
         throw EditRefused(cat("degree ", name(dir), " is already the maximum, ", kMaxDegree));
-    const auto [lo, hi] = s.domain(dir);
-    return mapLines(s, dir, [&](Curve c) { return elevateClamped(extract(std::move(c), lo, hi)); });
+    const std::pair<double, double> domain = s.domain(dir);
+    return mapLines(s, dir, [&](Curve c) {
+        return elevateClamped(extract(std::move(c), domain.first, domain.second));
+    });
 }
 
 BSplineSurface extractRegion(const BSplineSurface& s, double u0, double u1, double v0, double v1) {

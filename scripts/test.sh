@@ -1,8 +1,44 @@
 #!/usr/bin/env bash
-# Builds Patchwork and runs every test. GUI tests need a display: they run under Xvfb.
+# Builds Patchwork and runs every test: the Release suite (GUI tests under Xvfb), then the
+# suite again under AddressSanitizer + UndefinedBehaviorSanitizer, the renderer's tests under
+# ThreadSanitizer, and the s3d reader fuzzer for a minute. PATCHWORK_QUICK=1 runs only the
+# Release suite (for quick local iterations; CI runs everything).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 mkdir -p -m 700 /tmp/patchwork-xdg
-xvfb-run -a -s "-screen 0 1280x800x24" env XDG_RUNTIME_DIR=/tmp/patchwork-xdg \
-  ctest --test-dir build --output-on-failure -j2
+export XDG_RUNTIME_DIR=/tmp/patchwork-xdg
+xvfb-run -a -s "-screen 0 1280x800x24" ctest --test-dir build --output-on-failure -j2
+[ "${PATCHWORK_QUICK:-0}" = 1 ] && exit 0
+
+echo "== AddressSanitizer + UndefinedBehaviorSanitizer"
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DPATCHWORK_SANITIZE=address,undefined -DPATCHWORK_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build build-asan
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1
+export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+xvfb-run -a -s "-screen 0 1280x800x24" ctest --test-dir build-asan --output-on-failure -j2
+
+echo "== ThreadSanitizer (renderer)"
+cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DPATCHWORK_SANITIZE=thread -DPATCHWORK_BUILD_GUI=OFF -DPATCHWORK_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build build-tsan --target render_tests
+TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/tests/sanitizers/tsan.supp" \
+  build-tsan/tests/render/render_tests
+
+echo "== Fuzzing the s3d reader (libFuzzer, 60 s)"
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPATCHWORK_FUZZ=ON \
+  -DCMAKE_CXX_COMPILER=clang++ >/dev/null
+cmake --build build-fuzz
+corpus=$(mktemp -d)
+cp tests/fuzz/corpus/* scenes/*.s3d tests/data/malformed/* "$corpus"/
+build-fuzz/tests/fuzz/s3d_reader_fuzz -max_total_time=60 -timeout=10 -rss_limit_mb=2048 \
+  -max_len=65536 -dict=tests/fuzz/s3d.dict -artifact_prefix="$corpus/" -print_final_stats=1 \
+  "$corpus" 2>&1 | grep -E "DONE|ERROR|SUMMARY|stat::number_of_executed_units" || true
+if ls "$corpus"/crash-* "$corpus"/leak-* "$corpus"/timeout-* "$corpus"/oom-* >/dev/null 2>&1; then
+  echo "fuzzer found a failing input:"; ls "$corpus"/crash-* "$corpus"/leak-* "$corpus"/timeout-* "$corpus"/oom-* 2>/dev/null
+  exit 1
+fi
+rm -rf "$corpus"
+echo "sanitizers and fuzzer: 3 passed, 0 failed"

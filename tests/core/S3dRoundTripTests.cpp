@@ -150,3 +150,18 @@ TEST(S3dRoundTrip, TriangularBezierBlocksAreSkippedWithAWarning) {
     EXPECT_EQ(r.warnings[0].rfind("tri.s3d:6: ", 0), 0u) << r.warnings[0];
     EXPECT_EQ(r.scene.meshes.size(), 1u);
 }
+
+TEST(S3dRoundTrip, NamesWithControlCharactersRoundTrip) {
+    // Found by the fuzzer: a vertical tab in a name came back as a space.
+    Scene s;
+    s.addPatch(BSplineSurface(), Material{}, "a\vb\tc  ");
+    const Scene once = readS3d(writeS3d(s), "names.s3d").scene;
+    EXPECT_EQ(once.patches[0].name, "a b c");
+    EXPECT_TRUE(readS3d(writeS3d(once), "again.s3d").scene == once);
+    const Scene read = readS3d("#@name \v x\v\r\nT 1 1 0\nc 2 2 0\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                               "v 1 1 0\nE 0 0 0\n",
+                               "vt.s3d")
+                           .scene;
+    EXPECT_EQ(read.patches[0].name, "x");
+    EXPECT_TRUE(readS3d(writeS3d(read), "again.s3d").scene == read);
+}
