@@ -17,9 +17,6 @@ PlaneRay::PlaneRay(const core::Ray& ray) : origin(ray.origin), direction(ray.dir
     d2 = -glm::dot(n2, origin);
 }
 
-namespace {
-
-// One Newton run from (u, v).
 NewtonResult newtonFrom(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
                         const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
                         const NewtonSettings& settings, double u, double v) {
@@ -40,6 +37,7 @@ NewtonResult newtonFrom(const core::BSplineSurface& surface, core::EvaluatorKind
         const double f1 = glm::dot(ray.n1, sp.position) + ray.d1;
         const double f2 = glm::dot(ray.n2, sp.position) + ray.d2;
         const double error = std::sqrt(f1 * f1 + f2 * f2);
+        result.closest = std::min(result.closest, error);
         if (error < settings.tolerance) {
             result.point = sp;
             result.u = u;
@@ -96,6 +94,8 @@ NewtonResult newtonFrom(const core::BSplineSurface& surface, core::EvaluatorKind
     return result;
 }
 
+namespace {
+
 // True when the whole control net lies strictly on one side of one of the ray's planes: then
 // so does the surface piece (convex hull property), and the ray cannot meet it.
 bool missesHull(const PatchPiece& piece, const PlaneRay& ray) {
@@ -112,8 +112,12 @@ bool missesHull(const PatchPiece& piece, const PlaneRay& ray) {
     return true;
 }
 
+// How close (relative to the piece's size) a failed run must have come to the ray to be worth
+// restarting from the quarters.
+constexpr double kNear = 0.25;
+
 // A hit this close to tangent may have a second, nearer root in the same piece.
-constexpr double kGrazing = 0.35;
+constexpr double kGrazing = 0.2;
 
 bool grazing(const NewtonResult& r, const PlaneRay& ray) {
     const glm::dvec3 n = glm::cross(r.point.du, r.point.dv);
@@ -140,17 +144,27 @@ NewtonResult intersectPiece(const core::BSplineSurface& surface, core::Evaluator
         return result;
     if (result.hit)
         tMax = result.t;
-    static constexpr double kQuarter[4][2] = {
-        {0.25, 0.25}, {0.75, 0.25}, {0.25, 0.75}, {0.75, 0.75}};
     int iterations = result.iterations;
-    for (const auto& q : kQuarter) {
-        NewtonResult r = newtonFrom(surface, evaluator, piece, ray, tMin, tMax, settings,
-                                    piece.u0 + q[0] * pu, piece.v0 + q[1] * pv);
+    auto keepNearest = [&](const NewtonResult& r) {
         iterations += r.iterations;
         if (r.hit && (!result.hit || r.t < result.t)) {
             result = r;
             tMax = r.t;
         }
+    };
+    if (!piece.children.empty()) {
+        // Where the flatness test was not enough: the quarters, each culled by its own hull.
+        for (const PatchPiece& child : piece.children)
+            keepNearest(intersectPiece(surface, evaluator, child, ray, tMin, tMax, settings));
+    } else {
+        static constexpr double kQuarter[4][2] = {
+            {0.25, 0.25}, {0.75, 0.25}, {0.25, 0.75}, {0.75, 0.75}};
+        // The finest level: restart from the centres of the quarters, where the first run came
+        // close to the ray (most failing runs are rays that just miss: they stay far).
+        if (result.closest < kNear * glm::length(piece.bounds.extent()))
+            for (const auto& q : kQuarter)
+                keepNearest(newtonFrom(surface, evaluator, piece, ray, tMin, tMax, settings,
+                                       piece.u0 + q[0] * pu, piece.v0 + q[1] * pv));
     }
     result.iterations = iterations;
     result.failed = !result.hit && result.failed;

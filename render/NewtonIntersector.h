@@ -7,6 +7,8 @@
 #include "core/Camera.h"
 #include "core/Evaluator.h"
 
+#include <cmath>
+
 namespace render {
 
 // A ray with the two planes that contain it, computed once per ray.
@@ -25,13 +27,19 @@ struct NewtonSettings {
 
 struct NewtonResult {
     bool hit = false;
-    bool culled = false;    // the ray misses the piece's convex hull: no Newton was needed
-    bool converged = false; // found a root inside the piece (hit tells whether t is in range)
-    bool failed = false;    // did not converge (diverged, left the domain, singular, too long)
-    int iterations = 0;     // surface evaluations spent
+    bool culled = false;       // the ray misses the piece's convex hull: no Newton was needed
+    bool converged = false;    // found a root inside the piece (hit tells whether t is in range)
+    bool failed = false;       // did not converge (diverged, left the domain, singular, too long)
+    int iterations = 0;        // surface evaluations spent
+    double closest = INFINITY; // smallest |F| seen: how near the surface the ray passed
     double t = 0, u = 0, v = 0;
     core::SurfacePoint point{}; // at (u, v), partials included, for shading
 };
+
+// One Newton run from (u, v); a converged root counts only inside the piece (with the margin).
+NewtonResult newtonFrom(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
+                        const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
+                        const NewtonSettings& settings, double u, double v);
 
 // The nearest root inside the piece: Newton from the centre, then (when that fails, lands
 // outside the piece or meets the surface at a grazing angle, where a nearer second root may

@@ -14,8 +14,9 @@ namespace render {
 struct PatchPiece {
     double u0, u1, v0, v1;
     core::Bounds bounds;
-    int depth;                    // 1 = first split
-    std::vector<glm::dvec3> hull; // the piece's control points: their convex hull holds it
+    int depth;                        // 1 = first split
+    std::vector<glm::dvec3> hull;     // the piece's control points: their convex hull holds it
+    std::vector<PatchPiece> children; // its four quarters (refinement), or none
 };
 
 // Flat: the unit normals at both pairs of diagonally opposite corners have a dot product above
@@ -23,8 +24,13 @@ struct PatchPiece {
 bool isFlat(const core::BSplineSurface& surface, core::EvaluatorKind evaluator, double u0,
             double u1, double v0, double v1, double threshold);
 
+// The boxes (leaves of the flatness subdivision), each with settings.refinementLevels levels
+// of quarters below it.
 std::vector<PatchPiece> subdividePatch(const core::BSplineSurface& surface,
                                        core::EvaluatorKind evaluator,
                                        const SubdivisionSettings& settings);
+
+// Pieces below the boxes, all levels.
+size_t refinementCount(const std::vector<PatchPiece>& pieces);
 
 } // namespace render

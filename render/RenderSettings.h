@@ -18,6 +18,9 @@ std::optional<Method> methodFromString(std::string_view text);
 struct SubdivisionSettings {
     double flatness = 0.8; // split while the corner normals' dot product is at or below this
     int maxDepth = 4;      // depth 1 is the first split into four
+    // Below each box, quarters to this many more levels, tried only where Newton fails in the
+    // box or meets the surface at a grazing angle (where the flatness test was not enough).
+    int refinementLevels = 3;
     bool operator==(const SubdivisionSettings&) const = default;
 };
 

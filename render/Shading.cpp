@@ -7,8 +7,17 @@
 
 namespace render {
 
+glm::dvec3 secondaryOrigin(const RenderScene& scene, const Hit& hit,
+                           const glm::dvec3& facingGeometricNormal) {
+    return hit.position + facingGeometricNormal * (1e-6 * scene.sceneSize());
+}
+
+double rayEpsilon(const RenderScene& scene) {
+    return 1e-7 * scene.sceneSize();
+}
+
 glm::dvec3 radiance(const ShadingContext& c, const core::Ray& ray, RayStats& stats, int depth) {
-    const double eps = 1e-7 * c.scene.sceneSize();
+    const double eps = rayEpsilon(c.scene);
     return shade(c, ray,
                  c.scene.intersect(ray, eps, std::numeric_limits<double>::infinity(), stats), stats,
                  depth);
@@ -16,7 +25,7 @@ glm::dvec3 radiance(const ShadingContext& c, const core::Ray& ray, RayStats& sta
 
 glm::dvec3 shade(const ShadingContext& c, const core::Ray& ray, const std::optional<Hit>& found,
                  RayStats& stats, int depth) {
-    const double eps = 1e-7 * c.scene.sceneSize();
+    const double eps = rayEpsilon(c.scene);
     if (!found)
         return c.lighting.background;
     const Hit& hit = *found;
@@ -26,8 +35,7 @@ glm::dvec3 shade(const ShadingContext& c, const core::Ray& ray, const std::optio
     glm::dvec3 n = glm::dot(hit.normal, toEye) < 0 ? -hit.normal : hit.normal;
     const glm::dvec3 ng =
         glm::dot(hit.geometricNormal, toEye) < 0 ? -hit.geometricNormal : hit.geometricNormal;
-    // Secondary rays start off the surface on the viewer's side, against self-intersection.
-    const glm::dvec3 origin = hit.position + ng * (1e-6 * c.scene.sceneSize());
+    const glm::dvec3 origin = secondaryOrigin(c.scene, hit, ng);
 
     glm::dvec3 colour = c.lighting.ambient * m.diffuse;
     for (const core::PointLight& light : c.lighting.lights) {

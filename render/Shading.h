@@ -13,6 +13,12 @@ struct ShadingContext {
     bool shadows;
 };
 
+// Secondary rays start a little off the surface on the side they leave from (against
+// self-intersection: shadow acne), and ignore hits closer than rayEpsilon.
+glm::dvec3 secondaryOrigin(const RenderScene& scene, const Hit& hit,
+                           const glm::dvec3& facingGeometricNormal);
+double rayEpsilon(const RenderScene& scene);
+
 // Linear RGB seen along the ray, tracing it first.
 glm::dvec3 radiance(const ShadingContext& context, const core::Ray& ray, RayStats& stats,
                     int depth = 0);

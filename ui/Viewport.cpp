@@ -154,6 +154,8 @@ Viewport::Viewport(Document* document, QWidget* parent)
 }
 
 Viewport::~Viewport() {
+    // The base class destroys the context after this body: the slot must not run then.
+    disconnect(m_contextConnection);
     makeCurrent();
     releaseGl();
     doneCurrent();
@@ -206,11 +208,15 @@ void Viewport::setSubdivision(const render::SubdivisionSettings& settings) {
 
 const std::vector<render::PatchPiece>& Viewport::piecesOf(const core::PatchObject& patch) {
     auto it = m_pieces.find(patch.id);
-    if (it == m_pieces.end())
+    if (it == m_pieces.end()) {
+        // The boxes are the same whatever the refinement below them: do not build it here.
+        render::SubdivisionSettings boxesOnly = m_subdivision;
+        boxesOnly.refinementLevels = 0;
         it = m_pieces
-                 .emplace(patch.id, render::subdividePatch(
-                                        patch.surface, core::EvaluatorKind::DeBoor, m_subdivision))
+                 .emplace(patch.id, render::subdividePatch(patch.surface,
+                                                           core::EvaluatorKind::DeBoor, boxesOnly))
                  .first;
+    }
     return it->second;
 }
 
@@ -269,7 +275,7 @@ void Viewport::initializeGL() {
     m_gl->lineBuffer.setUsagePattern(QOpenGLBuffer::DynamicDraw);
     m_allDirty = true;
     // GL objects belong to this context: free them with it, not later.
-    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+    m_contextConnection = connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
         makeCurrent();
         releaseGl();
         doneCurrent();

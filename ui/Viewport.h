@@ -77,6 +77,7 @@ private:
 
     Document* m_document;
     std::unique_ptr<ViewportGl> m_gl;
+    QMetaObject::Connection m_contextConnection;
     std::map<core::ObjectId, core::TriangleMesh> m_meshes;
     std::set<core::ObjectId> m_dirty;
     bool m_allDirty = true;

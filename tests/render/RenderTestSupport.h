@@ -3,6 +3,7 @@
 #include "render/BlockingRender.h"
 #include "render/RenderScene.h"
 
+#include <algorithm>
 #include <limits>
 #include <memory>
 #include <string>
