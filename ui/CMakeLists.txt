@@ -10,6 +10,7 @@ add_library(patchwork_ui STATIC
   MainWindow.cpp
   NewPatchDialog.cpp
   Picking.cpp
+  Recovery.cpp
   RenderWindow.cpp
   Viewport.cpp
   commands/MoveControlPointsCommand.cpp

@@ -13,7 +13,7 @@ namespace ui {
 
 Document::Document(QObject* parent) : QObject(parent) {
     connect(&m_undo, &QUndoStack::cleanChanged, this,
-            [this](bool clean) { emit modifiedChanged(!clean); });
+            [this](bool) { emit modifiedChanged(isModified()); });
     reset(core::Scene{});
 }
 
@@ -43,6 +43,16 @@ bool Document::load(const QString& path, QString* error) {
     }
 }
 
+bool Document::restore(const QString& recoveryPath, const QString& originalPath, QString* error) {
+    if (!load(recoveryPath, error))
+        return false;
+    m_path = originalPath;
+    m_restored = true;
+    emit filePathChanged(m_path);
+    emit modifiedChanged(true);
+    return true;
+}
+
 bool Document::save(const QString& path, QString* error) {
     core::Scene out = m_scene;
     out.camera = m_camera;
@@ -63,7 +73,9 @@ bool Document::save(const QString& path, QString* error) {
         m_path = path;
         emit filePathChanged(m_path);
     }
+    m_restored = false;
     m_undo.setClean();
+    emit modifiedChanged(false);
     return true;
 }
 
@@ -76,9 +88,11 @@ void Document::reset(core::Scene scene, const QString& path) {
     m_currentPatch = m_scene.patches.empty() ? 0 : m_scene.patches.front().id;
     m_camera = m_scene.effectiveCamera(4.0 / 3.0);
     m_path = path;
+    m_restored = false;
     touched();
     m_undo.setClean();
     emit sceneReset();
+    emit modifiedChanged(false);
     emit filePathChanged(m_path);
     emit selectionChanged();
     emit viewCameraChanged();

@@ -36,7 +36,9 @@ public:
     void reset(core::Scene scene, const QString& path = {});
     const QString& filePath() const { return m_path; }
     QString displayName() const;
-    bool isModified() const { return !m_undo.isClean(); }
+    bool isModified() const { return !m_undo.isClean() || m_restored; }
+    // Loads an autosaved recovery file as unsaved changes to `originalPath`.
+    bool restore(const QString& recoveryPath, const QString& originalPath, QString* error);
     QStringList loadWarnings() const { return m_warnings; }
 
     // --- the camera the user looks through (view state, saved with the file, not undoable)
@@ -91,6 +93,7 @@ private:
     std::vector<ControlPointRef> m_selectedPoints;
     mutable std::shared_ptr<const core::Scene> m_snapshot;
     core::ObjectId m_nextId = 1u << 30; // ids for inserted patches that carry none
+    bool m_restored = false;            // restored from recovery: unsaved until saved
 };
 
 } // namespace ui

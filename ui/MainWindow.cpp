@@ -25,6 +25,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QUndoView>
+#include <QLocale>
 
 #include <glm/geometric.hpp>
 
@@ -87,13 +88,26 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     updateTitle();
     updateSelection();
 
+    m_recovery = std::make_unique<Recovery>();
+    m_autosaveTimer.setInterval(60 * 1000);
+    connect(&m_autosaveTimer, &QTimer::timeout, this, &MainWindow::autosave);
+    m_autosaveTimer.start();
+    // Saved, new or reopened: nothing left to recover.
+    connect(m_document, &Document::modifiedChanged, this, [this](bool modified) {
+        if (!modified)
+            m_recovery->removeOwn();
+    });
+
     QSettings settings;
     resize(1280, 800);
     restoreGeometry(settings.value("window/geometry").toByteArray());
     restoreState(settings.value("window/state").toByteArray());
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+    // The document (a child) outlives our members; its last signals must not reach them.
+    m_document->disconnect(this);
+}
 
 void MainWindow::createActions() {
     auto* file = menuBar()->addMenu(tr("&File"));
@@ -395,11 +409,58 @@ void MainWindow::deleteSelection() {
     m_document->undoStack()->push(new RemovePatchCommand(m_document, m_document->currentPatch()));
 }
 
+void MainWindow::setAutosaveInterval(int milliseconds) { m_autosaveTimer.start(milliseconds); }
+
+bool MainWindow::autosave() {
+    if (!m_document->isModified())
+        return false;
+    QString error;
+    if (!m_recovery->write(*m_document, &error)) {
+        showMessage(tr("Autosave failed: %1").arg(error), 10000);
+        return false;
+    }
+    return true;
+}
+
+bool MainWindow::offerRecovery(RecoveryAnswer answer) {
+    const std::vector<RecoveryEntry> found = m_recovery->orphans();
+    if (found.empty())
+        return false;
+    const RecoveryEntry& latest = found.front();
+    if (answer == RecoveryAnswer::Ask) {
+        const QString name = latest.originalPath.isEmpty() ? tr("an untitled scene")
+                                                           : QFileInfo(latest.originalPath).fileName();
+        const auto reply = QMessageBox::question(
+            this, tr("Recover unsaved changes"),
+            tr("Patchwork did not close normally. Restore the unsaved changes to %1 from %2?")
+                .arg(name, QLocale().toString(latest.written, QLocale::ShortFormat)),
+            QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+        answer = reply == QMessageBox::Yes ? RecoveryAnswer::Restore : RecoveryAnswer::Discard;
+    }
+    bool restored = false;
+    if (answer == RecoveryAnswer::Restore) {
+        QString error;
+        restored = m_document->restore(latest.recoveryPath, latest.originalPath, &error);
+        if (!restored) {
+            m_lastError = error;
+            showMessage(error, 10000);
+        } else {
+            showMessage(tr("Restored unsaved changes; save to keep them"), 10000);
+            autosave(); // now this process's own recovery file holds them
+        }
+    }
+    for (const RecoveryEntry& e : found)
+        if (answer == RecoveryAnswer::Discard || restored)
+            Recovery::discard(e);
+    return restored;
+}
+
 void MainWindow::closeEvent(QCloseEvent* event) {
     if (!maybeSave()) {
         event->ignore();
         return;
     }
+    m_recovery->removeOwn(); // a normal close: nothing to recover
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());
     settings.setValue("window/state", saveState());

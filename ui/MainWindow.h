@@ -2,6 +2,12 @@
 // The editor window: viewport in the centre, docks around it, menus, status bar, files.
 #include <QMainWindow>
 
+#include "ui/Recovery.h"
+
+#include <QTimer>
+
+#include <memory>
+
 class QAction;
 class QLabel;
 class QMenu;
@@ -35,6 +41,14 @@ public:
     bool saveTo(const QString& path);
 
     QString lastError() const { return m_lastError; }
+
+    // Crash recovery: autosave every `interval` ms while there are unsaved changes; at start,
+    // offer what a crashed session left (interactive unless `answer` says what to do).
+    Recovery& recovery() { return *m_recovery; }
+    void setAutosaveInterval(int milliseconds);
+    bool autosave();
+    enum class RecoveryAnswer { Ask, Restore, Discard };
+    bool offerRecovery(RecoveryAnswer answer = RecoveryAnswer::Ask);
 
 public slots:
     void newScene();
@@ -71,6 +85,8 @@ private:
     QLabel* m_hoverLabel;
     QLabel* m_selectionLabel;
     QString m_lastError;
+    std::unique_ptr<Recovery> m_recovery;
+    QTimer m_autosaveTimer;
 };
 
 } // namespace ui

@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
 
     ui::MainWindow window;
     window.show();
+    if (window.offerRecovery()) // a crashed session's unsaved work comes first
+        return app.exec();
     if (!parser.positionalArguments().isEmpty())
         window.openFile(parser.positionalArguments().front()); // a bad file: dialog, empty scene
     return app.exec();

@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <random>
 
 using namespace render;
 using namespace render_test;
@@ -194,4 +195,49 @@ TEST(ImageOutput, UnwritablePathIsReportedAndLeavesNothing) {
     const std::string error = writeImage("/nonexistent/dir/out.png", r.film);
     EXPECT_NE(error.find("/nonexistent/dir/out.png"), std::string::npos) << error;
     EXPECT_NE(writeImage("/tmp/out.bmpx", r.film), "");
+}
+
+TEST(ProgressiveRenderer, ThousandEditsWhileRenderingShowOnlyCurrentTiles) {
+    // Edits arrive faster than renders finish: each restarts the render from a new snapshot.
+    // No tile of an older generation may ever be reported, and the last picture must equal a
+    // fresh render of the last scene.
+    int argc = 1;
+    char name[] = "render_tests";
+    char* argv[] = {name};
+    QCoreApplication app(argc, argv);
+    auto scene = std::make_shared<core::Scene>(*loadScene("two-patches.s3d"));
+    ProgressiveRenderer renderer;
+    size_t staleTiles = 0, tiles = 0;
+    QObject::connect(&renderer, &ProgressiveRenderer::tileFinished,
+                     [&](quint64 g, int, int, int, int, int) {
+                         ++tiles;
+                         staleTiles += g != renderer.generation();
+                     });
+    bool finished = false;
+    QObject::connect(&renderer, &ProgressiveRenderer::finished, [&](quint64 g) {
+        finished = g == renderer.generation();
+    });
+    RenderJob job = smallJob(*scene, 2);
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> dz(-0.02, 0.02);
+    std::shared_ptr<const core::Scene> snapshot;
+    for (int edit = 0; edit < 1000; ++edit) {
+        auto& s = scene->patches[edit % 2].surface;
+        const int i = int(rng() % s.count(core::ParamDir::U)), j = int(rng() % s.count(core::ParamDir::V));
+        s.setPoint(i, j, s.point(i, j) + glm::dvec3(0, 0, dz(rng)));
+        snapshot = std::make_shared<const core::Scene>(*scene); // what the document hands out
+        finished = false;
+        renderer.start(snapshot, job);
+        if (edit % 3 == 0) // let some tiles through now and then
+            app.processEvents(QEventLoop::AllEvents, 2);
+    }
+    QElapsedTimer timer;
+    timer.start();
+    while (!finished && timer.elapsed() < 60000)
+        app.processEvents(QEventLoop::AllEvents, 5);
+    ASSERT_TRUE(finished);
+    EXPECT_EQ(staleTiles, 0u);
+    EXPECT_GT(tiles, 0u);
+    const RenderScene fresh(snapshot, job.settings.geometry);
+    EXPECT_TRUE(sameFilm(*renderer.film(), renderBlocking(fresh, job).film));
 }

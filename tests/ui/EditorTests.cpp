@@ -9,6 +9,7 @@
 #include "ui/Picking.h"
 #include "ui/RenderWindow.h"
 #include "ui/Viewport.h"
+#include "ui/commands/MoveControlPointsCommand.h"
 #include "ui/commands/SetSurfaceCommand.h"
 
 #include "core/S3dReader.h"
@@ -19,6 +20,7 @@
 #include <QDoubleSpinBox>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QStandardPaths>
 #include <QSpinBox>
 #include <QSurfaceFormat>
 #include <QTableView>
@@ -72,6 +74,7 @@ public:
         format.setDepthBufferSize(24);
         QSurfaceFormat::setDefaultFormat(format);
         QCoreApplication::setOrganizationName("PatchworkTests"); // own settings, not the user's
+        QStandardPaths::setTestModeEnabled(true); // recovery files away from the user's too
     }
 
 private:
@@ -424,6 +427,41 @@ private slots:
             const auto w = projectToWindow(f, corner, 800, 600);
             QVERIFY(w && w->x >= 0 && w->x <= 800 && w->y >= 0 && w->y <= 600);
         }
+    }
+
+    void autosaveAndRecoveryAfterACrashLoseNothing() {
+        openDemo();
+        const QString original = doc()->filePath();
+        QVERIFY(!m_window->autosave()); // nothing unsaved: nothing written
+        QVERIFY(!QFile::exists(m_window->recovery().ownPath()));
+        const auto& patch = doc()->scene().patches[0];
+        const glm::dvec3 p = patch.surface.point(1, 1);
+        doc()->undoStack()->push(new MoveControlPointsCommand(doc(), {{patch.id, 1, 1}}, {p},
+                                                              {p + glm::dvec3(0, 0, 0.3)}));
+        const core::Scene edited = doc()->scene();
+        QVERIFY(m_window->autosave());
+        const QString own = m_window->recovery().ownPath();
+        QVERIFY(QFile::exists(own));
+        // A crash: the process is gone, its files stay (here: renamed to a pid that cannot run).
+        const QString dead = QFileInfo(own).dir().filePath("recovery-999999999.s3d");
+        QFile::remove(dead);
+        QFile::remove(dead.chopped(4) + ".path");
+        QVERIFY(QFile::rename(own, dead));
+        QVERIFY(QFile::rename(own.chopped(4) + ".path", dead.chopped(4) + ".path"));
+        m_window.reset();
+        m_window = std::make_unique<MainWindow>();
+        QCOMPARE(m_window->recovery().orphans().size(), size_t(1));
+        QVERIFY(m_window->offerRecovery(MainWindow::RecoveryAnswer::Restore));
+        QVERIFY(doc()->isModified()); // restored work is unsaved until the user saves it
+        QCOMPARE(doc()->filePath(), original);
+        QVERIFY(doc()->scene().patches == edited.patches);
+        QVERIFY(!QFile::exists(dead));
+        QVERIFY(m_window->recovery().orphans().empty());
+        // Saving (here to a copy) makes it clean and removes the recovery file.
+        QTemporaryDir dir;
+        QVERIFY(m_window->saveTo(dir.filePath("saved.s3d")));
+        QVERIFY(!doc()->isModified());
+        QVERIFY(!QFile::exists(m_window->recovery().ownPath()));
     }
 
     void newPatchDeleteAndUndo() {

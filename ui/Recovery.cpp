@@ -1,0 +1,95 @@
+#include "Recovery.h"
+
+#include "ui/Document.h"
+
+#include "core/S3dWriter.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QSaveFile>
+#include <QStandardPaths>
+
+#include <algorithm>
+#include <csignal>
+#include <cerrno>
+
+namespace ui {
+
+namespace {
+
+// recovery-<pid>.s3d beside recovery-<pid>.path (the original file's path, one line).
+QString baseName(qint64 pid) { return QStringLiteral("recovery-%1").arg(pid); }
+
+bool processRuns(qint64 pid) { return ::kill(pid_t(pid), 0) == 0 || errno == EPERM; }
+
+bool writeAtomically(const QString& path, const QByteArray& data, QString* error) {
+    QSaveFile file(path);
+    if (file.open(QIODevice::WriteOnly) && file.write(data) == data.size() && file.commit())
+        return true;
+    if (error)
+        *error = QStringLiteral("%1: %2").arg(path, file.errorString());
+    return false;
+}
+
+} // namespace
+
+Recovery::Recovery(QString folder) : m_folder(std::move(folder)) {
+    if (m_folder.isEmpty())
+        m_folder = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/recovery";
+}
+
+QString Recovery::ownPath() const {
+    return QDir(m_folder).filePath(baseName(QCoreApplication::applicationPid()) + ".s3d");
+}
+
+bool Recovery::write(const Document& document, QString* error) const {
+    if (!QDir().mkpath(m_folder)) {
+        if (error)
+            *error = QStringLiteral("%1: cannot create the folder").arg(m_folder);
+        return false;
+    }
+    core::Scene scene = document.scene();
+    scene.camera = document.viewCamera();
+    const std::string text = core::writeS3d(scene);
+    const QString s3d = ownPath();
+    const QString info = s3d.chopped(4) + ".path";
+    // The path first: a recovery file is only ever offered with its original's name.
+    return writeAtomically(info, document.filePath().toUtf8(), error) &&
+           writeAtomically(s3d, QByteArray(text.data(), qsizetype(text.size())), error);
+}
+
+void Recovery::removeOwn() const {
+    const QString s3d = ownPath();
+    QFile::remove(s3d);
+    QFile::remove(s3d.chopped(4) + ".path");
+}
+
+std::vector<RecoveryEntry> Recovery::orphans() const {
+    std::vector<RecoveryEntry> found;
+    const QDir dir(m_folder);
+    for (const QFileInfo& f : dir.entryInfoList({"recovery-*.s3d"}, QDir::Files)) {
+        bool ok = false;
+        const qint64 pid = f.completeBaseName().mid(int(strlen("recovery-"))).toLongLong(&ok);
+        if (!ok || pid == QCoreApplication::applicationPid() || processRuns(pid))
+            continue;
+        RecoveryEntry e;
+        e.recoveryPath = f.absoluteFilePath();
+        QFile info(dir.filePath(f.completeBaseName() + ".path"));
+        if (info.open(QIODevice::ReadOnly))
+            e.originalPath = QString::fromUtf8(info.readAll());
+        e.written = f.lastModified();
+        found.push_back(e);
+    }
+    std::sort(found.begin(), found.end(),
+              [](const RecoveryEntry& a, const RecoveryEntry& b) { return a.written > b.written; });
+    return found;
+}
+
+void Recovery::discard(const RecoveryEntry& entry) {
+    QFile::remove(entry.recoveryPath);
+    QFile::remove(entry.recoveryPath.chopped(4) + ".path");
+}
+
+} // namespace ui
