@@ -130,6 +130,13 @@ void fillRay(RTCRay& r, const core::Ray& ray, double tMin, double tMax) {
     r.flags = 0;
 }
 
+// One Embree device for the process: creating one per scene (per edit, in live rendering) cost
+// time and raced inside Embree's thread setup (ThreadSanitizer). Devices are thread-safe.
+RTCDevice sharedDevice() {
+    static RTCDevice device = rtcNewDevice("verbose=0");
+    return device;
+}
+
 } // namespace
 
 struct RenderScene::Embree {
@@ -209,9 +216,10 @@ RenderScene::RenderScene(std::shared_ptr<const core::Scene> scene, const Geometr
     m_newton.tolerance =
         settings.newtonTolerance > 0 ? settings.newtonTolerance : 1e-9 * m_sceneSize;
 
-    m_embree->device = rtcNewDevice("verbose=0");
+    m_embree->device = sharedDevice();
     if (!m_embree->device)
         throw std::runtime_error("Embree could not create a device");
+    rtcRetainDevice(m_embree->device);
     m_embree->scene = rtcNewScene(m_embree->device);
     rtcSetSceneFlags(m_embree->scene, RTC_SCENE_FLAG_ROBUST);
     if (cancel)

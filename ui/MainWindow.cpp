@@ -18,6 +18,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLocale>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -25,7 +26,6 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QUndoView>
-#include <QLocale>
 
 #include <glm/geometric.hpp>
 
@@ -409,7 +409,9 @@ void MainWindow::deleteSelection() {
     m_document->undoStack()->push(new RemovePatchCommand(m_document, m_document->currentPatch()));
 }
 
-void MainWindow::setAutosaveInterval(int milliseconds) { m_autosaveTimer.start(milliseconds); }
+void MainWindow::setAutosaveInterval(int milliseconds) {
+    m_autosaveTimer.start(milliseconds);
+}
 
 bool MainWindow::autosave() {
     if (!m_document->isModified())
@@ -428,8 +430,9 @@ bool MainWindow::offerRecovery(RecoveryAnswer answer) {
         return false;
     const RecoveryEntry& latest = found.front();
     if (answer == RecoveryAnswer::Ask) {
-        const QString name = latest.originalPath.isEmpty() ? tr("an untitled scene")
-                                                           : QFileInfo(latest.originalPath).fileName();
+        const QString name = latest.originalPath.isEmpty()
+                                 ? tr("an untitled scene")
+                                 : QFileInfo(latest.originalPath).fileName();
         const auto reply = QMessageBox::question(
             this, tr("Recover unsaved changes"),
             tr("Patchwork did not close normally. Restore the unsaved changes to %1 from %2?")

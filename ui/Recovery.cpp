@@ -12,17 +12,21 @@
 #include <QStandardPaths>
 
 #include <algorithm>
-#include <csignal>
 #include <cerrno>
+#include <csignal>
 
 namespace ui {
 
 namespace {
 
 // recovery-<pid>.s3d beside recovery-<pid>.path (the original file's path, one line).
-QString baseName(qint64 pid) { return QStringLiteral("recovery-%1").arg(pid); }
+QString baseName(qint64 pid) {
+    return QStringLiteral("recovery-%1").arg(pid);
+}
 
-bool processRuns(qint64 pid) { return ::kill(pid_t(pid), 0) == 0 || errno == EPERM; }
+bool processRuns(qint64 pid) {
+    return ::kill(pid_t(pid), 0) == 0 || errno == EPERM;
+}
 
 bool writeAtomically(const QString& path, const QByteArray& data, QString* error) {
     QSaveFile file(path);

@@ -118,5 +118,25 @@ for f in report.html report.csv reference.png direct-deboor-difference.png; do
 done
 check "compare without out" 2 "$cli" compare "$scenes/rational-sphere.s3d"
 
+# Saving is atomic: kill -9 during a save leaves the old file whole or the new one complete.
+data=$(dirname "$scenes")/tests/data
+"$cli" convert "$data/pooh-13k-triangles.s3d" "$tmp/new.s3d" >/dev/null 2>&1
+"$cli" convert "$scenes/two-patches.s3d" "$tmp/old.s3d" >/dev/null 2>&1
+cp "$tmp/old.s3d" "$tmp/target.s3d"
+intact=0
+for k in $(seq 1 12); do
+    if [ $((k % 2)) -eq 0 ]; then src="$tmp/old.s3d"; else src="$data/pooh-13k-triangles.s3d"; fi
+    "$cli" convert "$src" "$tmp/target.s3d" >/dev/null 2>&1 &
+    victim=$!
+    sleep "0.0$((RANDOM % 9))"
+    kill -9 "$victim" 2>/dev/null
+    wait "$victim" 2>/dev/null
+    if cmp -s "$tmp/target.s3d" "$tmp/old.s3d" || cmp -s "$tmp/target.s3d" "$tmp/new.s3d"; then
+        intact=$((intact + 1))
+    fi
+done
+if [ "$intact" -eq 12 ]; then passes=$((passes + 1)); else
+    echo "FAIL: a killed save left a broken file ($intact of 12 intact)"; failures=$((failures + 1)); fi
+
 echo "cli: $passes passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -214,16 +214,16 @@ TEST(ProgressiveRenderer, ThousandEditsWhileRenderingShowOnlyCurrentTiles) {
                          staleTiles += g != renderer.generation();
                      });
     bool finished = false;
-    QObject::connect(&renderer, &ProgressiveRenderer::finished, [&](quint64 g) {
-        finished = g == renderer.generation();
-    });
+    QObject::connect(&renderer, &ProgressiveRenderer::finished,
+                     [&](quint64 g) { finished = g == renderer.generation(); });
     RenderJob job = smallJob(*scene, 2);
     std::mt19937 rng(9);
     std::uniform_real_distribution<double> dz(-0.02, 0.02);
     std::shared_ptr<const core::Scene> snapshot;
     for (int edit = 0; edit < 1000; ++edit) {
         auto& s = scene->patches[edit % 2].surface;
-        const int i = int(rng() % s.count(core::ParamDir::U)), j = int(rng() % s.count(core::ParamDir::V));
+        const int i = int(rng() % s.count(core::ParamDir::U)),
+                  j = int(rng() % s.count(core::ParamDir::V));
         s.setPoint(i, j, s.point(i, j) + glm::dvec3(0, 0, dz(rng)));
         snapshot = std::make_shared<const core::Scene>(*scene); // what the document hands out
         finished = false;

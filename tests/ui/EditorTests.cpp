@@ -20,8 +20,8 @@
 #include <QDoubleSpinBox>
 #include <QPushButton>
 #include <QSignalSpy>
-#include <QStandardPaths>
 #include <QSpinBox>
+#include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QTableView>
 #include <QTableWidget>
