@@ -12,7 +12,7 @@ xvfb-run -a -s "-screen 0 1280x800x24" ctest --test-dir build --output-on-failur
 [ "${PATCHWORK_QUICK:-0}" = 1 ] && exit 0
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer"
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
   -DPATCHWORK_SANITIZE=address,undefined -DPATCHWORK_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-asan
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1
@@ -21,14 +21,14 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 xvfb-run -a -s "-screen 0 1280x800x24" ctest --test-dir build-asan --output-on-failure -j2
 
 echo "== ThreadSanitizer (renderer)"
-cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
   -DPATCHWORK_SANITIZE=thread -DPATCHWORK_BUILD_GUI=OFF -DPATCHWORK_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-tsan --target render_tests
 TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/tests/sanitizers/tsan.supp" \
   build-tsan/tests/render/render_tests
 
 echo "== Fuzzing the s3d reader (libFuzzer, 60 s)"
-cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPATCHWORK_FUZZ=ON \
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" -DPATCHWORK_FUZZ=ON \
   -DCMAKE_CXX_COMPILER=clang++ >/dev/null
 cmake --build build-fuzz
 corpus=$(mktemp -d)
