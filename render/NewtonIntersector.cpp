@@ -140,7 +140,7 @@ NewtonResult intersectPiece(const core::BSplineSurface& surface, core::Evaluator
                                      piece.u0 + 0.5 * pu, piece.v0 + 0.5 * pv);
     // A root in the piece settles it, unless the ray meets the surface almost tangentially.
     // (A root before tMin is usually the surface a secondary ray starts from.)
-    if (result.converged && !grazing(result, ray))
+    if ((result.hit && settings.anyHit) || (result.converged && !grazing(result, ray)))
         return result;
     if (result.hit)
         tMax = result.t;
@@ -154,8 +154,11 @@ NewtonResult intersectPiece(const core::BSplineSurface& surface, core::Evaluator
     };
     if (!piece.children.empty()) {
         // Where the flatness test was not enough: the quarters, each culled by its own hull.
-        for (const PatchPiece& child : piece.children)
+        for (const PatchPiece& child : piece.children) {
             keepNearest(intersectPiece(surface, evaluator, child, ray, tMin, tMax, settings));
+            if (result.hit && settings.anyHit)
+                break;
+        }
     } else {
         static constexpr double kQuarter[4][2] = {
             {0.25, 0.25}, {0.75, 0.25}, {0.25, 0.75}, {0.75, 0.75}};

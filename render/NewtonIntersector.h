@@ -23,6 +23,7 @@ struct NewtonSettings {
     double tolerance = 1e-9; // |F| in world units
     int maxIterations = 7;
     double pieceMargin = 1e-7; // accept hits this fraction of the piece size outside it
+    bool anyHit = false;       // shadow rays: any root in range will do, not the nearest
 };
 
 struct NewtonResult {

@@ -73,9 +73,11 @@ void pieceBounds(const RTCBoundsFunctionArguments* args) {
 }
 
 NewtonResult newtonOn(const GeometryRecord& g, unsigned primID, TraceContext& ctx, double tMin,
-                      double tMax) {
+                      double tMax, bool anyHit = false) {
+    NewtonSettings settings = *g.newton;
+    settings.anyHit = anyHit;
     const NewtonResult r = intersectPiece(*g.surface, g.evaluator, (*g.pieces)[primID], *ctx.ray,
-                                          tMin, tMax, *g.newton);
+                                          tMin, tMax, settings);
     ++ctx.stats->newtonCalls;
     ctx.stats->newtonIterations += static_cast<uint64_t>(r.iterations);
     ctx.stats->newtonFailures += r.failed ? 1 : 0;
@@ -110,7 +112,7 @@ void pieceOccluded(const RTCOccludedFunctionNArguments* args) {
     const auto* g = static_cast<const GeometryRecord*>(args->geometryUserPtr);
     auto& ctx = *reinterpret_cast<TraceContext*>(args->context);
     auto* ray = reinterpret_cast<RTCRay*>(args->ray);
-    if (newtonOn(*g, args->primID, ctx, ray->tnear, ray->tfar).hit)
+    if (newtonOn(*g, args->primID, ctx, ray->tnear, ray->tfar, /*anyHit=*/true).hit)
         ray->tfar = -std::numeric_limits<float>::infinity();
 }
 
