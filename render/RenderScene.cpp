@@ -50,6 +50,12 @@ struct TraceContext {
     RayStats* stats;
     double bestT;
     NewtonResult best;
+
+    TraceContext(const PlaneRay& planes, RayStats& rayStats, double tMax)
+        : ray(&planes), stats(&rayStats), bestT(tMax) {
+        rtcInitIntersectContext(&embree);
+        ++stats->rays;
+    }
 };
 
 void pieceBounds(const RTCBoundsFunctionArguments* args) {
@@ -314,13 +320,8 @@ size_t RenderScene::triangleCount() const {
 
 std::optional<Hit> RenderScene::intersect(const core::Ray& ray, double tMin, double tMax,
                                           RayStats& stats) const {
-    ++stats.rays;
     const PlaneRay planes(ray);
-    TraceContext ctx;
-    rtcInitIntersectContext(&ctx.embree);
-    ctx.ray = &planes;
-    ctx.stats = &stats;
-    ctx.bestT = tMax;
+    TraceContext ctx(planes, stats, tMax);
     RTCRayHit rh;
     fillRay(rh.ray, ray, tMin, tMax);
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
@@ -371,13 +372,8 @@ std::optional<Hit> RenderScene::intersect(const core::Ray& ray, double tMin, dou
 }
 
 bool RenderScene::occluded(const core::Ray& ray, double tMin, double tMax, RayStats& stats) const {
-    ++stats.rays;
     const PlaneRay planes(ray);
-    TraceContext ctx;
-    rtcInitIntersectContext(&ctx.embree);
-    ctx.ray = &planes;
-    ctx.stats = &stats;
-    ctx.bestT = tMax;
+    TraceContext ctx(planes, stats, tMax);
     RTCRay r;
     fillRay(r, ray, tMin, tMax);
     rtcOccluded1(m_embree->scene, &ctx.embree, &r);

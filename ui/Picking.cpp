@@ -23,32 +23,45 @@ std::optional<glm::dvec2> projectToWindow(const core::Camera& camera, const glm:
     return glm::dvec2((sx + 1.0) * 0.5 * width, (1.0 - sy) * 0.5 * height);
 }
 
-std::optional<ControlPointRef> pickControlPoint(const Document& document, const glm::dvec2& cursor,
-                                                int width, int height, double radius) {
-    std::optional<ControlPointRef> best;
-    double bestDistance = radius;
-    double bestDepth = std::numeric_limits<double>::infinity();
+namespace {
+
+// Calls f(ref, windowPosition, worldPosition) for every control point of the visible patches
+// that lies in front of the eye.
+template <class F>
+void forEachVisiblePoint(const Document& document, int width, int height, F&& f) {
     const core::Camera& camera = document.viewCamera();
     for (const auto& patch : document.scene().patches) {
         if (!document.isVisible(patch.id))
             continue;
         const auto& s = patch.surface;
         for (int j = 0; j < s.count(core::ParamDir::V); ++j)
-            for (int i = 0; i < s.count(core::ParamDir::U); ++i) {
-                const auto w = projectToWindow(camera, s.point(i, j), width, height);
-                if (!w)
-                    continue;
-                const double distance = glm::length(*w - cursor);
-                const double depth = glm::length(s.point(i, j) - camera.eye);
-                // Nearest on screen; among (nearly) coincident ones, the nearest to the eye.
-                if (distance < bestDistance - 0.5 ||
-                    (distance <= bestDistance + 0.5 && depth < bestDepth && distance <= radius)) {
-                    bestDistance = std::min(distance, bestDistance);
-                    bestDepth = depth;
-                    best = ControlPointRef{patch.id, i, j};
-                }
-            }
+            for (int i = 0; i < s.count(core::ParamDir::U); ++i)
+                if (const auto w = projectToWindow(camera, s.point(i, j), width, height))
+                    f(ControlPointRef{patch.id, i, j}, *w, s.point(i, j));
     }
+}
+
+} // namespace
+
+std::optional<ControlPointRef> pickControlPoint(const Document& document, const glm::dvec2& cursor,
+                                                int width, int height, double radius) {
+    std::optional<ControlPointRef> best;
+    double bestDistance = radius;
+    double bestDepth = std::numeric_limits<double>::infinity();
+    const glm::dvec3 eye = document.viewCamera().eye;
+    forEachVisiblePoint(
+        document, width, height,
+        [&](const ControlPointRef& ref, const glm::dvec2& w, const glm::dvec3& p) {
+            const double distance = glm::length(w - cursor);
+            const double depth = glm::length(p - eye);
+            // Nearest on screen; among (nearly) coincident ones, nearest the eye.
+            if (distance < bestDistance - 0.5 ||
+                (distance <= bestDistance + 0.5 && depth < bestDepth && distance <= radius)) {
+                bestDistance = std::min(distance, bestDistance);
+                bestDepth = depth;
+                best = ref;
+            }
+        });
     return best;
 }
 
@@ -56,17 +69,11 @@ std::vector<ControlPointRef> pointsInRectangle(const Document& document, const g
                                                const glm::dvec2& b, int width, int height) {
     const glm::dvec2 lo = glm::min(a, b), hi = glm::max(a, b);
     std::vector<ControlPointRef> out;
-    for (const auto& patch : document.scene().patches) {
-        if (!document.isVisible(patch.id))
-            continue;
-        const auto& s = patch.surface;
-        for (int j = 0; j < s.count(core::ParamDir::V); ++j)
-            for (int i = 0; i < s.count(core::ParamDir::U); ++i) {
-                const auto w = projectToWindow(document.viewCamera(), s.point(i, j), width, height);
-                if (w && w->x >= lo.x && w->x <= hi.x && w->y >= lo.y && w->y <= hi.y)
-                    out.push_back({patch.id, i, j});
-            }
-    }
+    forEachVisiblePoint(document, width, height,
+                        [&](const ControlPointRef& ref, const glm::dvec2& w, const glm::dvec3&) {
+                            if (w.x >= lo.x && w.x <= hi.x && w.y >= lo.y && w.y <= hi.y)
+                                out.push_back(ref);
+                        });
     return out;
 }
 

@@ -35,6 +35,16 @@ void saveTextAtomically(const QString& path, const std::string& text) {
                          ": saving failed: " + file.errorString().toStdString());
 }
 
+std::pair<int, int> parseSize(const QString& text, int limit) {
+    const QStringList parts = text.split('x');
+    bool okW = false, okH = false;
+    const int w = parts.size() == 2 ? parts[0].toInt(&okW) : 0;
+    const int h = parts.size() == 2 ? parts[1].toInt(&okH) : 0;
+    if (!okW || !okH || w < 1 || h < 1 || w > limit || h > limit)
+        throw UsageError("--size takes WxH, each 1.." + std::to_string(limit));
+    return {w, h};
+}
+
 int runConvert(const QStringList& args) {
     QCommandLineParser parser;
     parser.setApplicationDescription("Read an s3d scene and write it out again (normalised).");

@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace core {
 class Scene;
@@ -36,5 +37,7 @@ int runCompare(const QStringList& args);
 // Shared helpers.
 core::Scene loadScene(const QString& path); // prints reader warnings; throws InputError
 void saveTextAtomically(const QString& path, const std::string& text); // QSaveFile; InputError
+// "WxH" with both in 1..limit; UsageError otherwise.
+std::pair<int, int> parseSize(const QString& text, int limit);
 
 } // namespace cli

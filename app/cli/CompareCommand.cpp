@@ -33,12 +33,8 @@ int runCompare(const QStringList& args) {
         throw UsageError("compare takes exactly one FILE");
     if (!parser.isSet("out"))
         throw UsageError("--out DIR is required");
-    const QStringList size = parser.value("size").split('x');
-    bool okW = false, okH = false, okT = false;
-    const int width = size.size() == 2 ? size[0].toInt(&okW) : 0;
-    const int height = size.size() == 2 ? size[1].toInt(&okH) : 0;
-    if (!okW || !okH || width < 1 || height < 1 || width > 8192 || height > 8192)
-        throw UsageError("--size takes WxH, each 1..8192");
+    const auto [width, height] = parseSize(parser.value("size"), 8192);
+    bool okT = false;
     const int threads = parser.value("threads").toInt(&okT);
     if (!okT || threads < 0 || threads > 256)
         throw UsageError("--threads takes a whole number in 0..256");

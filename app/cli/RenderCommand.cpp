@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <tuple>
 #include <unistd.h>
 
 namespace cli {
@@ -103,14 +104,7 @@ int runRender(const QStringList& args) {
     if (!evaluator)
         throw UsageError("--evaluator must be deboor or basis");
     settings.geometry.evaluator = *evaluator;
-    const QStringList size = parser.value("size").split('x');
-    bool okW = false, okH = false;
-    if (size.size() == 2) {
-        job.width = size[0].toInt(&okW);
-        job.height = size[1].toInt(&okH);
-    }
-    if (!okW || !okH || job.width < 1 || job.height < 1 || job.width > 16384 || job.height > 16384)
-        throw UsageError("--size takes WxH, each 1..16384");
+    std::tie(job.width, job.height) = parseSize(parser.value("size"), 16384);
     settings.samplesPerPixel = positiveInt(parser, "spp", 1, 4096);
     settings.threads = positiveInt(parser, "threads", 0, 256);
     settings.geometry.tessellationLevel = positiveInt(parser, "tess", 1, 256);
