@@ -3,6 +3,7 @@
 add_library(patchwork_render STATIC
   BlockingRender.cpp
   Comparison.cpp
+  FileOutput.cpp
   HoleCount.cpp
   ImageOutput.cpp
   Lighting.cpp

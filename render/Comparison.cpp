@@ -1,12 +1,12 @@
 #include "Comparison.h"
 
 #include "BlockingRender.h"
+#include "FileOutput.h"
 #include "ImageOutput.h"
 #include "RenderScene.h"
 
 #include <QByteArray>
 #include <QFile>
-#include <QSaveFile>
 
 #include <algorithm>
 #include <cmath>
@@ -75,13 +75,6 @@ std::string dataUri(const std::string& path) {
     if (!f.open(QIODevice::ReadOnly))
         return {};
     return "data:image/png;base64," + f.readAll().toBase64().toStdString();
-}
-
-void writeText(const std::string& path, const std::string& text) {
-    QSaveFile f(QString::fromStdString(path));
-    if (!f.open(QIODevice::WriteOnly) ||
-        f.write(text.data(), qint64(text.size())) != qint64(text.size()) || !f.commit())
-        throw std::runtime_error(path + ": " + f.errorString().toStdString());
 }
 
 std::string csvReport(const ComparisonResult& r) {
@@ -269,8 +262,8 @@ ComparisonResult runComparison(std::shared_ptr<const core::Scene> scene, const c
     result.reference.difference.error.clear();
     result.csv = "report.csv";
     result.html = "report.html";
-    writeText(join(folder, result.csv), csvReport(result));
-    writeText(join(folder, result.html), htmlReport(result, folder));
+    check(writeFileAtomically(join(folder, result.csv), csvReport(result)));
+    check(writeFileAtomically(join(folder, result.html), htmlReport(result, folder)));
     if (progress)
         progress(1.0, "done");
     return result;

@@ -1,5 +1,6 @@
 #include "ImageOutput.h"
 
+#include "FileOutput.h"
 #include "Lighting.h"
 
 #include <OpenImageIO/imageio.h>
@@ -12,17 +13,10 @@ namespace render {
 
 namespace {
 
-std::string extensionOf(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return std::tolower(c); });
-    return ext;
-}
-
 // Writes to a temporary name beside the target and renames it over, so a failure never leaves
 // a half-written image in place of a good one.
 std::string writePixels(const std::string& path, const OIIO::ImageSpec& spec, const void* data) {
-    const std::string temporary = path + ".part" + extensionOf(path);
+    const std::string temporary = path + ".part" + lowercaseExtension(path);
     auto out = OIIO::ImageOutput::create(path);
     if (!out)
         return path + ": cannot write this image format (" + OIIO::geterror() + ")";
@@ -67,7 +61,7 @@ std::string writeRgb8(const std::string& path, int width, int height,
 }
 
 std::string writeImage(const std::string& path, const Film& film) {
-    const std::string ext = extensionOf(path);
+    const std::string ext = lowercaseExtension(path);
     const int W = film.width(), H = film.height();
     if (ext == ".png") {
         const auto rgb = toSrgb8(film);
@@ -114,7 +108,7 @@ std::string writeImage(const std::string& path, const Film& film) {
 
 std::string writeExrChannels(const std::string& path, int width, int height,
                              const std::vector<Channel>& channels) {
-    if (extensionOf(path) != ".exr")
+    if (lowercaseExtension(path) != ".exr")
         return path + ": AOVs are written as EXR (.exr)";
     const int n = static_cast<int>(channels.size());
     OIIO::ImageSpec spec(width, height, n, OIIO::TypeDesc::FLOAT);

@@ -1,5 +1,7 @@
 #include "MeshExport.h"
 
+#include "FileOutput.h"
+
 #include "core/Tessellator.h"
 
 // OpenMesh's IO header must come before the mesh headers.
@@ -20,13 +22,6 @@ struct Traits : OpenMesh::DefaultTraits {
     VertexAttributes(OpenMesh::Attributes::Normal | OpenMesh::Attributes::TexCoord2D);
 };
 using Mesh = OpenMesh::TriMesh_ArrayKernelT<Traits>;
-
-std::string extensionOf(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    return ext;
-}
 
 void append(Mesh& mesh, const core::TriangleMesh& t) {
     std::vector<Mesh::VertexHandle> handles;
@@ -82,7 +77,7 @@ core::TriangleMesh fromPolygons(const core::Mesh& m) {
 
 ExportReport exportMesh(const core::Scene& scene, const ExportOptions& options,
                         const std::string& path) {
-    const std::string ext = extensionOf(path);
+    const std::string ext = lowercaseExtension(path);
     if (ext != ".obj" && ext != ".ply" && ext != ".stl" && ext != ".off")
         throw ExportError(path + ": unknown mesh format '" + ext +
                           "' (use .obj, .ply, .stl, .off)");

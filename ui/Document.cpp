@@ -2,10 +2,10 @@
 
 #include "core/S3dReader.h"
 #include "core/S3dWriter.h"
+#include "render/FileOutput.h"
 #include "render/Lighting.h"
 
 #include <QFileInfo>
-#include <QSaveFile>
 
 #include <algorithm>
 
@@ -58,12 +58,11 @@ bool Document::save(const QString& path, QString* error) {
     out.camera = m_camera;
     if (out.lights.empty()) // write the headlight the editor shows, so renders match
         out.lights = render::effectiveLighting(m_scene, m_camera).lights;
-    const std::string text = core::writeS3d(out);
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) ||
-        file.write(text.data(), qint64(text.size())) != qint64(text.size()) || !file.commit()) {
+    if (const std::string problem =
+            render::writeFileAtomically(path.toStdString(), core::writeS3d(out));
+        !problem.empty()) {
         if (error)
-            *error = QStringLiteral("%1: %2").arg(path, file.errorString());
+            *error = QString::fromStdString(problem);
         return false;
     }
     m_scene.camera = m_camera;

@@ -3,12 +3,12 @@
 #include "ui/Document.h"
 
 #include "core/S3dWriter.h"
+#include "render/FileOutput.h"
 
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QSaveFile>
 #include <QStandardPaths>
 
 #include <algorithm>
@@ -28,13 +28,11 @@ bool processRuns(qint64 pid) {
     return ::kill(pid_t(pid), 0) == 0 || errno == EPERM;
 }
 
-bool writeAtomically(const QString& path, const QByteArray& data, QString* error) {
-    QSaveFile file(path);
-    if (file.open(QIODevice::WriteOnly) && file.write(data) == data.size() && file.commit())
-        return true;
-    if (error)
-        *error = QStringLiteral("%1: %2").arg(path, file.errorString());
-    return false;
+bool writeAtomically(const QString& path, std::string_view data, QString* error) {
+    const std::string problem = render::writeFileAtomically(path.toStdString(), data);
+    if (!problem.empty() && error)
+        *error = QString::fromStdString(problem);
+    return problem.empty();
 }
 
 } // namespace
@@ -60,8 +58,8 @@ bool Recovery::write(const Document& document, QString* error) const {
     const QString s3d = ownPath();
     const QString info = s3d.chopped(4) + ".path";
     // The path first: a recovery file is only ever offered with its original's name.
-    return writeAtomically(info, document.filePath().toUtf8(), error) &&
-           writeAtomically(s3d, QByteArray(text.data(), qsizetype(text.size())), error);
+    return writeAtomically(info, document.filePath().toStdString(), error) &&
+           writeAtomically(s3d, text, error);
 }
 
 void Recovery::removeOwn() const {

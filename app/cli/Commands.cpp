@@ -2,9 +2,9 @@
 
 #include "core/S3dReader.h"
 #include "core/S3dWriter.h"
+#include "render/FileOutput.h"
 
 #include <QCommandLineParser>
-#include <QSaveFile>
 
 #include <cstdio>
 
@@ -22,17 +22,9 @@ core::Scene loadScene(const QString& path) {
 }
 
 void saveTextAtomically(const QString& path, const std::string& text) {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        throw InputError(path.toStdString() +
-                         ": cannot write: " + file.errorString().toStdString());
-    if (file.write(text.data(), static_cast<qint64>(text.size())) !=
-        static_cast<qint64>(text.size()))
-        throw InputError(path.toStdString() +
-                         ": write failed: " + file.errorString().toStdString());
-    if (!file.commit())
-        throw InputError(path.toStdString() +
-                         ": saving failed: " + file.errorString().toStdString());
+    if (const std::string problem = render::writeFileAtomically(path.toStdString(), text);
+        !problem.empty())
+        throw InputError(problem);
 }
 
 std::pair<int, int> parseSize(const QString& text, int limit) {
