@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
-project(Patchwork VERSION 0.1.0 LANGUAGES CXX)
+project(Patchwork VERSION 0.2.0 LANGUAGES CXX
+        DESCRIPTION "B-spline surface modeller and exact ray tracer")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -10,8 +11,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(PATCHWORK_BUILD_TESTS "Build the test suite" ON)
-option(PATCHWORK_BUILD_BENCHMARKS "Build the benchmarks in tests/bench" ON)
-option(PATCHWORK_BUILD_GUI "Build the Qt editor (ui/ and the patchwork app)" ON)
+option(PATCHWORK_BUILD_BENCHMARKS "Build the benchmarks in tests/bench (when Google Benchmark is found)" ON)
+option(PATCHWORK_BUILD_GUI "Build the Qt editor (editor/, ui/ and the patchwork app)" ON)
+option(PATCHWORK_FUZZ "Build only core and the s3d reader fuzzer (needs clang)" OFF)
 
 # Warnings apply to our targets only; third-party headers come in as SYSTEM.
 add_library(patchwork_warnings INTERFACE)
@@ -24,18 +26,18 @@ if(PATCHWORK_SANITIZE)
   add_link_options(-fsanitize=${PATCHWORK_SANITIZE})
 endif()
 
+include(cmake/PatchworkLibrary.cmake)
 find_package(glm CONFIG REQUIRED)
 
 # The fuzzing build needs only the core and the fuzzer (clang, no Qt or render libraries).
-option(PATCHWORK_FUZZ "Build only core and the s3d reader fuzzer (needs clang)" OFF)
 if(PATCHWORK_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
-  add_library(patchwork_warnings_dummy INTERFACE)
   add_subdirectory(core)
   add_subdirectory(tests/fuzz)
   return()
 endif()
+
 find_package(embree 3 CONFIG REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)
@@ -48,12 +50,22 @@ foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
   endif()
 endforeach()
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent Test)
+set(qt_components Core Gui)
+if(PATCHWORK_BUILD_GUI)
+  list(APPEND qt_components Widgets OpenGL OpenGLWidgets Concurrent)
+endif()
+if(PATCHWORK_BUILD_TESTS)
+  list(APPEND qt_components Test)
+endif()
+find_package(Qt6 6.4 REQUIRED COMPONENTS ${qt_components})
 qt_standard_project_setup()
 
+# The library direction: core <- io <- render <- editor <- ui <- app.
 add_subdirectory(core)
+add_subdirectory(io)
 add_subdirectory(render)
 if(PATCHWORK_BUILD_GUI)
+  add_subdirectory(editor)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
@@ -62,3 +74,5 @@ if(PATCHWORK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# include(cmake/Install.cmake)

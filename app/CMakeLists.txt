@@ -1,6 +1,7 @@
-# The command line: a thin main over the libraries.
+# The two programs: thin mains over the libraries.
 add_executable(patchwork-cli
   cli/main.cpp
+  cli/Arguments.cpp
   cli/Commands.cpp
   cli/InfoCommand.cpp
   cli/EvalCommand.cpp
@@ -8,7 +9,8 @@ add_executable(patchwork-cli
   cli/ExportCommand.cpp
   cli/CompareCommand.cpp
 )
-target_link_libraries(patchwork-cli PRIVATE patchwork_core patchwork_render Qt6::Core patchwork_warnings)
+target_link_libraries(patchwork-cli PRIVATE patchwork_render patchwork_io Qt6::Core patchwork_warnings)
+target_compile_definitions(patchwork-cli PRIVATE PATCHWORK_VERSION="${PROJECT_VERSION}")
 
 if(PATCHWORK_BUILD_GUI)
   add_executable(patchwork editor/main.cpp)

@@ -1,18 +1,20 @@
-# core: the B-spline model, evaluators, exact edits, scene, s3d I/O, tessellation. GLM only.
-add_library(patchwork_core STATIC
-  BSplineSurface.cpp
-  BasisEvaluator.cpp
-  Camera.cpp
-  DeBoorEvaluator.cpp
-  Evaluator.cpp
-  KnotVector.cpp
-  S3dReader.cpp
-  S3dWriter.cpp
-  Scene.cpp
-  SurfaceEdits.cpp
-  Tessellator.cpp
-)
-target_include_directories(patchwork_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(patchwork_core PUBLIC glm::glm PRIVATE patchwork_warnings)
+# core: the B-spline model, evaluators, exact edits, scene, camera, lighting defaults, s3d
+# text I/O, tessellation. GLM and the standard library only: no Qt, no file-format libraries.
+patchwork_add_library(core
+  SOURCES
+    src/BSplineSurface.cpp
+    src/BasisEvaluator.cpp
+    src/Camera.cpp
+    src/DeBoorEvaluator.cpp
+    src/Error.cpp
+    src/Evaluator.cpp
+    src/KnotVector.cpp
+    src/Lighting.cpp
+    src/S3dReader.cpp
+    src/S3dWriter.cpp
+    src/Scene.cpp
+    src/SurfaceEdits.cpp
+    src/Tessellator.cpp
+  PUBLIC glm::glm)
 target_compile_definitions(patchwork_core PUBLIC GLM_FORCE_XYZW_ONLY)
-set_target_properties(patchwork_core PROPERTIES POSITION_INDEPENDENT_CODE ON AUTOMOC OFF)
+set_target_properties(patchwork_core PROPERTIES AUTOMOC OFF)

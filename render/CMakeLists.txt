@@ -1,22 +1,17 @@
-# render: ray tracing on Embree (direct Newton intersection and tessellation), shading, tiles,
-# image output. Qt Core only (QThreadPool); no widgets, no GL.
-add_library(patchwork_render STATIC
-  BlockingRender.cpp
-  Comparison.cpp
-  FileOutput.cpp
-  HoleCount.cpp
-  ImageOutput.cpp
-  Lighting.cpp
-  MeshExport.cpp
-  NewtonIntersector.cpp
-  PatchPieces.cpp
-  ProgressiveRenderer.cpp
-  RenderScene.cpp
-  RenderSettings.cpp
-  Shading.cpp
-  TileRenderer.cpp
-  TileSchedule.cpp
-)
-target_link_libraries(patchwork_render
-  PUBLIC patchwork_core Qt6::Core
-  PRIVATE embree OpenImageIO::OpenImageIO OpenMeshCore patchwork_warnings)
+# render: the ray tracer. Embree scene (Newton patch pieces, triangles), shading, tiles and
+# passes, blocking and progressive renderers, method comparison. Uses core, io and Qt Core
+# (QThreadPool); no widgets, no GL.
+patchwork_add_library(render
+  SOURCES
+    src/BlockingRender.cpp
+    src/Comparison.cpp
+    src/NewtonIntersector.cpp
+    src/PatchPieces.cpp
+    src/ProgressiveRenderer.cpp
+    src/RenderScene.cpp
+    src/RenderSettings.cpp
+    src/Shading.cpp
+    src/TileRenderer.cpp
+    src/TileSchedule.cpp
+  PUBLIC patchwork_core patchwork_io Qt6::Core
+  PRIVATE embree)

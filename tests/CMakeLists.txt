@@ -1,12 +1,24 @@
 find_package(GTest CONFIG REQUIRED)
 include(GoogleTest)
+
+# Test-only helpers over the ray tracer (hole and acne counting by exhaustive search).
+add_library(patchwork_testsupport STATIC support/HoleCount.cpp support/HoleCount.h support/TempDir.h)
+target_include_directories(patchwork_testsupport PUBLIC support)
+target_link_libraries(patchwork_testsupport PUBLIC patchwork_render PRIVATE patchwork_warnings)
+
 add_subdirectory(core)
+add_subdirectory(io)
 add_subdirectory(render)
 if(PATCHWORK_BUILD_GUI)
   add_subdirectory(ui)
 endif()
 if(PATCHWORK_BUILD_BENCHMARKS)
-  add_subdirectory(bench)
+  find_package(benchmark CONFIG QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "Google Benchmark not found: tests/bench is not built")
+  endif()
 endif()
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
          $<TARGET_FILE:patchwork-cli> ${PROJECT_SOURCE_DIR}/scenes)

@@ -1,21 +1,20 @@
-# ui: the Qt Widgets editor (document, undo commands, viewport, docks, render window).
-add_library(patchwork_ui STATIC
-  CameraControl.cpp
-  CompareDialog.cpp
-  ControlPointModel.cpp
-  Docks.cpp
-  Document.cpp
-  ExportMeshDialog.cpp
-  KnotModel.cpp
-  MainWindow.cpp
-  NewPatchDialog.cpp
-  Picking.cpp
-  Recovery.cpp
-  RenderWindow.cpp
-  Viewport.cpp
-  commands/MoveControlPointsCommand.cpp
-  commands/SetSurfaceCommand.cpp
-)
-target_link_libraries(patchwork_ui
-  PUBLIC patchwork_render Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent
-  PRIVATE patchwork_warnings)
+# ui: the Qt Widgets editor: viewport, docks, render window, dialogs. Widgets call the editor
+# library for every change and read its Document.
+patchwork_add_library(ui
+  SOURCES
+    src/CompareDialog.cpp
+    src/ControlPointModel.cpp
+    src/ControlPointDock.cpp
+    src/DockHelpers.cpp
+    src/HistoryDock.cpp
+    src/KnotDock.cpp
+    src/PropertiesDock.cpp
+    src/SceneDock.cpp
+    src/ExportMeshDialog.cpp
+    src/FileController.cpp
+    src/KnotModel.cpp
+    src/MainWindow.cpp
+    src/NewPatchDialog.cpp
+    src/RenderWindow.cpp
+    src/Viewport.cpp
+  PUBLIC patchwork_editor Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent)

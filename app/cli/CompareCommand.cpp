@@ -1,9 +1,10 @@
 #include "Commands.h"
 
-#include "core/S3dReader.h"
-#include "render/Comparison.h"
+#include "Arguments.h"
 
-#include <QCommandLineParser>
+#include "patchwork/core/S3dReader.h"
+#include "patchwork/render/Comparison.h"
+
 #include <QDir>
 
 #include <cstdio>
@@ -12,51 +13,39 @@
 namespace cli {
 
 int runCompare(const QStringList& args) {
-    QCommandLineParser parser;
-    parser.setApplicationDescription(
-        "Render the scene with every method and evaluator, compare each with a converged "
-        "reference, and write images, difference maps, report.html and report.csv.");
-    parser.addHelpOption();
-    parser.addPositionalArgument("FILE", "s3d scene");
-    parser.addOptions({
+    const QString defaultSize =
+        QStringLiteral("%1x%2").arg(render::kDefaultWidth).arg(render::kDefaultHeight);
+    Arguments arguments("compare",
+                        "Render the scene with every method and evaluator, compare each with a "
+                        "converged reference, and write images, difference maps, report.html "
+                        "and report.csv.");
+    arguments.positional("FILE", "s3d scene");
+    arguments.options({
         {"out", "Folder for the report (created if missing).", "DIR"},
-        {"size", "Image size (default 800x600).", "WxH", "800x600"},
+        {"size", Arguments::withDefault("Image size", defaultSize), "WxH", defaultSize},
         {"threads", "Worker threads (default: one per core).", "N", "0"},
     });
-    if (!parser.parse(QStringList{"compare"} + args))
-        throw UsageError(parser.errorText().toStdString());
-    if (parser.isSet("help")) {
-        std::fputs(qPrintable(parser.helpText()), stdout);
+    if (!arguments.parse(args))
         return kSuccess;
-    }
-    if (parser.positionalArguments().size() != 1)
-        throw UsageError("compare takes exactly one FILE");
-    if (!parser.isSet("out"))
-        throw UsageError("--out DIR is required");
-    const auto [width, height] = parseSize(parser.value("size"), 8192);
-    bool okT = false;
-    const int threads = parser.value("threads").toInt(&okT);
-    if (!okT || threads < 0 || threads > 256)
-        throw UsageError("--threads takes a whole number in 0..256");
-    const QString out = parser.value("out");
+    const QString out = arguments.required("out", "--out DIR");
+    const auto [width, height] = arguments.size("size", 8192);
+    const int threads = arguments.integer("threads", 0, render::kMaxThreads);
     if (!QDir().mkpath(out))
-        throw InputError(out.toStdString() + ": cannot create the folder");
+        throw core::Error::io("cannot create the folder", out.toStdString());
 
     auto scene =
-        std::make_shared<const core::Scene>(loadScene(parser.positionalArguments().front()));
+        std::make_shared<const core::Scene>(loadScene(arguments.file(0)));
     const core::Camera camera = scene->effectiveCamera(double(width) / height);
     const bool terminal = isatty(fileno(stderr));
-    render::ComparisonResult r;
-    try {
-        r = render::runComparison(scene, camera, width, height, threads, out.toStdString(),
-                                  [&](double f, const std::string& step) {
-                                      if (terminal)
-                                          std::fprintf(stderr, "\r%3d%% %-60s", int(f * 100),
-                                                       step.c_str());
-                                  });
-    } catch (const std::runtime_error& e) {
-        throw InputError(e.what());
-    }
+    const auto compared = render::runComparison(
+        scene, camera, width, height, threads, out.toStdString(),
+        [&](double f, const std::string& step) {
+            if (terminal)
+                std::fprintf(stderr, "\r%3d%% %-60s", int(f * 100), step.c_str());
+        });
+    if (!compared)
+        throw compared.error();
+    const render::ComparisonResult& r = *compared;
     if (terminal)
         std::fputs("\n", stderr);
     std::printf("%-40s %4s %9s %8s %9s %8s %9s %10s %8s\n", "variant", "spp", "seconds", "Mrays/s",

@@ -1,74 +1,55 @@
 #include "Commands.h"
 
-#include "core/S3dReader.h"
-#include "core/Text.h"
-#include "render/MeshExport.h"
+#include "Arguments.h"
 
-#include <QCommandLineParser>
+#include "patchwork/core/S3dReader.h"
+#include "patchwork/core/Text.h"
+#include "patchwork/io/MeshExport.h"
+
 
 #include <cstdio>
+#include <limits>
 
 namespace cli {
 
 int runExport(const QStringList& args) {
-    QCommandLineParser parser;
-    parser.setApplicationDescription(
-        "Tessellate the patches (and plain meshes) of a scene and write them as a mesh.");
-    parser.addHelpOption();
-    parser.addPositionalArgument("FILE", "s3d scene");
-    parser.addOptions({
+    const io::ExportOptions defaults;
+    Arguments arguments(
+        "export", "Tessellate the patches (and plain meshes) of a scene and write them as a mesh.");
+    arguments.positional("FILE", "s3d scene");
+    arguments.options({
         {{"o", "output"}, "Mesh to write: .obj, .ply, .stl or .off.", "OUT"},
-        {"tess", "Uniform tessellation: steps per knot span (default 8).", "N"},
+        {"tess",
+         Arguments::withDefault("Uniform tessellation: steps per knot span",
+                                QString::number(defaults.level)),
+         "N"},
         {"tolerance", "Adaptive tessellation to this chordal tolerance (world units).", "E"},
         {"patch", "Export only patch I (0-based index of the T block).", "I"},
-        {"evaluator", "deboor (default) or basis.", "E", "deboor"},
+        evaluatorOption(),
         {"no-normals", "Do not write vertex normals."},
     });
-    if (!parser.parse(QStringList{"export"} + args))
-        throw UsageError(parser.errorText().toStdString());
-    if (parser.isSet("help")) {
-        std::fputs(qPrintable(parser.helpText()), stdout);
+    if (!arguments.parse(args))
         return kSuccess;
+    const std::string output = arguments.required("output", "-o OUT").toStdString();
+    if (arguments.isSet("tess") && arguments.isSet("tolerance"))
+        throw core::Error::usage("give --tess N or --tolerance E, not both", "--tess");
+    io::ExportOptions options;
+    if (arguments.isSet("tess"))
+        options.level = arguments.integer("tess", 1, 1024);
+    if (arguments.isSet("tolerance")) {
+        options.tolerance = arguments.number("tolerance", 0, 1e30);
+        if (!(options.tolerance > 0))
+            throw core::Error::usage("--tolerance takes a number > 0", "--tolerance");
     }
-    if (parser.positionalArguments().size() != 1)
-        throw UsageError("export takes exactly one FILE");
-    if (!parser.isSet("output"))
-        throw UsageError("-o OUT is required");
-    if (parser.isSet("tess") && parser.isSet("tolerance"))
-        throw UsageError("give --tess N or --tolerance E, not both");
-    render::ExportOptions options;
-    bool ok = true;
-    if (parser.isSet("tess")) {
-        options.level = parser.value("tess").toInt(&ok);
-        if (!ok || options.level < 1 || options.level > 1024)
-            throw UsageError("--tess takes a whole number in 1..1024");
-    }
-    if (parser.isSet("tolerance")) {
-        options.tolerance = parser.value("tolerance").toDouble(&ok);
-        if (!ok || !(options.tolerance > 0))
-            throw UsageError("--tolerance takes a number > 0");
-    }
-    if (parser.isSet("patch")) {
-        const int index = parser.value("patch").toInt(&ok);
-        if (!ok || index < 0)
-            throw UsageError("--patch takes a non-negative whole number");
-        options.patches = {index};
-    }
-    const auto evaluator = core::evaluatorFromString(parser.value("evaluator").toStdString());
-    if (!evaluator)
-        throw UsageError("--evaluator must be deboor or basis");
-    options.evaluator = *evaluator;
-    options.normals = !parser.isSet("no-normals");
+    if (arguments.isSet("patch"))
+        options.patches = {arguments.integer("patch", 0, std::numeric_limits<int>::max())};
+    options.evaluator = arguments.evaluator();
+    options.normals = !arguments.isSet("no-normals");
 
-    const core::Scene scene = loadScene(parser.positionalArguments().front());
-    try {
-        const render::ExportReport r =
-            render::exportMesh(scene, options, parser.value("output").toStdString());
-        std::printf("%s: %zu triangles, %zu vertices, largest measured deviation %.3g\n",
-                    qPrintable(parser.value("output")), r.triangles, r.vertices, r.maxDeviation);
-    } catch (const render::ExportError& e) {
-        throw InputError(e.what());
-    }
+    const core::Scene scene = loadScene(arguments.file(0));
+    const io::ExportReport r = io::exportMesh(scene, options, output);
+    std::printf("%s: %zu triangles, %zu vertices, largest measured deviation %.3g\n",
+                output.c_str(), r.triangles, r.vertices, r.maxDeviation);
     return kSuccess;
 }
 

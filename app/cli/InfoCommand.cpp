@@ -1,8 +1,9 @@
 #include "Commands.h"
 
-#include "core/S3dReader.h"
+#include "Arguments.h"
 
-#include <QCommandLineParser>
+#include "patchwork/core/S3dReader.h"
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -118,22 +119,14 @@ void printText(const core::Scene& scene, const QString& path) {
 } // namespace
 
 int runInfo(const QStringList& args) {
-    QCommandLineParser parser;
-    parser.setApplicationDescription("Print a summary of an s3d scene.");
-    parser.addHelpOption();
-    parser.addOption({"json", "Print the summary as one JSON object."});
-    parser.addPositionalArgument("FILE", "s3d file to summarise");
-    if (!parser.parse(QStringList{"info"} + args))
-        throw UsageError(parser.errorText().toStdString());
-    if (parser.isSet("help")) {
-        std::fputs(qPrintable(parser.helpText()), stdout);
+    Arguments arguments("info", "Print a summary of an s3d scene.");
+    arguments.positional("FILE", "s3d file to summarise");
+    arguments.option({"json", "Print the summary as one JSON object."});
+    if (!arguments.parse(args))
         return kSuccess;
-    }
-    if (parser.positionalArguments().size() != 1)
-        throw UsageError("info takes exactly one FILE");
-    const QString path = parser.positionalArguments().front();
+    const QString path = arguments.file(0);
     const core::Scene scene = loadScene(path);
-    if (parser.isSet("json"))
+    if (arguments.isSet("json"))
         std::fputs(QJsonDocument(toJson(scene, path)).toJson(QJsonDocument::Indented).constData(),
                    stdout);
     else

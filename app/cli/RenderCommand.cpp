@@ -1,11 +1,12 @@
 #include "Commands.h"
 
-#include "core/S3dReader.h"
-#include "core/Text.h"
-#include "render/BlockingRender.h"
-#include "render/ImageOutput.h"
+#include "Arguments.h"
 
-#include <QCommandLineParser>
+#include "patchwork/core/S3dReader.h"
+#include "patchwork/core/Text.h"
+#include "patchwork/render/BlockingRender.h"
+#include "patchwork/io/ImageFile.h"
+
 #include <QJsonDocument>
 #include <QJsonObject>
 
@@ -19,28 +20,11 @@ namespace cli {
 
 namespace {
 
-int positiveInt(const QCommandLineParser& p, const QString& name, int lo, int hi) {
-    bool ok = false;
-    const int v = p.value(name).toInt(&ok);
-    if (!ok || v < lo || v > hi)
-        throw UsageError(
-            core::cat("--", name.toStdString(), " takes a whole number in ", lo, "..", hi));
-    return v;
-}
-
-double number(const QCommandLineParser& p, const QString& name, double lo, double hi) {
-    bool ok = false;
-    const double v = p.value(name).toDouble(&ok);
-    if (!ok || !(v >= lo && v <= hi))
-        throw UsageError(core::cat("--", name.toStdString(), " takes a number in ", lo, "..", hi));
-    return v;
-}
-
 // One ray through each pixel centre: distance, patch index, parameters, unit normal.
-std::string writeAov(const std::string& path, const render::RenderScene& scene,
-                     const render::RenderJob& job) {
+void writeAov(const std::string& path, const render::RenderScene& scene,
+              const render::RenderJob& job) {
     const size_t n = size_t(job.width) * job.height;
-    std::vector<render::Channel> ch = {{"Z", std::vector<float>(n)},  {"id", std::vector<float>(n)},
+    std::vector<io::Channel> ch = {{"Z", std::vector<float>(n)},  {"id", std::vector<float>(n)},
                                        {"u", std::vector<float>(n)},  {"v", std::vector<float>(n)},
                                        {"Nx", std::vector<float>(n)}, {"Ny", std::vector<float>(n)},
                                        {"Nz", std::vector<float>(n)}};
@@ -58,61 +42,68 @@ std::string writeAov(const std::string& path, const render::RenderScene& scene,
             for (int k = 0; k < 3; ++k)
                 ch[4 + k].values[i] = hit ? float(hit->normal[k]) : 0.0f;
         }
-    return render::writeExrChannels(path, job.width, job.height, ch);
+    io::writeExrChannels(path, job.width, job.height, ch);
 }
 
 } // namespace
 
 int runRender(const QStringList& args) {
-    QCommandLineParser parser;
-    parser.setApplicationDescription("Ray-trace an s3d scene from its camera.");
-    parser.addHelpOption();
-    parser.addPositionalArgument("FILE", "s3d scene");
-    parser.addOptions({
+    const render::RenderSettings defaults;
+    const auto& geometry = defaults.geometry;
+    const auto number = [](auto v) { return QString::number(v); };
+    Arguments arguments("render", "Ray-trace an s3d scene from its camera.");
+    arguments.positional("FILE", "s3d scene");
+    arguments.options({
         {{"o", "output"}, "Image to write: .png, .exr or .tif.", "OUT"},
-        {"method", "direct (default) or tessellated.", "M", "direct"},
-        {"evaluator", "deboor (default) or basis.", "E", "deboor"},
-        {"size", "Image size (default 800x600).", "WxH", "800x600"},
-        {"spp", "Samples per pixel (default 1).", "N", "1"},
-        {"threads", "Worker threads (default: one per core).", "N", "0"},
-        {"tess", "Tessellation steps per knot span (default 8).", "N", "8"},
-        {"flatness", "Subdivision flatness threshold (default 0.8).", "F", "0.8"},
-        {"max-depth", "Subdivision depth bound (default 4).", "D", "4"},
-        {"tolerance", "Newton tolerance in world units (default: 1e-9 of the scene size).", "T",
-         "0"},
+        {"method",
+         Arguments::withDefault("direct or tessellated",
+                                QString::fromUtf8(render::toString(geometry.method))),
+         "M", QString::fromUtf8(render::toString(geometry.method))},
+        evaluatorOption(),
+        {"size",
+         Arguments::withDefault("Image size", QStringLiteral("%1x%2").arg(render::kDefaultWidth)
+                                                  .arg(render::kDefaultHeight)),
+         "WxH", QStringLiteral("%1x%2").arg(render::kDefaultWidth).arg(render::kDefaultHeight)},
+        {"spp", Arguments::withDefault("Samples per pixel", number(defaults.samplesPerPixel)), "N",
+         number(defaults.samplesPerPixel)},
+        {"threads", "Worker threads (default: one per core).", "N", number(defaults.threads)},
+        {"tess",
+         Arguments::withDefault("Tessellation steps per knot span",
+                                number(geometry.tessellationLevel)),
+         "N", number(geometry.tessellationLevel)},
+        {"flatness",
+         Arguments::withDefault("Subdivision flatness threshold",
+                                number(geometry.subdivision.flatness)),
+         "F", number(geometry.subdivision.flatness)},
+        {"max-depth",
+         Arguments::withDefault("Subdivision depth bound", number(geometry.subdivision.maxDepth)),
+         "D", number(geometry.subdivision.maxDepth)},
+        {"tolerance",
+         QStringLiteral("Newton tolerance in world units (default: %1 of the scene size).")
+             .arg(render::kNewtonToleranceFraction),
+         "T", number(geometry.newtonTolerance)},
         {"aov", "Also write an EXR with Z, id, u, v, Nx, Ny, Nz per pixel centre.", "AOV.exr"},
         {"stats", "Print one JSON object of statistics to stdout."},
     });
-    if (!parser.parse(QStringList{"render"} + args))
-        throw UsageError(parser.errorText().toStdString());
-    if (parser.isSet("help")) {
-        std::fputs(qPrintable(parser.helpText()), stdout);
+    if (!arguments.parse(args))
         return kSuccess;
-    }
-    if (parser.positionalArguments().size() != 1)
-        throw UsageError("render takes exactly one FILE");
-    if (!parser.isSet("output"))
-        throw UsageError("-o OUT is required");
+    const std::string out = arguments.required("output", "-o OUT").toStdString();
 
     render::RenderJob job;
     auto& settings = job.settings;
-    const auto method = render::methodFromString(parser.value("method").toStdString());
-    if (!method)
-        throw UsageError("--method must be direct or tessellated");
-    settings.geometry.method = *method;
-    const auto evaluator = core::evaluatorFromString(parser.value("evaluator").toStdString());
-    if (!evaluator)
-        throw UsageError("--evaluator must be deboor or basis");
-    settings.geometry.evaluator = *evaluator;
-    std::tie(job.width, job.height) = parseSize(parser.value("size"), 16384);
-    settings.samplesPerPixel = positiveInt(parser, "spp", 1, 4096);
-    settings.threads = positiveInt(parser, "threads", 0, 256);
-    settings.geometry.tessellationLevel = positiveInt(parser, "tess", 1, 256);
-    settings.geometry.subdivision.flatness = number(parser, "flatness", -1, 1);
-    settings.geometry.subdivision.maxDepth = positiveInt(parser, "max-depth", 1, 12);
-    settings.geometry.newtonTolerance = number(parser, "tolerance", 0, 1e30);
+    settings.geometry.method = arguments.method();
+    settings.geometry.evaluator = arguments.evaluator();
+    std::tie(job.width, job.height) = arguments.size("size", render::kMaxImageSide);
+    settings.samplesPerPixel = arguments.integer("spp", 1, render::kMaxSamplesPerPixel);
+    settings.threads = arguments.integer("threads", 0, render::kMaxThreads);
+    settings.geometry.tessellationLevel =
+        arguments.integer("tess", 1, render::kMaxTessellationLevel);
+    settings.geometry.subdivision.flatness = arguments.number("flatness", -1, 1);
+    settings.geometry.subdivision.maxDepth =
+        arguments.integer("max-depth", 1, render::kMaxSubdivisionDepth);
+    settings.geometry.newtonTolerance = arguments.number("tolerance", 0, 1e30);
 
-    const QString path = parser.positionalArguments().front();
+    const QString path = arguments.file(0);
     auto scene = std::make_shared<const core::Scene>(loadScene(path));
     job.camera = scene->effectiveCamera(double(job.width) / job.height);
     const render::RenderScene renderScene(scene, settings.geometry);
@@ -124,14 +115,10 @@ int runRender(const QStringList& args) {
     });
     if (terminal)
         std::fputs("\n", stderr);
-    const std::string out = parser.value("output").toStdString();
-    if (const std::string error = render::writeImage(out, result.film); !error.empty())
-        throw InputError(error);
-    if (parser.isSet("aov"))
-        if (const std::string error = writeAov(parser.value("aov").toStdString(), renderScene, job);
-            !error.empty())
-            throw InputError(error);
-    if (parser.isSet("stats")) {
+    io::writeImage(out, render::toImage(result.film));
+    if (arguments.isSet("aov"))
+        writeAov(arguments.value("aov").toStdString(), renderScene, job);
+    if (arguments.isSet("stats")) {
         const auto& s = result.stats;
         QJsonObject o{{"method", QString::fromUtf8(render::toString(settings.geometry.method))},
                       {"evaluator", QString::fromUtf8(core::toString(settings.geometry.evaluator))},

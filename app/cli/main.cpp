@@ -2,6 +2,8 @@
 // error reporting live here.
 #include "Commands.h"
 
+#include "patchwork/core/Error.h"
+
 #include <QCoreApplication>
 
 #include <cstdio>
@@ -26,6 +28,8 @@ void printUsage(FILE* out) {
                "  compare FILE --out DIR [--size WxH] [--threads N]\n"
                "                              compare methods and evaluators: images, report\n"
                "\n"
+               "  --version                   print the version\n"
+               "\n"
                "Run 'patchwork-cli COMMAND --help' for the options of a command.\n"
                "Exit status: 0 success, 1 bad input, 2 bad usage.\n",
                out);
@@ -36,6 +40,7 @@ void printUsage(FILE* out) {
 int main(int argc, char** argv) {
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName("patchwork-cli");
+    QCoreApplication::setApplicationVersion(PATCHWORK_VERSION);
     QStringList args = QCoreApplication::arguments();
     args.removeFirst();
     if (args.isEmpty()) {
@@ -60,17 +65,23 @@ int main(int argc, char** argv) {
             printUsage(stdout);
             return cli::kSuccess;
         }
+        if (command == "--version" || command == "-v") {
+            std::printf("patchwork-cli %s\n", PATCHWORK_VERSION);
+            return cli::kSuccess;
+        }
         std::fprintf(stderr, "patchwork-cli: unknown command '%s'\n\n", qPrintable(command));
         printUsage(stderr);
         return cli::kBadUsage;
-    } catch (const cli::UsageError& e) {
-        std::fprintf(stderr, "patchwork-cli %s: %s\n(see 'patchwork-cli %s --help')\n",
-                     qPrintable(command), e.what(), qPrintable(command));
-        return cli::kBadUsage;
-    } catch (const cli::InputError& e) {
+    } catch (const core::Error& e) {
+        // The one place errors become messages and exit codes.
+        if (e.kind() == core::ErrorKind::Usage) {
+            std::fprintf(stderr, "patchwork-cli %s: %s\n(see 'patchwork-cli %s --help')\n",
+                         qPrintable(command), e.what(), qPrintable(command));
+            return cli::kBadUsage;
+        }
         std::fprintf(stderr, "%s\n", e.what());
         return cli::kBadInput;
-    } catch (const std::exception& e) {
+    } catch (const std::exception& e) { // out of memory and the like
         std::fprintf(stderr, "patchwork-cli: %s\n", e.what());
         return cli::kBadInput;
     }

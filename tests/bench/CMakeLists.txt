@@ -1,5 +1,5 @@
 # Benchmarks: built with the project, run by hand (not part of the test run).
-find_package(benchmark CONFIG REQUIRED)
+
 
 add_executable(evaluator_bench EvaluatorBench.cpp)
 target_link_libraries(evaluator_bench PRIVATE patchwork_core benchmark::benchmark_main

@@ -1,9 +1,9 @@
 // The work of one drag step in the editor on scenes/32-patches.s3d: the move command (merged
 // into the drag's undo step) plus bringing the viewport's display tessellation up to date,
 // against re-tessellating every patch. Runs without a display (the viewport is never shown).
-#include "ui/Document.h"
-#include "ui/Viewport.h"
-#include "ui/commands/MoveControlPointsCommand.h"
+#include "patchwork/editor/Document.h"
+#include "patchwork/ui/Viewport.h"
+#include "patchwork/editor/Editor.h"
 
 #include <QApplication>
 
@@ -11,34 +11,35 @@
 
 namespace {
 
-struct Editor {
-    ui::Document document;
-    ui::Viewport viewport{&document};
-    Editor() {
-        QString error;
-        if (!document.load(PATCHWORK_SCENES_DIR "/32-patches.s3d", &error))
-            throw std::runtime_error(error.toStdString());
+struct Session {
+    editor::Document document;
+    editor::Editor edits{&document};
+    ui::Viewport viewport{&edits};
+    Session() {
+        if (const core::Status loaded = document.load(PATCHWORK_SCENES_DIR "/32-patches.s3d");
+            !loaded)
+            throw loaded.error();
         viewport.displayMeshes();
     }
 };
 
 void BM_DragStep(benchmark::State& state) {
-    Editor editor;
+    Session editor;
     const auto& patch = editor.document.scene().patches[13];
-    const ui::ControlPointRef ref{patch.id, 1, 2};
+    const editor::ControlPointRef ref{patch.id, 1, 2};
     const glm::dvec3 start = patch.surface.point(1, 2);
     double dz = 0;
     for (auto _ : state) {
         dz += 1e-3;
-        editor.document.undoStack()->push(new ui::MoveControlPointsCommand(
-            &editor.document, {ref}, {start}, {start + glm::dvec3(0, 0, dz)}, /*dragId=*/7));
+        (void)editor.edits.moveControlPoints({ref}, {start}, {start + glm::dvec3(0, 0, dz)},
+                                             /*dragId=*/7);
         benchmark::DoNotOptimize(editor.viewport.displayMeshes().size());
     }
-    state.counters["undo_steps"] = editor.document.undoStack()->count(); // 1: one drag
+    state.counters["undo_steps"] = editor.document.historyCount(); // 1: one drag
 }
 
 void BM_RetessellateAll(benchmark::State& state) {
-    Editor editor;
+    Session editor;
     int steps = 8;
     for (auto _ : state) {
         steps = steps == 8 ? 9 : 8; // a level change marks every patch dirty

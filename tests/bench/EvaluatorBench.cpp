@@ -1,7 +1,7 @@
 // ns per evaluation of point + both partials: de Boor vs basis functions (vs Open CASCADE's
 // Geom_BSplineSurface::D1 when installed), bicubic and degree 5 on an 8 x 8 net with
 // non-uniform knots, for random and for coherent (scan-line) parameters.
-#include "core/Evaluator.h"
+#include "patchwork/core/Evaluator.h"
 
 #include <benchmark/benchmark.h>
 

@@ -1,8 +1,8 @@
 // Rays per second of the direct and tessellated methods on scenes/two-patches.s3d at 800x600
 // with shadows, 1 and 2 threads, and the time to build the Embree scene for each method.
-#include "core/S3dReader.h"
-#include "render/BlockingRender.h"
-#include "render/RenderScene.h"
+#include "patchwork/core/S3dReader.h"
+#include "patchwork/render/BlockingRender.h"
+#include "patchwork/render/RenderScene.h"
 
 #include <benchmark/benchmark.h>
 

@@ -1,6 +1,6 @@
 // The camera model of s3d.md: rays and the matching OpenGL projection see the same picture.
-#include "core/Bounds.h"
-#include "core/Camera.h"
+#include "patchwork/core/Bounds.h"
+#include "patchwork/core/Camera.h"
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>

@@ -1,8 +1,8 @@
 // Knot insertion, degree elevation and region extraction leave the surface unchanged.
 #include "TestSurfaces.h"
 
-#include "core/Bounds.h"
-#include "core/SurfaceEdits.h"
+#include "patchwork/core/Bounds.h"
+#include "patchwork/core/SurfaceEdits.h"
 
 #include <gtest/gtest.h>
 
@@ -53,15 +53,15 @@ TEST(KnotInsertion, UpToFullMultiplicityAtAnExistingKnot) {
     const BSplineSurface r = insertKnot(s, ParamDir::U, t, 3 - have);
     EXPECT_EQ(multiplicity(r.knots(ParamDir::U), t), 3);
     EXPECT_LT(maxDeviation(s, r, rng), 1e-13);
-    EXPECT_THROW(insertKnot(r, ParamDir::U, t), EditRefused);
+    EXPECT_THROW(insertKnot(r, ParamDir::U, t), core::Error);
 }
 
 TEST(KnotInsertion, RefusesOutsideTheDomain) {
     std::mt19937 rng(13);
     const BSplineSurface s = randomSurface(rng, 2, 2);
     const auto [lo, hi] = s.domain(ParamDir::V);
-    EXPECT_THROW(insertKnot(s, ParamDir::V, hi + 1), EditRefused);
-    EXPECT_THROW(insertKnot(s, ParamDir::V, lo - 1), EditRefused);
+    EXPECT_THROW(insertKnot(s, ParamDir::V, hi + 1), core::Error);
+    EXPECT_THROW(insertKnot(s, ParamDir::V, lo - 1), core::Error);
 }
 
 TEST(DegreeElevation, LeavesTheSurfaceUnchanged) {
@@ -87,7 +87,7 @@ TEST(DegreeElevation, LeavesTheSurfaceUnchanged) {
 TEST(DegreeElevation, RefusedAtTheMaximumDegree) {
     std::mt19937 rng(15);
     const BSplineSurface s = randomSurface(rng, kMaxDegree, 2);
-    EXPECT_THROW(elevateDegree(s, ParamDir::U), EditRefused);
+    EXPECT_THROW(elevateDegree(s, ParamDir::U), core::Error);
     EXPECT_NO_THROW(elevateDegree(s, ParamDir::V));
 }
 

@@ -2,7 +2,7 @@
 // finite differences, each other, and the Bernstein formula.
 #include "TestSurfaces.h"
 
-#include "core/Evaluator.h"
+#include "patchwork/core/Evaluator.h"
 
 #include <gtest/gtest.h>
 

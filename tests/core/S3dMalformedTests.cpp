@@ -1,6 +1,6 @@
 // Malformed s3d input: each is rejected with the right line number and a message naming the
 // problem; none loads half a scene or crashes.
-#include "core/S3dReader.h"
+#include "patchwork/core/S3dReader.h"
 
 #include <gtest/gtest.h>
 
@@ -83,7 +83,7 @@ TEST(S3dMalformed, EachInputIsRejectedAtTheRightLine) {
         try {
             readS3d(m.text, "bad.s3d");
             ADD_FAILURE() << "accepted: " << m.name;
-        } catch (const S3dError& e) {
+        } catch (const core::Error& e) {
             EXPECT_EQ(e.file(), "bad.s3d");
             EXPECT_EQ(e.line(), m.line) << e.what();
             EXPECT_NE(e.message().find(m.fragment), std::string::npos) << e.what();
@@ -97,7 +97,7 @@ TEST(S3dMalformed, MissingFileIsReportedByName) {
     try {
         readS3dFile("/nonexistent/scene.s3d");
         FAIL();
-    } catch (const S3dError& e) {
+    } catch (const core::Error& e) {
         EXPECT_NE(std::string(e.what()).find("/nonexistent/scene.s3d"), std::string::npos);
     }
 }
@@ -105,10 +105,10 @@ TEST(S3dMalformed, MissingFileIsReportedByName) {
 TEST(S3dMalformed, OverlongLineIsRefusedNotAllocated) {
     std::string text = "d 1 1 1 #";
     text.append(kMaxLineLength, 'x');
-    EXPECT_THROW(readS3d(text, "long.s3d"), S3dError);
+    EXPECT_THROW(readS3d(text, "long.s3d"), core::Error);
 }
 
 TEST(S3dMalformed, HugeHeaderCountsAreRefused) {
-    EXPECT_THROW(readS3d("M 2000000000 1 0\n", "huge.s3d"), S3dError);
-    EXPECT_THROW(readS3d("T 1 1 0\nc 100000 100000 0\n", "huge.s3d"), S3dError);
+    EXPECT_THROW(readS3d("M 2000000000 1 0\n", "huge.s3d"), core::Error);
+    EXPECT_THROW(readS3d("T 1 1 0\nc 100000 100000 0\n", "huge.s3d"), core::Error);
 }

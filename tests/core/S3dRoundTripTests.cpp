@@ -1,6 +1,6 @@
 // read(write(s)) == s bit for bit, and write(read(f)) is a fixed point, for every scene.
-#include "core/S3dReader.h"
-#include "core/S3dWriter.h"
+#include "patchwork/core/S3dReader.h"
+#include "patchwork/core/S3dWriter.h"
 
 #include <gtest/gtest.h>
 

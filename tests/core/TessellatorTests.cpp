@@ -1,6 +1,6 @@
 #include "TestSurfaces.h"
 
-#include "core/Tessellator.h"
+#include "patchwork/core/Tessellator.h"
 
 #include <gtest/gtest.h>
 
@@ -44,7 +44,7 @@ TEST(Tessellator, TrianglesFaceTheNormalSide) {
     }
 }
 
-#include "core/S3dReader.h"
+#include "patchwork/core/S3dReader.h"
 
 #include <filesystem>
 #include <map>

@@ -1,7 +1,7 @@
 #pragma once
 // Random and analytic surfaces for property tests.
-#include "core/BSplineSurface.h"
-#include "core/Evaluator.h"
+#include "patchwork/core/BSplineSurface.h"
+#include "patchwork/core/Evaluator.h"
 
 #include <glm/geometric.hpp>
 

@@ -1,5 +1,5 @@
 // Every validation failure is detected with its own code and a readable message.
-#include "core/BSplineSurface.h"
+#include "patchwork/core/BSplineSurface.h"
 
 #include <gtest/gtest.h>
 
@@ -24,7 +24,7 @@ void expectError(const SurfaceData& d, SurfaceErrorCode code, const std::string&
     ASSERT_TRUE(error.has_value()) << "expected " << fragment;
     EXPECT_EQ(error->code, code) << error->message;
     EXPECT_NE(error->message.find(fragment), std::string::npos) << error->message;
-    EXPECT_THROW(BSplineSurface{d}, InvalidSurface);
+    EXPECT_THROW(BSplineSurface{d}, core::Error);
 }
 
 } // namespace
@@ -135,8 +135,8 @@ TEST(Validation, NonFiniteValues) {
 
 TEST(Validation, EditsKeepTheSurfaceValid) {
     BSplineSurface s;
-    EXPECT_THROW(s.setPoint(0, 0, {0, NAN, 0}), InvalidSurface);
-    EXPECT_THROW(s.setWeight(1, 1, 0.0), InvalidSurface);
+    EXPECT_THROW(s.setPoint(0, 0, {0, NAN, 0}), core::Error);
+    EXPECT_THROW(s.setWeight(1, 1, 0.0), core::Error);
     EXPECT_FALSE(s.isRational());
     s.setWeight(1, 1, 2.0);
     EXPECT_TRUE(s.isRational());

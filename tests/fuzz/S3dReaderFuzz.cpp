@@ -1,8 +1,8 @@
-// libFuzzer target for the s3d reader: any input either loads or is reported with an S3dError;
+// libFuzzer target for the s3d reader: any input either loads or is reported with an core::Error;
 // what loads writes back and reads again to the same scene; loaded patches evaluate.
-#include "core/Evaluator.h"
-#include "core/S3dReader.h"
-#include "core/S3dWriter.h"
+#include "patchwork/core/Evaluator.h"
+#include "patchwork/core/S3dReader.h"
+#include "patchwork/core/S3dWriter.h"
 
 #include <cstdint>
 #include <cstdlib>
@@ -25,7 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                     (void)core::evaluateDeBoor(p.surface, uu, vv);
                     (void)core::evaluateBasis(p.surface, uu, vv);
                 }
-    } catch (const core::S3dError&) {
+    } catch (const core::Error&) {
         // rejected with a message: fine
     }
     return 0;

@@ -1,6 +1,9 @@
 #include "RenderTestSupport.h"
+#include "TempDir.h"
 
-#include "render/Comparison.h"
+#include "patchwork/io/ImageFile.h"
+
+#include "patchwork/render/Comparison.h"
 
 #include <gtest/gtest.h>
 
@@ -16,14 +19,15 @@ using namespace render_test;
 
 TEST(Comparison, ReportOnASmallImageHasEveryRowWithFiniteNumbers) {
     const auto scene = loadScene("two-patches.s3d");
-    const auto dir = std::filesystem::temp_directory_path() / "patchwork-compare-test";
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
+    const test_support::TempDir temp;
+    const std::filesystem::path dir = temp.path();
     const core::Camera camera = scene->effectiveCamera(64.0 / 48.0);
     std::vector<double> fractions;
-    const ComparisonResult r =
+    const auto compared =
         runComparison(scene, camera, 64, 48, 2, dir.string(),
                       [&](double f, const std::string&) { fractions.push_back(f); });
+    ASSERT_TRUE(compared.ok());
+    const ComparisonResult& r = *compared;
     ASSERT_EQ(r.rows.size(), standardVariants(2).size());
     EXPECT_EQ(r.rows.size(), 8u);
     EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
@@ -38,10 +42,15 @@ TEST(Comparison, ReportOnASmallImageHasEveryRowWithFiniteNumbers) {
         EXPECT_TRUE(std::filesystem::exists(dir / row.image));
         EXPECT_TRUE(std::filesystem::exists(dir / row.heatMap));
     }
-    // The reference differs from itself by zero.
-    EXPECT_EQ(r.reference.difference.rmse, 0.0);
-    EXPECT_EQ(r.reference.difference.visiblePercent, 0.0);
-    EXPECT_TRUE(std::isinf(r.reference.difference.psnr));
+    // The numbers in the report are those of the images on disk: read both back and compare.
+    const io::Rgb8Image reference = io::readRgb8((dir / r.reference.image).string());
+    for (const ComparisonRow& row : r.rows) {
+        const io::Rgb8Image image = io::readRgb8((dir / row.image).string());
+        ASSERT_EQ(image.rgb.size(), reference.rgb.size());
+        EXPECT_DOUBLE_EQ(compareImages(image.rgb, reference.rgb).rmse, row.difference.rmse)
+            << row.variant.name;
+    }
+
     // The CSV has a header, one line per variant and the reference; the HTML embeds images.
     std::ifstream csv(dir / "report.csv");
     std::string line;
@@ -56,7 +65,18 @@ TEST(Comparison, ReportOnASmallImageHasEveryRowWithFiniteNumbers) {
     EXPECT_NE(text.str().find("data:image/png;base64,"), std::string::npos);
     for (const ComparisonRow& row : r.rows)
         EXPECT_NE(text.str().find(row.variant.label), std::string::npos);
-    std::filesystem::remove_all(dir);
+}
+
+TEST(Comparison, CancelledRunSaysSoAndWritesNoReport) {
+    const auto scene = loadScene("two-patches.s3d");
+    const test_support::TempDir dir;
+    const std::atomic<bool> cancel{true};
+    const auto compared = runComparison(scene, scene->effectiveCamera(4.0 / 3.0), 32, 24, 1,
+                                        dir.path().string(), {}, &cancel);
+    ASSERT_FALSE(compared.ok());
+    EXPECT_EQ(compared.error().kind(), core::ErrorKind::Cancelled);
+    for (const auto& name : dir.entries())
+        EXPECT_EQ(name.find("report"), std::string::npos) << name;
 }
 
 TEST(Comparison, ImageDifferenceMetrics) {

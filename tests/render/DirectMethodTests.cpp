@@ -2,8 +2,8 @@
 // tessellated method.
 #include "RenderTestSupport.h"
 
-#include "render/NewtonIntersector.h"
-#include "render/PatchPieces.h"
+#include "patchwork/render/NewtonIntersector.h"
+#include "patchwork/render/PatchPieces.h"
 
 #include <glm/geometric.hpp>
 

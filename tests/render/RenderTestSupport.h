@@ -1,7 +1,7 @@
 #pragma once
-#include "core/S3dReader.h"
-#include "render/BlockingRender.h"
-#include "render/RenderScene.h"
+#include "patchwork/core/S3dReader.h"
+#include "patchwork/render/BlockingRender.h"
+#include "patchwork/render/RenderScene.h"
 
 #include <algorithm>
 #include <limits>

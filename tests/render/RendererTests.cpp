@@ -1,9 +1,11 @@
 // Threads, tiles, passes, cancellation, and well-defined pixels.
 #include "RenderTestSupport.h"
 
-#include "render/ImageOutput.h"
-#include "render/ProgressiveRenderer.h"
-#include "render/TileSchedule.h"
+#include "TempDir.h"
+
+#include "patchwork/io/ImageFile.h"
+#include "patchwork/render/ProgressiveRenderer.h"
+#include "patchwork/render/TileSchedule.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -163,12 +165,11 @@ TEST(ImageOutput, PngExrTiffReadBack) {
     const auto scene = loadScene("two-patches.s3d");
     const RenderScene rs(scene, {});
     const RenderResult r = renderBlocking(rs, smallJob(*scene));
-    const auto dir = std::filesystem::temp_directory_path() / "patchwork-image-test";
-    std::filesystem::create_directories(dir);
-    const auto expected = toSrgb8(r.film);
+    const test_support::TempDir dir;
+    const auto expected = io::toSrgb8(toImage(r.film));
     for (const char* name : {"out.png", "out.exr", "out.tif"}) {
-        const std::string path = (dir / name).string();
-        ASSERT_EQ(writeImage(path, r.film), "");
+        const std::string path = dir.file(name);
+        io::writeImage(path, toImage(r.film));
         auto in = OIIO::ImageInput::open(path);
         ASSERT_TRUE(in) << path;
         const OIIO::ImageSpec& spec = in->spec();
@@ -179,22 +180,32 @@ TEST(ImageOutput, PngExrTiffReadBack) {
         double worst = 0;
         for (size_t i = 0; i < expected.size(); ++i) {
             const double value = std::string(name).ends_with(".exr")
-                                     ? linearToSrgb(pixels[i]) * 255.0
+                                     ? core::linearToSrgb(pixels[i]) * 255.0
                                      : pixels[i] * 255.0;
             worst = std::max(worst, std::abs(value - expected[i]));
         }
         EXPECT_LT(worst, 1.0) << name; // EXR is half precision; PNG/TIFF are exact to rounding
     }
-    std::filesystem::remove_all(dir);
+    EXPECT_EQ(dir.entries(), (std::vector<std::string>{"out.exr", "out.png", "out.tif"}));
 }
 
 TEST(ImageOutput, UnwritablePathIsReportedAndLeavesNothing) {
     const auto scene = loadScene("two-patches.s3d");
     const RenderScene rs(scene, {});
     const RenderResult r = renderBlocking(rs, smallJob(*scene));
-    const std::string error = writeImage("/nonexistent/dir/out.png", r.film);
-    EXPECT_NE(error.find("/nonexistent/dir/out.png"), std::string::npos) << error;
-    EXPECT_NE(writeImage("/tmp/out.bmpx", r.film), "");
+    const test_support::TempDir dir;
+    // The target exists as a directory: the rename fails after the image was written.
+    std::filesystem::create_directory(dir.file("out.png"));
+    try {
+        io::writeImage(dir.file("out.png"), toImage(r.film));
+        FAIL() << "no error";
+    } catch (const core::Error& e) {
+        EXPECT_EQ(e.file(), dir.file("out.png"));
+    }
+    EXPECT_THROW(io::writeImage(dir.file("missing/out.png"), toImage(r.film)), core::Error);
+    EXPECT_THROW(io::writeImage(dir.file("out.bmpx"), toImage(r.film)), core::Error);
+    // Only the directory we made: no temporary, no partial image.
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"out.png"});
 }
 
 TEST(ProgressiveRenderer, ThousandEditsWhileRenderingShowOnlyCurrentTiles) {

@@ -2,8 +2,8 @@
 // shadow acne on a convex surface, no NaN or black speckle on degenerate patches.
 #include "RenderTestSupport.h"
 
-#include "render/HoleCount.h"
-#include "render/ImageOutput.h"
+#include "HoleCount.h"
+#include "patchwork/io/ImageFile.h"
 
 #include <gtest/gtest.h>
 
@@ -80,7 +80,7 @@ TEST(Degenerate, NoNanAndNoBlackSpeckle) {
         job.camera = scene->effectiveCamera(double(kWidth) / kHeight);
         const RenderResult r = renderBlocking(rs, job);
         const auto mask = coverage(rs, job.camera, kWidth, kHeight);
-        const auto rgb = toSrgb8(r.film);
+        const auto rgb = io::toSrgb8(toImage(r.film));
         auto luminance = [&](int x, int y) {
             const size_t i = (size_t(y) * kWidth + x) * 3;
             return (rgb[i] + rgb[i + 1] + rgb[i + 2]) / (3.0 * 255.0);

@@ -1,20 +1,22 @@
 // The editor driven for real: QTest mouse events on the GL viewport, pixel read-backs, the
 // docks' models, undo/redo, files. Runs under Xvfb (xcb), not offscreen (see ecosystem.md).
-#include "ui/CameraControl.h"
-#include "ui/CompareDialog.h"
-#include "ui/ControlPointModel.h"
-#include "ui/Docks.h"
-#include "ui/Document.h"
-#include "ui/MainWindow.h"
-#include "ui/Picking.h"
-#include "ui/RenderWindow.h"
-#include "ui/Viewport.h"
-#include "ui/commands/MoveControlPointsCommand.h"
-#include "ui/commands/SetSurfaceCommand.h"
+#include "patchwork/editor/CameraControl.h"
+#include "patchwork/ui/CompareDialog.h"
+#include "patchwork/ui/ControlPointModel.h"
+#include "patchwork/ui/KnotDock.h"
+#include "patchwork/ui/PropertiesDock.h"
+#include "patchwork/ui/SceneDock.h"
+#include "patchwork/ui/ControlPointDock.h"
+#include "patchwork/editor/Document.h"
+#include "patchwork/ui/MainWindow.h"
+#include "patchwork/editor/Picking.h"
+#include "patchwork/ui/RenderWindow.h"
+#include "patchwork/ui/Viewport.h"
+#include "patchwork/editor/Editor.h"
 
-#include "core/S3dReader.h"
-#include "render/Lighting.h"
-#include "render/RenderScene.h"
+#include "patchwork/core/S3dReader.h"
+#include "patchwork/core/Lighting.h"
+#include "patchwork/render/RenderScene.h"
 
 #include <QAbstractItemModel>
 #include <QDoubleSpinBox>
@@ -35,6 +37,7 @@
 #include <random>
 
 using namespace ui;
+using namespace editor;
 
 namespace {
 
@@ -42,10 +45,10 @@ const QString kScenes = QStringLiteral(PATCHWORK_SCENES_DIR);
 
 QRgb backgroundPixel() {
     auto channel = [](double linear) {
-        return int(std::lround(render::linearToSrgb(linear) * 255));
+        return int(std::lround(core::linearToSrgb(linear) * 255));
     };
-    return qRgb(channel(render::kBackground.x), channel(render::kBackground.y),
-                channel(render::kBackground.z));
+    return qRgb(channel(core::kBackground.x), channel(core::kBackground.y),
+                channel(core::kBackground.z));
 }
 
 bool isBackground(QRgb p) {
@@ -80,6 +83,7 @@ public:
 private:
     std::unique_ptr<MainWindow> m_window;
     Document* doc() { return m_window->document(); }
+    Editor* edits() { return m_window->editor(); }
     Viewport* view() { return m_window->viewport(); }
 
     void openDemo(const QString& name = "two-patches.s3d") {
@@ -99,7 +103,7 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
     }
     void cleanup() {
-        doc()->undoStack()->setClean(); // no "unsaved changes" question on close
+        doc()->markClean(); // no "unsaved changes" question on close
         m_window.reset();
     }
 
@@ -127,7 +131,7 @@ private slots:
         const glm::dvec3 before = patch.surface.point(2, 1);
         const QPoint start = windowPosition(before).toPoint();
         const QPoint end = start + QPoint(40, -25);
-        const int undoBefore = doc()->undoStack()->count();
+        const int undoBefore = doc()->historyCount();
         QTest::mousePress(view(), Qt::LeftButton, Qt::NoModifier, start);
         for (int k = 1; k <= 5; ++k)
             QTest::mouseMove(view(), start + (end - start) * k / 5);
@@ -140,11 +144,11 @@ private slots:
         const glm::dvec3 after = doc()->patch(id)->surface.point(2, 1);
         QVERIFY2(glm::length(after - expected) < 1e-9,
                  qPrintable(QString("moved to %1 %2 %3").arg(after.x).arg(after.y).arg(after.z)));
-        QCOMPARE(doc()->undoStack()->count(), undoBefore + 1); // the whole drag: one step
+        QCOMPARE(doc()->historyCount(), undoBefore + 1); // the whole drag: one step
         QVERIFY(doc()->isModified());
-        doc()->undoStack()->undo();
+        doc()->undo();
         QCOMPARE(doc()->patch(id)->surface.point(2, 1), before); // exactly
-        doc()->undoStack()->redo();
+        doc()->redo();
         QCOMPARE(doc()->patch(id)->surface.point(2, 1), after);
         // The viewport redraws the moved surface: its pixels differ from before the drag.
     }
@@ -174,18 +178,18 @@ private slots:
         QTableView* table = m_window->knotDock()->table(core::ParamDir::U);
         QAbstractItemModel* model = table->model();
         QSignalSpy refused(doc(), &Document::editRefused);
-        const int steps = doc()->undoStack()->count();
+        const int steps = doc()->historyCount();
         // Knot 4 of u is 0.25; 0.9 would make the vector decrease.
         QVERIFY(!model->setData(model->index(4, 1), "0.9", Qt::EditRole));
         QVERIFY(!model->setData(model->index(5, 1), "abc", Qt::EditRole));
         QCOMPARE(refused.count(), 2);
         QVERIFY(refused.first().first().toString().contains("decreases"));
         QVERIFY(doc()->patch(patch.id)->surface == before);
-        QCOMPARE(doc()->undoStack()->count(), steps);
+        QCOMPARE(doc()->historyCount(), steps);
         // A valid edit goes through as one step.
         QVERIFY(model->setData(model->index(4, 1), "0.3", Qt::EditRole));
         QCOMPARE(doc()->patch(patch.id)->surface.knots(core::ParamDir::U)[4], 0.3);
-        QCOMPARE(doc()->undoStack()->count(), steps + 1);
+        QCOMPARE(doc()->historyCount(), steps + 1);
     }
 
     void typingTextIntoACoordinateIsRefused() {
@@ -200,7 +204,7 @@ private slots:
         QVERIFY(doc()->patch(patch.id)->surface == before);
         QVERIFY(model->setData(model->index(3, ControlPointModel::Z), "0.75", Qt::EditRole));
         QCOMPARE(doc()->patch(patch.id)->surface.point(3, 0).z, 0.75);
-        doc()->undoStack()->undo();
+        doc()->undo();
         QVERIFY(doc()->patch(patch.id)->surface == before);
     }
 
@@ -225,9 +229,9 @@ private slots:
                                          core::evaluateDeBoor(after, u, v).position);
             QVERIFY2(d < 1e-12, qPrintable(QString::number(d)));
         }
-        QCOMPARE(doc()->undoStack()->undoText(), QString("Raise degree u to 4"));
-        doc()->undoStack()->undo();
-        doc()->undoStack()->undo();
+        QCOMPARE(doc()->undoText(), QString("Raise degree u to 4"));
+        doc()->undo();
+        doc()->undo();
         QVERIFY(doc()->patch(id)->surface == before);
     }
 
@@ -245,7 +249,7 @@ private slots:
         QVERIFY(doc()->patch(patch.id)->surface == before);
         m_window->propertiesDock()->setDegrees(2, 4);
         QCOMPARE(doc()->patch(patch.id)->surface.degree(core::ParamDir::V), 4);
-        QCOMPARE(doc()->undoStack()->undoText(), QString("Set degrees to 2 x 4"));
+        QCOMPARE(doc()->undoText(), QString("Set degrees to 2 x 4"));
     }
 
     void openSaveReopenGivesTheSameScene() {
@@ -432,15 +436,14 @@ private slots:
     void autosaveAndRecoveryAfterACrashLoseNothing() {
         openDemo();
         const QString original = doc()->filePath();
-        QVERIFY(!m_window->autosave()); // nothing unsaved: nothing written
-        QVERIFY(!QFile::exists(m_window->recovery().ownPath()));
+        QVERIFY(!m_window->files()->autosave()); // nothing unsaved: nothing written
+        QVERIFY(!QFile::exists(m_window->files()->recovery().ownPath()));
         const auto& patch = doc()->scene().patches[0];
         const glm::dvec3 p = patch.surface.point(1, 1);
-        doc()->undoStack()->push(new MoveControlPointsCommand(doc(), {{patch.id, 1, 1}}, {p},
-                                                              {p + glm::dvec3(0, 0, 0.3)}));
+        QVERIFY(edits()->moveControlPoints({{patch.id, 1, 1}}, {p}, {p + glm::dvec3(0, 0, 0.3)}).ok());
         const core::Scene edited = doc()->scene();
-        QVERIFY(m_window->autosave());
-        const QString own = m_window->recovery().ownPath();
+        QVERIFY(m_window->files()->autosave());
+        const QString own = m_window->files()->recovery().ownPath();
         QVERIFY(QFile::exists(own));
         // A crash: the process is gone, its files stay (here: renamed to a pid that cannot run).
         const QString dead = QFileInfo(own).dir().filePath("recovery-999999999.s3d");
@@ -450,35 +453,35 @@ private slots:
         QVERIFY(QFile::rename(own.chopped(4) + ".path", dead.chopped(4) + ".path"));
         m_window.reset();
         m_window = std::make_unique<MainWindow>();
-        QCOMPARE(m_window->recovery().orphans().size(), size_t(1));
+        QCOMPARE(m_window->files()->recovery().orphans().size(), size_t(1));
         QVERIFY(m_window->offerRecovery(MainWindow::RecoveryAnswer::Restore));
         QVERIFY(doc()->isModified()); // restored work is unsaved until the user saves it
         QCOMPARE(doc()->filePath(), original);
         QVERIFY(doc()->scene().patches == edited.patches);
         QVERIFY(!QFile::exists(dead));
-        QVERIFY(m_window->recovery().orphans().empty());
+        QVERIFY(m_window->files()->recovery().orphans().empty());
         // Saving (here to a copy) makes it clean and removes the recovery file.
         QTemporaryDir dir;
         QVERIFY(m_window->saveTo(dir.filePath("saved.s3d")));
         QVERIFY(!doc()->isModified());
-        QVERIFY(!QFile::exists(m_window->recovery().ownPath()));
+        QVERIFY(!QFile::exists(m_window->files()->recovery().ownPath()));
     }
 
     void newPatchDeleteAndUndo() {
         openDemo();
         const size_t n = doc()->scene().patches.size();
-        core::PatchObject p;
-        p.name = "Extra";
-        doc()->undoStack()->push(new AddPatchCommand(doc(), int(n), p, "New Extra"));
+        const auto added = edits()->addPatch(core::BSplineSurface{}, "Extra");
+        QVERIFY(added.ok());
         QCOMPARE(doc()->scene().patches.size(), n + 1);
-        const core::ObjectId id = doc()->scene().patches.back().id;
+        const core::ObjectId id = *added;
+        QCOMPARE(doc()->scene().patches.back().id, id);
         doc()->setCurrentPatch(id);
         m_window->deleteSelection();
         QCOMPARE(doc()->scene().patches.size(), n);
-        doc()->undoStack()->undo();
+        doc()->undo();
         QCOMPARE(doc()->scene().patches.size(), n + 1);
         QCOMPARE(doc()->scene().patches.back().name, std::string("Extra"));
-        doc()->undoStack()->undo();
+        doc()->undo();
         QCOMPARE(doc()->scene().patches.size(), n);
     }
 };

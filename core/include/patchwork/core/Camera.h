@@ -1,0 +1,50 @@
+#pragma once
+// The pinhole camera of docs/s3d.md, shared by the viewport, the ray tracer and every tool.
+#include "patchwork/core/Error.h"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include <optional>
+#include <string>
+
+namespace core {
+
+struct Bounds;
+
+struct Ray {
+    glm::dvec3 origin;
+    glm::dvec3 direction; // unit length
+};
+
+struct Camera {
+    glm::dvec3 eye{0.0, -5.0, 0.0};
+    glm::dvec3 target{0.0, 0.0, 0.0};
+    glm::dvec3 up{0.0, 0.0, 1.0};
+    double fovyDegrees = 40.0;
+
+    bool operator==(const Camera&) const = default;
+
+    // Orthonormal frame: forward f, right r = f x up, true up u = r x f.
+    glm::dvec3 forward() const;
+    glm::dvec3 right() const;
+    glm::dvec3 trueUp() const;
+
+    // The primary ray through continuous image position (x, y): x to the right, y down from the
+    // top, pixel centres at +0.5, image width x height pixels.
+    Ray ray(double x, double y, int width, int height) const;
+
+    // The matching OpenGL matrices (right-handed view, perspective with this fovy).
+    glm::dmat4 viewMatrix() const;
+    glm::dmat4 projectionMatrix(double aspect, double zNear, double zFar) const;
+
+    // Why this camera cannot be used, or nullopt: fovy outside (0, 180), eye == target, up
+    // parallel to the view direction, non-finite values.
+    std::optional<Error> problem() const;
+};
+
+// A camera looking at the whole box from the front-right, above, with vertical fovy, so the
+// box's bounding sphere fits the view at the given aspect ratio.
+Camera frameBounds(const Bounds& bounds, double fovyDegrees, double aspect);
+
+} // namespace core

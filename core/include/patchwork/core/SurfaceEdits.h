@@ -1,0 +1,29 @@
+#pragma once
+// Exact edits: the surface after each is the same point set with the same parametrisation
+// (up to rounding); only its representation changes.
+#include "patchwork/core/BSplineSurface.h"
+#include "patchwork/core/Error.h"
+
+
+namespace core {
+
+// An edit impossible for the given surface throws core::Error of kind Refused (the reason is
+// for the user).
+
+// Boehm knot insertion of `t` `times` times along `dir`. Refused when t lies outside the domain
+// or the resulting multiplicity would exceed the degree.
+BSplineSurface insertKnot(const BSplineSurface& surface, ParamDir dir, double t, int times = 1);
+
+// Exact degree elevation by one along `dir` (Piegl & Tiller A5.9). An unclamped knot vector is
+// first clamped to the domain, so the result is clamped along `dir`. Refused at kMaxDegree.
+BSplineSurface elevateDegree(const BSplineSurface& surface, ParamDir dir);
+
+// The control net of the piece over [u0,u1] x [v0,v1] (inside the domain, non-empty), with
+// clamped knots: by the convex hull property its control points bound that piece.
+BSplineSurface extractRegion(const BSplineSurface& surface, double u0, double u1, double v0,
+                             double v1);
+
+// The same surface with clamped knot vectors in both directions (extractRegion of the domain).
+BSplineSurface clamped(const BSplineSurface& surface);
+
+} // namespace core

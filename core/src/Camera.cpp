@@ -1,0 +1,79 @@
+#include "patchwork/core/Camera.h"
+
+#include "patchwork/core/Bounds.h"
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+
+namespace core {
+
+glm::dvec3 Camera::forward() const {
+    return glm::normalize(target - eye);
+}
+glm::dvec3 Camera::right() const {
+    return glm::normalize(glm::cross(forward(), up));
+}
+glm::dvec3 Camera::trueUp() const {
+    return glm::cross(right(), forward());
+}
+
+Ray Camera::ray(double x, double y, int width, int height) const {
+    const glm::dvec3 f = forward();
+    const glm::dvec3 r = glm::normalize(glm::cross(f, up));
+    const glm::dvec3 u = glm::cross(r, f);
+    const double h = std::tan(glm::radians(fovyDegrees) * 0.5);
+    const double a = static_cast<double>(width) / height;
+    const double sx = (2.0 * x / width - 1.0) * a * h;
+    const double sy = (1.0 - 2.0 * y / height) * h;
+    return {eye, glm::normalize(f + sx * r + sy * u)};
+}
+
+glm::dmat4 Camera::viewMatrix() const {
+    return glm::lookAt(eye, target, up);
+}
+
+glm::dmat4 Camera::projectionMatrix(double aspect, double zNear, double zFar) const {
+    return glm::perspective(glm::radians(fovyDegrees), aspect, zNear, zFar);
+}
+
+std::optional<Error> Camera::problem() const {
+    auto finite = [](const glm::dvec3& v) {
+        return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+    };
+    if (!finite(eye) || !finite(target) || !finite(up) || !std::isfinite(fovyDegrees))
+        return Error::badInput("camera values must be finite");
+    if (!(fovyDegrees > 0 && fovyDegrees < 180))
+        return Error::badInput("field of view must lie strictly between 0 and 180 degrees", {}, 0,
+                              "fovy");
+    const glm::dvec3 d = target - eye;
+    if (glm::length(d) == 0)
+        return Error::badInput("camera eye and target coincide", {}, 0, "eye");
+    if (glm::length(up) == 0 ||
+        glm::length(glm::cross(glm::normalize(d), glm::normalize(up))) < 1e-9)
+        return Error::badInput("camera up vector is zero or parallel to the view direction", {}, 0,
+                              "up");
+    return std::nullopt;
+}
+
+Camera frameBounds(const Bounds& bounds, double fovyDegrees, double aspect) {
+    Camera c;
+    c.fovyDegrees = fovyDegrees;
+    c.up = {0.0, 0.0, 1.0};
+    if (bounds.empty()) {
+        c.eye = {0.0, -5.0, 2.0};
+        c.target = {0.0, 0.0, 0.0};
+        return c;
+    }
+    const double radius = std::max(0.5 * glm::length(bounds.extent()), 1e-6);
+    const double halfFovy = glm::radians(fovyDegrees) * 0.5;
+    const double halfFovx = std::atan(std::tan(halfFovy) * aspect);
+    const double distance = radius / std::sin(std::min(halfFovy, halfFovx));
+    const glm::dvec3 direction = glm::normalize(glm::dvec3(0.45, -1.0, 0.65));
+    c.target = bounds.center();
+    c.eye = c.target + direction * distance;
+    return c;
+}
+
+} // namespace core

@@ -1,0 +1,566 @@
+#include "patchwork/core/S3dReader.h"
+
+#include "patchwork/core/Text.h"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace core {
+
+namespace {
+
+// A name comment, written by Patchwork before a block: "#@name Left wing".
+constexpr std::string_view kNameComment = "#@name ";
+
+struct Line {
+    int number = 0;
+    std::vector<std::string_view> tokens;
+};
+
+class Parser {
+public:
+    Parser(std::string_view text, std::string file) : m_text(text), m_file(std::move(file)) {}
+
+    S3dReadResult parse();
+
+private:
+    // --- lexing
+    bool next(Line& line); // the next line with a command; false at end of file
+    [[noreturn]] void fail(int line, const std::string& message) const {
+        throw Error::badInput(message, m_file, line);
+    }
+    void warn(int line, const std::string& message) {
+        m_result.warnings.push_back(cat(m_file, ":", line, ": ", message));
+    }
+    double number(const Line& l, size_t field) const;
+    int wholeNumber(const Line& l, size_t field) const;
+    void requireFields(const Line& l, size_t count) const;  // exactly count fields
+    void requireAtLeast(const Line& l, size_t count) const; // headers: unused fields ignored
+    glm::dvec3 vec3(const Line& l, size_t first) const;
+    glm::dvec3 colour(const Line& l) const; // three fields in 0..1
+
+    // --- commands and blocks
+    void material(const Line& l);
+    void camera(const Line& open);
+    void polygon(const Line& open);
+    void polyline(const Line& open);
+    void triangleMesh(const Line& open);
+    void patch(const Line& open);
+    void skipBlock(const Line& open);
+    Line blockLine(const Line& open); // next line inside a block; fails at end of file
+    [[noreturn]] void unexpected(const Line& l, const Line& open) const;
+
+    std::string_view m_text;
+    size_t m_pos = 0;
+    int m_lineNo = 0;
+    std::string m_file;
+    std::string m_pendingName;
+    bool m_polygonOpen = false; // the previous block was a P that can take more polygons
+    Material m_material;
+    S3dReadResult m_result;
+};
+
+bool isSpace(char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
+
+bool Parser::next(Line& line) {
+    while (m_pos < m_text.size()) {
+        const size_t end = std::min(m_text.find('\n', m_pos), m_text.size());
+        std::string_view raw = m_text.substr(m_pos, end - m_pos);
+        m_pos = end + 1;
+        ++m_lineNo;
+        if (raw.size() > kMaxLineLength)
+            fail(m_lineNo,
+                 cat("line is ", raw.size(), " characters long, the limit is ", kMaxLineLength));
+        for (size_t i = 0; i < raw.size(); ++i) {
+            const auto c = static_cast<unsigned char>(raw[i]);
+            if (c < 0x20 && !isSpace(raw[i]))
+                fail(m_lineNo, cat("this is not a text file (control byte 0x", std::hex,
+                                   static_cast<int>(c), std::dec, " at column ", i + 1, ")"));
+        }
+        size_t start = 0;
+        while (start < raw.size() && isSpace(raw[start]))
+            ++start;
+        if (raw.substr(start).starts_with(kNameComment)) {
+            m_pendingName = normalizedName(raw.substr(start + kNameComment.size()));
+            continue;
+        }
+        if (const size_t hash = raw.find('#'); hash != std::string_view::npos)
+            raw = raw.substr(0, hash);
+        line.number = m_lineNo;
+        line.tokens.clear();
+        size_t i = 0;
+        while (i < raw.size()) {
+            while (i < raw.size() && isSpace(raw[i]))
+                ++i;
+            const size_t b = i;
+            while (i < raw.size() && !isSpace(raw[i]))
+                ++i;
+            if (i > b)
+                line.tokens.push_back(raw.substr(b, i - b));
+        }
+        if (!line.tokens.empty())
+            return true;
+    }
+    return false;
+}
+
+double Parser::number(const Line& l, size_t field) const {
+    std::string_view t = l.tokens[field];
+    std::string_view digits = t;
+    if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-')
+        digits.remove_prefix(1); // from_chars has no '+'
+    double value = 0;
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (ec == std::errc::result_out_of_range)
+        fail(l.number, cat("field ", field, " of '", l.tokens[0], "' (", t, ") is out of range"));
+    if (ec != std::errc() || end != digits.data() + digits.size())
+        fail(l.number, cat("field ", field, " of '", l.tokens[0], "' (", t, ") is not a number"));
+    if (!std::isfinite(value))
+        fail(l.number, cat("field ", field, " of '", l.tokens[0], "' (", t, ") is not finite"));
+    return value;
+}
+
+int Parser::wholeNumber(const Line& l, size_t field) const {
+    const double v = number(l, field);
+    if (v != std::floor(v) || std::abs(v) > 2e9)
+        fail(l.number, cat("field ", field, " of '", l.tokens[0], "' (", l.tokens[field],
+                           ") must be a whole number"));
+    return static_cast<int>(v);
+}
+
+void Parser::requireFields(const Line& l, size_t count) const {
+    if (l.tokens.size() - 1 != count)
+        fail(l.number,
+             cat("'", l.tokens[0], "' has ", l.tokens.size() - 1, " field(s), expected ", count));
+}
+
+void Parser::requireAtLeast(const Line& l, size_t count) const {
+    if (l.tokens.size() - 1 < count)
+        fail(l.number, cat("'", l.tokens[0], "' has ", l.tokens.size() - 1,
+                           " field(s), expected at least ", count));
+}
+
+glm::dvec3 Parser::vec3(const Line& l, size_t first) const {
+    return {number(l, first), number(l, first + 1), number(l, first + 2)};
+}
+
+glm::dvec3 Parser::colour(const Line& l) const {
+    requireFields(l, 3);
+    const glm::dvec3 c = vec3(l, 1);
+    for (int i = 0; i < 3; ++i)
+        if (c[i] < 0 || c[i] > 1)
+            fail(l.number, cat("colour component ", i + 1, " of '", l.tokens[0], "' is ", c[i],
+                               ", expected 0..1"));
+    return c;
+}
+
+Line Parser::blockLine(const Line& open) {
+    Line l;
+    if (!next(l))
+        fail(open.number, cat("end of file inside the '", open.tokens[0],
+                              "' block opened here: missing 'E 0 0 0'"));
+    return l;
+}
+
+void Parser::unexpected(const Line& l, const Line& open) const {
+    const std::string_view c = l.tokens[0];
+    static const std::string_view blocks[] = {"P", "L", "M", "T", "C", "B"};
+    for (auto b : blocks)
+        if (c == b)
+            fail(l.number, cat("'", c, "' inside the '", open.tokens[0], "' block opened at line ",
+                               open.number, ": missing 'E 0 0 0'"));
+    fail(l.number, cat("unexpected command '", c, "' inside the '", open.tokens[0],
+                       "' block opened at line ", open.number));
+}
+
+void Parser::material(const Line& l) {
+    const std::string_view c = l.tokens[0];
+    if (c == "d") {
+        m_material.diffuse = colour(l);
+    } else if (c == "s") {
+        m_material.specular = colour(l);
+    } else if (c == "g") {
+        requireAtLeast(l, 1);
+        const double e = number(l, 1);
+        if (e < 0)
+            fail(l.number, cat("Phong exponent is ", e, ", must be >= 0"));
+        m_material.phongExponent = e;
+    } else { // "r"
+        requireAtLeast(l, 1);
+        const double r = number(l, 1);
+        if (r < 0 || r > 1)
+            fail(l.number, cat("reflectance is ", r, ", expected 0..1"));
+        m_material.reflectance = r;
+    }
+}
+
+void Parser::camera(const Line& open) {
+    requireAtLeast(open, 1);
+    Camera cam;
+    cam.fovyDegrees = number(open, 1);
+    glm::dvec3 v[3];
+    int count = 0;
+    for (;;) {
+        Line l = blockLine(open);
+        if (l.tokens[0] == "E")
+            break;
+        if (l.tokens[0] != "v")
+            unexpected(l, open);
+        if (count == 3)
+            fail(l.number, "camera has more than three 'v' lines (eye, target, up)");
+        requireFields(l, 3);
+        v[count++] = vec3(l, 1);
+    }
+    if (count != 3)
+        fail(open.number, cat("camera has ", count, " 'v' line(s), expected 3 (eye, target, up)"));
+    cam.eye = v[0];
+    cam.target = v[1];
+    cam.up = v[2];
+    if (auto problem = cam.problem())
+        fail(open.number, problem->message());
+    if (m_result.scene.camera)
+        fail(open.number, "a second camera: a scene has at most one 'C' block");
+    m_result.scene.camera = cam;
+}
+
+// Reads the v (with optional n) lines of a P or L block, up to its E.
+struct VertexList {
+    std::vector<glm::dvec3> positions, normals;
+};
+
+void Parser::polygon(const Line& open) {
+    VertexList list;
+    std::optional<glm::dvec3> pendingNormal;
+    int normalLine = 0;
+    for (;;) {
+        Line l = blockLine(open);
+        const std::string_view c = l.tokens[0];
+        if (c == "E")
+            break;
+        if (c == "n") {
+            requireFields(l, 3);
+            pendingNormal = vec3(l, 1);
+            normalLine = l.number;
+        } else if (c == "v") {
+            requireFields(l, 3);
+            const bool hasNormals = !list.normals.empty();
+            if (!list.positions.empty() && hasNormals != pendingNormal.has_value())
+                fail(l.number, "vertex without an 'n' normal in a polygon whose other vertices "
+                               "have one (or the reverse): give every vertex a normal or none");
+            list.positions.push_back(vec3(l, 1));
+            if (pendingNormal)
+                list.normals.push_back(*pendingNormal);
+            pendingNormal.reset();
+        } else {
+            unexpected(l, open);
+        }
+    }
+    if (pendingNormal)
+        fail(normalLine, "'n' normal with no 'v' after it");
+    if (list.positions.size() < 3)
+        fail(open.number,
+             cat("polygon has ", list.positions.size(), " vertices, needs at least 3"));
+
+    auto& meshes = m_result.scene.meshes;
+    const bool withNormals = !list.normals.empty();
+    const bool extend = m_polygonOpen && m_pendingName.empty() &&
+                        meshes.back().material == m_material &&
+                        (meshes.back().mesh.normals.empty() != withNormals);
+    if (!extend) {
+        Mesh mesh;
+        mesh.kind = Mesh::Kind::Polygons;
+        m_result.scene.addMesh(std::move(mesh), m_material, std::exchange(m_pendingName, {}));
+    }
+    Mesh& mesh = meshes.back().mesh;
+    const auto base = static_cast<uint32_t>(mesh.positions.size());
+    for (uint32_t i = 0; i < list.positions.size(); ++i)
+        mesh.faceIndices.push_back(base + i);
+    mesh.faceSizes.push_back(static_cast<uint32_t>(list.positions.size()));
+    mesh.positions.insert(mesh.positions.end(), list.positions.begin(), list.positions.end());
+    mesh.normals.insert(mesh.normals.end(), list.normals.begin(), list.normals.end());
+    m_polygonOpen = true;
+}
+
+void Parser::polyline(const Line& open) {
+    Mesh mesh;
+    mesh.kind = Mesh::Kind::Polyline;
+    for (;;) {
+        Line l = blockLine(open);
+        const std::string_view c = l.tokens[0];
+        if (c == "E")
+            break;
+        if (c == "v") {
+            requireFields(l, 3);
+            mesh.positions.push_back(vec3(l, 1));
+        } else if (c == "n") {
+            requireFields(l, 3); // polylines are not shaded: the normal has no use
+        } else {
+            unexpected(l, open);
+        }
+    }
+    if (mesh.positions.size() < 2)
+        fail(open.number,
+             cat("polyline has ", mesh.positions.size(), " vertices, needs at least 2"));
+    m_result.scene.addMesh(std::move(mesh), m_material, std::exchange(m_pendingName, {}));
+}
+
+void Parser::triangleMesh(const Line& open) {
+    requireAtLeast(open, 2);
+    const int nv = wholeNumber(open, 1), nf = wholeNumber(open, 2);
+    if (nv < 0 || nf < 0 || static_cast<size_t>(nv) > kMaxMeshVertices ||
+        static_cast<size_t>(nf) > 2 * kMaxMeshVertices)
+        fail(open.number,
+             cat("mesh counts ", nv, " vertices, ", nf,
+                 " faces are negative or above the limit of ", kMaxMeshVertices, " vertices"));
+    Mesh mesh;
+    mesh.kind = Mesh::Kind::Triangles;
+    std::optional<glm::dvec3> pendingNormal;
+    for (;;) {
+        Line l = blockLine(open);
+        const std::string_view c = l.tokens[0];
+        const auto vertices = static_cast<int>(mesh.positions.size());
+        if (c == "E")
+            break;
+        if (c == "n" || c == "v") {
+            if (vertices == nv)
+                fail(l.number, cat("more than the ", nv, " vertices the 'M' header announces"));
+            requireFields(l, 3);
+            if (c == "n") {
+                pendingNormal = vec3(l, 1);
+                continue;
+            }
+            if (vertices > 0 && mesh.normals.empty() == pendingNormal.has_value())
+                fail(l.number, "vertex without an 'n' normal in a mesh whose other vertices have "
+                               "one (or the reverse): give every vertex a normal or none");
+            mesh.positions.push_back(vec3(l, 1));
+            if (pendingNormal)
+                mesh.normals.push_back(*pendingNormal);
+            pendingNormal.reset();
+        } else if (c == "f") {
+            if (vertices != nv)
+                fail(l.number, cat("face before all ", nv, " vertices (", vertices, " so far)"));
+            if (static_cast<int>(mesh.faceSizes.size()) == nf)
+                fail(l.number, cat("more than the ", nf, " faces the 'M' header announces"));
+            requireFields(l, 3);
+            for (size_t k = 1; k <= 3; ++k) {
+                const int idx = wholeNumber(l, k);
+                if (idx < 0 || idx >= nv)
+                    fail(l.number,
+                         cat("face index ", idx, " (field ", k, ") is out of range 0..", nv - 1));
+                mesh.faceIndices.push_back(static_cast<uint32_t>(idx));
+            }
+            mesh.faceSizes.push_back(3);
+        } else {
+            unexpected(l, open);
+        }
+    }
+    if (static_cast<int>(mesh.positions.size()) != nv)
+        fail(open.number,
+             cat("mesh has ", mesh.positions.size(), " vertices, the header says ", nv));
+    if (static_cast<int>(mesh.faceSizes.size()) != nf)
+        fail(open.number, cat("mesh has ", mesh.faceSizes.size(), " faces, the header says ", nf));
+    m_result.scene.addMesh(std::move(mesh), m_material, std::exchange(m_pendingName, {}));
+}
+
+void Parser::patch(const Line& open) {
+    requireAtLeast(open, 2);
+    int degree[2];
+    for (int d = 0; d < 2; ++d) {
+        degree[d] = wholeNumber(open, 1 + d);
+        if (degree[d] < kMinDegree || degree[d] > kMaxDegree)
+            fail(open.number, cat("degree ", d == 0 ? 'u' : 'v', " is ", degree[d], ", expected ",
+                                  kMinDegree, "..", kMaxDegree));
+    }
+    std::optional<int> stated[2];
+    std::optional<std::vector<double>> knots[2];
+    int knotLine[2] = {0, 0};
+    std::vector<glm::dvec3> points;
+    std::vector<double> weights;
+    size_t coordinates = 0; // 3 or 4, fixed by the first 'v'
+    bool first = true;
+    Line end;
+    for (;;) {
+        Line l = blockLine(open);
+        const std::string_view c = l.tokens[0];
+        if (c == "E") {
+            end = l;
+            break;
+        }
+        if (c == "c") {
+            if (!first)
+                fail(l.number, "'c' must come right after the 'T' header");
+            requireAtLeast(l, 2);
+            for (int d = 0; d < 2; ++d) {
+                const int n = wholeNumber(l, 1 + d);
+                if (auto problem = degreeProblem(degree[d], n, d == 0 ? ParamDir::U : ParamDir::V))
+                    fail(l.number, *problem);
+                stated[d] = n;
+            }
+            if (static_cast<size_t>(*stated[0]) * static_cast<size_t>(*stated[1]) >
+                kMaxControlPoints)
+                fail(l.number, cat("patch of ", *stated[0], " x ", *stated[1],
+                                   " control points is above the limit of ", kMaxControlPoints));
+        } else if (c == "k") {
+            requireAtLeast(l, 1);
+            const int d = wholeNumber(l, 1);
+            if (d != 0 && d != 1)
+                fail(l.number, cat("'k' direction is ", d, ", expected 0 (u) or 1 (v)"));
+            const auto dir = static_cast<ParamDir>(d);
+            if (knots[d])
+                fail(l.number,
+                     cat("second knot vector ", name(dir), " (first at line ", knotLine[d], ")"));
+            if (l.tokens.size() - 2 > kMaxControlPoints + kMaxDegree + 1)
+                fail(l.number, cat("knot vector ", name(dir), " has more values than the limit"));
+            std::vector<double> k;
+            for (size_t f = 2; f < l.tokens.size(); ++f)
+                k.push_back(number(l, f));
+            const int count = stated[d] ? *stated[d] : static_cast<int>(k.size()) - degree[d] - 1;
+            if (!stated[d] && count < degree[d] + 1)
+                fail(l.number, cat("knot vector ", name(dir), " has ", k.size(), " values: degree ",
+                                   degree[d], " needs at least ", 2 * degree[d] + 2));
+            if (auto error = validateKnotVector(k, degree[d], count, dir))
+                fail(l.number, error->message);
+            knots[d] = std::move(k);
+            knotLine[d] = l.number;
+        } else if (c == "v") {
+            if (coordinates == 0) {
+                coordinates = l.tokens.size() - 1;
+                if (coordinates != 3 && coordinates != 4)
+                    fail(l.number,
+                         cat("'v' has ", coordinates, " field(s), expected x y z or x y z w"));
+            } else if (l.tokens.size() - 1 != coordinates) {
+                fail(l.number, cat("'v' has ", l.tokens.size() - 1,
+                                   " field(s), but the first "
+                                   "control point of this patch has ",
+                                   coordinates));
+            }
+            if (points.size() == kMaxControlPoints)
+                fail(l.number, cat("more than ", kMaxControlPoints, " control points"));
+            points.push_back(vec3(l, 1));
+            if (coordinates == 4) {
+                const double w = number(l, 4);
+                if (!(w > 0))
+                    fail(l.number, cat("weight is ", w, ", must be > 0"));
+                weights.push_back(w);
+            }
+        } else {
+            unexpected(l, open);
+        }
+        first = false;
+    }
+    SurfaceData data;
+    for (int d = 0; d < 2; ++d) {
+        const auto dir = static_cast<ParamDir>(d);
+        data.degree[d] = degree[d];
+        if (knots[d]) {
+            data.knots[d] = *knots[d];
+            data.count[d] = static_cast<int>(knots[d]->size()) - degree[d] - 1;
+        } else if (stated[d]) {
+            data.count[d] = *stated[d];
+            data.knots[d] = clampedUniformKnots(degree[d], *stated[d]);
+        } else {
+            fail(open.number, cat("patch has no knot vector ", name(dir), " ('k ", d,
+                                  " ...') and no 'c nu nv 0' line to derive it from"));
+        }
+    }
+    const size_t expected = static_cast<size_t>(data.count[0]) * data.count[1];
+    if (points.size() != expected)
+        fail(end.number, cat("patch (T at line ", open.number, ") has ", points.size(),
+                             " control points, expected nu * nv = ", data.count[0], " * ",
+                             data.count[1], " = ", expected));
+    data.points = std::move(points);
+    data.weights = std::move(weights);
+    try {
+        m_result.scene.addPatch(BSplineSurface(std::move(data)), m_material,
+                                std::exchange(m_pendingName, {}));
+    } catch (const Error& e) { // every rule was checked above; this is a safety net
+        fail(open.number, e.message());
+    }
+}
+
+void Parser::skipBlock(const Line& open) {
+    for (;;) {
+        Line l = blockLine(open);
+        if (l.tokens[0] == "E")
+            return;
+    }
+}
+
+S3dReadResult Parser::parse() {
+    if (m_text.size() > kMaxFileSize)
+        fail(1, cat("file is ", m_text.size(), " bytes, the limit is ", kMaxFileSize));
+    Line l;
+    while (next(l)) {
+        const std::string_view c = l.tokens[0];
+        const bool polygonBefore = m_polygonOpen;
+        m_polygonOpen = false;
+        if (c == "d" || c == "s" || c == "g" || c == "r") {
+            material(l);
+            m_polygonOpen = polygonBefore; // a P after this extends only if the material matches
+        } else if (c == "a") {
+            const glm::dvec3 a = (requireFields(l, 3), vec3(l, 1));
+            if (a.x < 0 || a.y < 0 || a.z < 0)
+                fail(l.number, "ambient colour must not be negative");
+            m_result.scene.ambient = a;
+        } else if (c == "l") {
+            requireFields(l, 6);
+            PointLight light{vec3(l, 1), vec3(l, 4)};
+            if (light.color.x < 0 || light.color.y < 0 || light.color.z < 0)
+                fail(l.number, "light colour must not be negative");
+            m_result.scene.lights.push_back(light);
+        } else if (c == "C") {
+            camera(l);
+        } else if (c == "P") {
+            m_polygonOpen = polygonBefore;
+            polygon(l);
+        } else if (c == "L") {
+            polyline(l);
+        } else if (c == "M") {
+            triangleMesh(l);
+        } else if (c == "T") {
+            patch(l);
+        } else if (c == "B") {
+            warn(l.number, "triangular Bezier patch ('B' block) is not supported; block skipped");
+            skipBlock(l);
+        } else if (c == "E") {
+            fail(l.number, "'E' without an open block");
+        } else if (c == "v" || c == "n" || c == "f" || c == "k" || c == "c") {
+            fail(l.number, cat("'", c, "' outside a block"));
+        } else {
+            fail(l.number, cat("unknown command '", c, "'"));
+        }
+    }
+    return std::move(m_result);
+}
+
+} // namespace
+
+std::string normalizedName(std::string_view name) {
+    std::string clean(name);
+    for (char& c : clean)
+        if (static_cast<unsigned char>(c) < 0x20)
+            c = ' ';
+    const size_t b = clean.find_first_not_of(' '), e = clean.find_last_not_of(' ');
+    return b == std::string::npos ? std::string() : clean.substr(b, e - b + 1);
+}
+
+S3dReadResult readS3d(std::string_view text, const std::string& fileName) {
+    return Parser(text, fileName).parse();
+}
+
+S3dReadResult readS3dFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw Error::io("cannot open the file for reading", path);
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    if (in.bad())
+        throw Error::io("reading the file failed", path);
+    return readS3d(buffer.str(), path);
+}
+
+} // namespace core

@@ -1,0 +1,153 @@
+#include "patchwork/core/Tessellator.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+
+namespace core {
+
+std::vector<double> uniformParameters(const BSplineSurface& s, ParamDir dir, int steps) {
+    const auto& k = s.knots(dir);
+    const int p = s.degree(dir), n = s.count(dir);
+    std::vector<double> params;
+    for (int i = p; i < n; ++i) {
+        if (!(k[i] < k[i + 1]))
+            continue;
+        for (int step = 0; step < steps; ++step)
+            params.push_back(k[i] + (k[i + 1] - k[i]) * step / steps);
+    }
+    params.push_back(k[n]);
+    return params;
+}
+
+TriangleMesh tessellateGrid(const BSplineSurface& s, const std::vector<double>& us,
+                            const std::vector<double>& vs, EvaluatorKind kind) {
+    TriangleMesh mesh;
+    const size_t cols = us.size(), rows = vs.size();
+    mesh.positions.reserve(cols * rows);
+    mesh.normals.reserve(cols * rows);
+    mesh.uvs.reserve(cols * rows);
+    for (double v : vs)
+        for (double u : us) {
+            const SurfacePoint sp = evaluate(kind, s, u, v);
+            mesh.positions.push_back(sp.position);
+            mesh.normals.push_back(unitNormal(kind, s, u, v, sp));
+            mesh.uvs.push_back({u, v});
+        }
+    mesh.indices.reserve((cols - 1) * (rows - 1) * 6);
+    for (size_t j = 0; j + 1 < rows; ++j)
+        for (size_t i = 0; i + 1 < cols; ++i) {
+            const auto a = static_cast<uint32_t>(i + j * cols);
+            const auto b = a + 1, c = a + static_cast<uint32_t>(cols), d = c + 1;
+            mesh.indices.insert(mesh.indices.end(), {a, b, d, a, d, c});
+        }
+    return mesh;
+}
+
+TriangleMesh tessellateUniform(const BSplineSurface& s, int stepsPerSpan, EvaluatorKind kind) {
+    return tessellateGrid(s, uniformParameters(s, ParamDir::U, std::max(1, stepsPerSpan)),
+                          uniformParameters(s, ParamDir::V, std::max(1, stepsPerSpan)), kind);
+}
+
+namespace {
+
+// Deviation of one cell: surface against its two triangles (a, b, d) and (a, d, c), at
+// n x n interior parameter points; also the deviations at the midpoints of its u and v edges.
+struct CellError {
+    double interior = 0, uEdges = 0, vEdges = 0;
+    double worst() const { return std::max({interior, uEdges, vEdges}); }
+};
+
+CellError cellError(const BSplineSurface& s, EvaluatorKind kind, double u0, double u1, double v0,
+                    double v1, const glm::dvec3& p00, const glm::dvec3& p10, const glm::dvec3& p01,
+                    const glm::dvec3& p11, int n) {
+    CellError e;
+    auto at = [&](double u, double v) { return evaluate(kind, s, u, v).position; };
+    for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b) {
+            const double x = (a + 0.5) / n, y = (b + 0.5) / n; // cell-local parameters
+            // The triangle under (x, y): below the diagonal (a, b, d), above it (a, d, c).
+            const glm::dvec3 flat = y <= x ? p00 + x * (p10 - p00) + y * (p11 - p10)
+                                           : p00 + y * (p01 - p00) + x * (p11 - p01);
+            e.interior = std::max(e.interior,
+                                  glm::length(at(u0 + x * (u1 - u0), v0 + y * (v1 - v0)) - flat));
+        }
+    const double um = 0.5 * (u0 + u1), vm = 0.5 * (v0 + v1);
+    e.uEdges = std::max(glm::length(at(um, v0) - 0.5 * (p00 + p10)),
+                        glm::length(at(um, v1) - 0.5 * (p01 + p11)));
+    e.vEdges = std::max(glm::length(at(u0, vm) - 0.5 * (p00 + p01)),
+                        glm::length(at(u1, vm) - 0.5 * (p10 + p11)));
+    return e;
+}
+
+} // namespace
+
+double measuredDeviation(const BSplineSurface& s, const std::vector<double>& us,
+                         const std::vector<double>& vs, int samplesPerCell, EvaluatorKind kind) {
+    const TriangleMesh grid = tessellateGrid(s, us, vs, kind);
+    const size_t cols = us.size();
+    double worst = 0;
+    for (size_t j = 0; j + 1 < vs.size(); ++j)
+        for (size_t i = 0; i + 1 < cols; ++i) {
+            const auto& p = grid.positions;
+            worst = std::max(worst,
+                             cellError(s, kind, us[i], us[i + 1], vs[j], vs[j + 1], p[i + j * cols],
+                                       p[i + 1 + j * cols], p[i + (j + 1) * cols],
+                                       p[i + 1 + (j + 1) * cols], samplesPerCell)
+                                 .worst());
+        }
+    return worst;
+}
+
+AdaptiveResult tessellateAdaptive(const BSplineSurface& s, double tolerance, EvaluatorKind kind,
+                                  int maxLines) {
+    // Sampling finds a cell's largest deviation only to within a few percent: aim a quarter
+    // below the tolerance so the guarantee holds between the samples too.
+    constexpr double kSafety = 0.75;
+    AdaptiveResult r;
+    r.us = uniformParameters(s, ParamDir::U, 1);
+    r.vs = uniformParameters(s, ParamDir::V, 1);
+    for (;;) {
+        const TriangleMesh grid = tessellateGrid(s, r.us, r.vs, kind);
+        const size_t cols = r.us.size();
+        std::vector<bool> splitU(r.us.size() - 1, false), splitV(r.vs.size() - 1, false);
+        double worst = 0;
+        for (size_t j = 0; j + 1 < r.vs.size(); ++j)
+            for (size_t i = 0; i + 1 < cols; ++i) {
+                const auto& p = grid.positions;
+                const CellError e = cellError(s, kind, r.us[i], r.us[i + 1], r.vs[j], r.vs[j + 1],
+                                              p[i + j * cols], p[i + 1 + j * cols],
+                                              p[i + (j + 1) * cols], p[i + 1 + (j + 1) * cols], 4);
+                worst = std::max(worst, e.worst());
+                if (e.worst() <= kSafety * tolerance)
+                    continue;
+                // Split along the direction whose edges bend most; both when the error is
+                // in the interior (twist) rather than along the edges.
+                const bool alongU = e.uEdges >= 0.5 * e.worst();
+                const bool alongV = e.vEdges >= 0.5 * e.worst();
+                splitU[i] = splitU[i] || alongU || !alongV;
+                splitV[j] = splitV[j] || alongV || !alongU;
+            }
+        r.deviation = worst;
+        r.converged = worst <= kSafety * tolerance;
+        const bool room = r.us.size() < size_t(maxLines) && r.vs.size() < size_t(maxLines);
+        if (r.converged || !room) {
+            r.mesh = grid;
+            return r;
+        }
+        auto refine = [](const std::vector<double>& t, const std::vector<bool>& split) {
+            std::vector<double> out;
+            for (size_t k = 0; k + 1 < t.size(); ++k) {
+                out.push_back(t[k]);
+                if (split[k])
+                    out.push_back(0.5 * (t[k] + t[k + 1]));
+            }
+            out.push_back(t.back());
+            return out;
+        };
+        r.us = refine(r.us, splitU);
+        r.vs = refine(r.vs, splitV);
+    }
+}
+
+} // namespace core

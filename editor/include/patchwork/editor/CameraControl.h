@@ -1,0 +1,23 @@
+#pragma once
+// Orbit, pan, zoom and framing of the pinhole camera; pure functions so they can be tested
+// without a window.
+#include "patchwork/core/Bounds.h"
+#include "patchwork/core/Camera.h"
+
+namespace editor {
+
+// Turns the eye around the target: yaw about the up vector, pitch about the right vector
+// (radians). Pitch stops short of the poles so the view never flips.
+core::Camera orbit(const core::Camera& camera, double yaw, double pitch);
+
+// Moves eye and target in the view plane by a pixel offset, at the target's depth.
+core::Camera pan(const core::Camera& camera, double dxPixels, double dyPixels, int viewHeight);
+
+// Moves eye and target towards `focus` (a world point under the cursor) by `factor` of the
+// eye's distance to it (factor < 1 zooms in), keeping the point under the cursor.
+core::Camera zoomToward(const core::Camera& camera, const glm::dvec3& focus, double factor);
+
+// Keeps the view direction and fits the box's bounding sphere.
+core::Camera frame(const core::Camera& camera, const core::Bounds& bounds, double aspect);
+
+} // namespace editor

@@ -1,0 +1,135 @@
+#pragma once
+// The open scene: the only code that changes it. Owns the undo stack, the file path and the
+// selection; emits a few coarse signals. Edits come from the Editor service as undo commands,
+// which alone call the mutators (private, below); the stack itself is never handed out.
+#include "patchwork/core/Error.h"
+#include "patchwork/core/Scene.h"
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+
+class QAction;
+class QAbstractItemModel;
+
+#include <memory>
+#include <vector>
+
+namespace editor {
+
+struct ControlPointRef {
+    core::ObjectId patch = 0;
+    int i = 0, j = 0;
+    bool operator==(const ControlPointRef&) const = default;
+};
+
+class Editor;
+class HistoryModel;
+
+class Document : public QObject {
+    Q_OBJECT
+public:
+    explicit Document(QObject* parent = nullptr);
+    ~Document() override;
+
+    const core::Scene& scene() const { return m_scene; }
+
+    // --- history (edits themselves come through Editor)
+    void undo() { m_undo.undo(); }
+    void redo() { m_undo.redo(); }
+    bool canUndo() const { return m_undo.canUndo(); }
+    bool canRedo() const { return m_undo.canRedo(); }
+    int historyCount() const { return m_undo.count(); }
+    QString undoText() const { return m_undo.undoText(); }
+    // Undo/redo menu actions that follow the stack (text, enabled state).
+    QAction* createUndoAction(QObject* parent, const QString& prefix) const;
+    QAction* createRedoAction(QObject* parent, const QString& prefix) const;
+    // The steps as a list (row 0: the state at load), for a history view.
+    HistoryModel* historyModel() const;
+    void goToHistoryStep(int row); // undoes or redoes to just after step `row`
+    // Marks the current state as saved without writing (a discarded change, tests).
+    void markClean() { m_undo.setClean(); }
+
+    // A shared, immutable copy for the renderer; rebuilt lazily after a change.
+    std::shared_ptr<const core::Scene> snapshot() const;
+
+    // --- files (a failure names file and line, and leaves the open scene as it was)
+    core::Status load(const QString& path);
+    core::Status save(const QString& path); // atomic (QSaveFile)
+    void reset(core::Scene scene, const QString& path = {});
+    const QString& filePath() const { return m_path; }
+    QString displayName() const;
+    bool isModified() const { return !m_undo.isClean() || m_restored; }
+    // Loads an autosaved recovery file as unsaved changes to `originalPath`.
+    core::Status restore(const QString& recoveryPath, const QString& originalPath);
+    QStringList loadWarnings() const { return m_warnings; }
+
+    // --- the camera the user looks through (view state, saved with the file, not undoable)
+    const core::Camera& viewCamera() const { return m_camera; }
+    void setViewCamera(const core::Camera& camera);
+
+    int patchIndex(core::ObjectId id) const { return m_scene.patchIndex(id); }
+    const core::PatchObject* patch(core::ObjectId id) const { return m_scene.findPatch(id); }
+
+    // --- visibility (view state)
+    bool isVisible(core::ObjectId id) const;
+    void setVisible(core::ObjectId id, bool visible);
+
+    // --- selection
+    core::ObjectId currentPatch() const { return m_currentPatch; }
+    const std::vector<ControlPointRef>& selectedPoints() const { return m_selectedPoints; }
+    void setCurrentPatch(core::ObjectId id);
+    void setSelectedPoints(std::vector<ControlPointRef> points);
+
+    // Reports an edit that was refused, with the reason (shown in the status bar).
+    void refuse(const QString& reason) { emit editRefused(reason); }
+
+signals:
+    void sceneReset();                    // everything may have changed
+    void patchChanged(core::ObjectId id); // geometry of one patch
+    void materialChanged(core::ObjectId id);
+    void structureChanged(); // patches added, removed, renamed, shown, hidden
+    void selectionChanged();
+    void viewCameraChanged();
+    void editRefused(const QString& reason);
+    void modifiedChanged(bool modified);
+    void filePathChanged(const QString& path);
+
+private:
+    friend class Editor;
+    friend class MoveControlPointsCommand;
+    friend class SetSurfaceCommand;
+    friend class SetMaterialCommand;
+    friend class AddPatchCommand;
+    friend class RemovePatchCommand;
+    friend class RenamePatchCommand;
+
+    void push(QUndoCommand* command) { m_undo.push(command); }
+    bool lastCommandIsDrag(int dragId) const;
+
+    // --- mutators for the undo commands; each emits the matching signal
+    void setSurface(core::ObjectId id, const core::BSplineSurface& surface);
+    void setControlPoints(core::ObjectId id, const std::vector<std::pair<int, int>>& indices,
+                          const std::vector<glm::dvec3>& positions);
+    void setMaterial(core::ObjectId id, const core::Material& material);
+    void setPatchName(core::ObjectId id, const QString& name);
+    core::ObjectId insertPatch(int index, core::PatchObject patch); // keeps patch.id if set
+    core::PatchObject removePatch(core::ObjectId id);               // returns what was removed
+
+    void touched() { m_snapshot.reset(); }
+
+    core::Scene m_scene;
+    QUndoStack m_undo;
+    QString m_path;
+    QStringList m_warnings;
+    core::Camera m_camera;
+    std::vector<core::ObjectId> m_hidden;
+    core::ObjectId m_currentPatch = 0;
+    std::vector<ControlPointRef> m_selectedPoints;
+    mutable std::shared_ptr<const core::Scene> m_snapshot;
+    core::ObjectId m_nextId = 1u << 30; // ids for inserted patches that carry none
+    bool m_restored = false;            // restored from recovery: unsaved until saved
+    HistoryModel* m_history;
+};
+
+} // namespace editor

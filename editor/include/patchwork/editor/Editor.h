@@ -1,0 +1,62 @@
+#pragma once
+// Every edit of the document, in one service: each checks its input against the model,
+// becomes exactly one undo step when it is done, and otherwise changes nothing and returns
+// the refusal (also announced through Document::editRefused for the status bar). Widgets
+// call only this to change the scene; they read the Document.
+#include "patchwork/core/Error.h"
+#include "patchwork/editor/Document.h"
+
+#include <QObject>
+
+namespace editor {
+
+enum class KnotPreset { ClampedUniform, Uniform };
+
+class Editor : public QObject {
+    Q_OBJECT
+public:
+    explicit Editor(Document* document, QObject* parent = nullptr);
+    Document* document() const { return m_document; }
+
+    // --- control points and weights
+    // Moves `points` from `from` to `to`. Moves with one dragId >= 0 merge into one step.
+    core::Status moveControlPoints(const std::vector<ControlPointRef>& points,
+                                   const std::vector<glm::dvec3>& from,
+                                   const std::vector<glm::dvec3>& to, int dragId = -1);
+    // Takes back the step of drag `dragId` if it is the latest one (Esc during a drag).
+    void cancelDrag(int dragId);
+    core::Status setControlPoint(const ControlPointRef& point, const glm::dvec3& position);
+    core::Status setWeight(const ControlPointRef& point, double weight);
+
+    // --- knots and degrees
+    core::Status setKnot(core::ObjectId patch, core::ParamDir dir, int index, double value);
+    core::Status insertKnot(core::ObjectId patch, core::ParamDir dir, double value);
+    core::Status applyKnotPreset(core::ObjectId patch, core::ParamDir dir, KnotPreset preset);
+    core::Status raiseDegree(core::ObjectId patch, core::ParamDir dir); // exact
+    // Not exact: new degrees with clamped uniform knots on the same net.
+    core::Status setDegrees(core::ObjectId patch, int du, int dv);
+
+    // --- patches
+    core::Result<core::ObjectId> addPatch(const core::BSplineSurface& surface,
+                                          const QString& name);
+    core::Result<core::ObjectId> duplicatePatch(core::ObjectId patch);
+    core::Status removePatch(core::ObjectId patch);
+    core::Status renamePatch(core::ObjectId patch, const QString& name);
+    core::Status setMaterial(core::ObjectId patch, const core::Material& material,
+                             const QString& what);
+
+    // --- history
+    void undo();
+    void redo();
+
+private:
+    core::Result<const core::PatchObject*> requirePatch(core::ObjectId patch,
+                                                        const QString& purpose) const;
+    core::Status refuse(const QString& reason, const std::string& field = {}) const;
+    core::Status replaceSurface(core::ObjectId patch, core::BSplineSurface surface,
+                                const QString& text);
+
+    Document* m_document;
+};
+
+} // namespace editor

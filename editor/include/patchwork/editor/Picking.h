@@ -1,0 +1,35 @@
+#pragma once
+// Screen-space picking of control points and surfaces; pure, shared by the viewport and tests.
+#include "patchwork/editor/Document.h"
+
+#include "patchwork/core/Tessellator.h"
+
+#include <glm/vec2.hpp>
+
+#include <map>
+#include <optional>
+
+namespace editor {
+
+// Window position (x right, y down, pixels) of a world point, or nullopt behind the eye.
+std::optional<glm::dvec2> projectToWindow(const core::Camera& camera, const glm::dvec3& p,
+                                          int width, int height);
+
+// The visible control point nearest to `cursor` within `radius` pixels.
+std::optional<ControlPointRef> pickControlPoint(const Document& document, const glm::dvec2& cursor,
+                                                int width, int height, double radius);
+
+// All visible control points of visible patches inside a window rectangle.
+std::vector<ControlPointRef> pointsInRectangle(const Document& document, const glm::dvec2& a,
+                                               const glm::dvec2& b, int width, int height);
+
+struct SurfacePick {
+    core::ObjectId patch;
+    double t, u, v;
+};
+
+// Nearest display triangle along the ray, over the given tessellations (by patch id).
+std::optional<SurfacePick> pickSurface(const std::map<core::ObjectId, core::TriangleMesh>& meshes,
+                                       const core::Ray& ray);
+
+} // namespace editor

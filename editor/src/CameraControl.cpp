@@ -1,0 +1,66 @@
+#include "patchwork/editor/CameraControl.h"
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace editor {
+
+namespace {
+glm::dvec3 rotate(const glm::dvec3& v, const glm::dvec3& axis, double angle) {
+    return glm::dvec3(glm::rotate(glm::dmat4(1.0), angle, axis) * glm::dvec4(v, 0.0));
+}
+} // namespace
+
+core::Camera orbit(const core::Camera& c, double yaw, double pitch) {
+    core::Camera out = c;
+    const glm::dvec3 up = glm::normalize(c.up);
+    glm::dvec3 offset = c.eye - c.target;
+    offset = rotate(offset, up, yaw);
+    const glm::dvec3 right = glm::normalize(glm::cross(-offset, up));
+    // Keep at least ~1 degree from the up axis.
+    const double current = std::acos(std::clamp(glm::dot(glm::normalize(offset), up), -1.0, 1.0));
+    const double limit = glm::radians(1.0);
+    pitch = std::clamp(pitch, limit - current, (glm::pi<double>() - limit) - current);
+    offset = rotate(offset, right, -pitch);
+    out.eye = c.target + offset;
+    return out;
+}
+
+core::Camera pan(const core::Camera& c, double dx, double dy, int viewHeight) {
+    const double distance = glm::length(c.target - c.eye);
+    const double worldPerPixel =
+        2.0 * distance * std::tan(glm::radians(c.fovyDegrees) * 0.5) / std::max(1, viewHeight);
+    const glm::dvec3 shift = (-dx * c.right() + dy * c.trueUp()) * worldPerPixel;
+    core::Camera out = c;
+    out.eye += shift;
+    out.target += shift;
+    return out;
+}
+
+core::Camera zoomToward(const core::Camera& c, const glm::dvec3& focus, double factor) {
+    // Sliding the eye along the line to the focus keeps the focus under the cursor; the orbit
+    // centre comes closer by the same factor, along the unchanged view direction.
+    core::Camera out = c;
+    out.eye = c.eye + (focus - c.eye) * (1.0 - factor);
+    out.target = out.eye + c.forward() * (glm::length(c.target - c.eye) * factor);
+    return out;
+}
+
+core::Camera frame(const core::Camera& c, const core::Bounds& bounds, double aspect) {
+    if (bounds.empty())
+        return c;
+    const double radius = std::max(0.5 * glm::length(bounds.extent()), 1e-6);
+    const double halfY = glm::radians(c.fovyDegrees) * 0.5;
+    const double halfX = std::atan(std::tan(halfY) * aspect);
+    const double distance = radius / std::sin(std::min(halfX, halfY));
+    core::Camera out = c;
+    out.target = bounds.center();
+    out.eye = out.target - c.forward() * distance;
+    return out;
+}
+
+} // namespace editor

@@ -1,0 +1,234 @@
+#include "patchwork/editor/Document.h"
+
+#include "patchwork/editor/HistoryModel.h"
+#include "patchwork/editor/MoveControlPointsCommand.h"
+
+#include "patchwork/core/S3dReader.h"
+#include "patchwork/core/S3dWriter.h"
+#include "patchwork/io/AtomicFile.h"
+#include "patchwork/core/Lighting.h"
+
+#include <QFileInfo>
+
+#include <algorithm>
+
+namespace editor {
+
+Document::Document(QObject* parent)
+    : QObject(parent), m_history(new HistoryModel(&m_undo, this)) {
+    connect(&m_undo, &QUndoStack::cleanChanged, this,
+            [this](bool) { emit modifiedChanged(isModified()); });
+    reset(core::Scene{});
+}
+
+Document::~Document() = default;
+
+QAction* Document::createUndoAction(QObject* parent, const QString& prefix) const {
+    return m_undo.createUndoAction(parent, prefix);
+}
+
+QAction* Document::createRedoAction(QObject* parent, const QString& prefix) const {
+    return m_undo.createRedoAction(parent, prefix);
+}
+
+HistoryModel* Document::historyModel() const {
+    return m_history;
+}
+
+void Document::goToHistoryStep(int row) {
+    if (row >= 0 && row <= m_undo.count())
+        m_undo.setIndex(row);
+}
+
+bool Document::lastCommandIsDrag(int dragId) const {
+    if (m_undo.index() == 0)
+        return false;
+    const auto* last = dynamic_cast<const MoveControlPointsCommand*>(m_undo.command(m_undo.index() - 1));
+    return last && last->dragId() == dragId;
+}
+
+std::shared_ptr<const core::Scene> Document::snapshot() const {
+    if (!m_snapshot) {
+        auto copy = std::make_shared<core::Scene>(m_scene);
+        // Hidden patches and meshes are not rendered.
+        std::erase_if(copy->patches,
+                      [this](const core::PatchObject& p) { return !isVisible(p.id); });
+        std::erase_if(copy->meshes, [this](const core::MeshObject& m) { return !isVisible(m.id); });
+        m_snapshot = std::move(copy);
+    }
+    return m_snapshot;
+}
+
+core::Status Document::load(const QString& path) {
+    try {
+        core::S3dReadResult result = core::readS3dFile(path.toStdString());
+        reset(std::move(result.scene), path);
+        for (const auto& w : result.warnings)
+            m_warnings << QString::fromStdString(w);
+        return {};
+    } catch (const core::Error& e) {
+        return e;
+    }
+}
+
+core::Status Document::restore(const QString& recoveryPath, const QString& originalPath) {
+    if (auto loaded = load(recoveryPath); !loaded)
+        return loaded;
+    m_path = originalPath;
+    m_restored = true;
+    emit filePathChanged(m_path);
+    emit modifiedChanged(true);
+    return {};
+}
+
+core::Status Document::save(const QString& path) {
+    core::Scene out = m_scene;
+    out.camera = m_camera;
+    if (out.lights.empty()) // write the headlight the editor shows, so renders match
+        out.lights = core::effectiveLighting(m_scene, m_camera).lights;
+    try {
+        io::writeFileAtomically(path.toStdString(), core::writeS3d(out));
+    } catch (const core::Error& e) {
+        return e;
+    }
+    m_scene.camera = m_camera;
+    m_scene.lights = out.lights;
+    touched();
+    if (m_path != path) {
+        m_path = path;
+        emit filePathChanged(m_path);
+    }
+    m_restored = false;
+    m_undo.setClean();
+    emit modifiedChanged(false);
+    return {};
+}
+
+void Document::reset(core::Scene scene, const QString& path) {
+    m_undo.clear();
+    m_scene = std::move(scene);
+    m_warnings.clear();
+    m_hidden.clear();
+    m_selectedPoints.clear();
+    m_currentPatch = m_scene.patches.empty() ? 0 : m_scene.patches.front().id;
+    m_camera = m_scene.effectiveCamera(4.0 / 3.0);
+    m_path = path;
+    m_restored = false;
+    touched();
+    m_undo.setClean();
+    emit sceneReset();
+    emit modifiedChanged(false);
+    emit filePathChanged(m_path);
+    emit selectionChanged();
+    emit viewCameraChanged();
+}
+
+QString Document::displayName() const {
+    return m_path.isEmpty() ? tr("Untitled") : QFileInfo(m_path).fileName();
+}
+
+void Document::setViewCamera(const core::Camera& camera) {
+    if (camera == m_camera)
+        return;
+    m_camera = camera;
+    emit viewCameraChanged();
+}
+
+void Document::setSurface(core::ObjectId id, const core::BSplineSurface& surface) {
+    if (auto* p = m_scene.findPatch(id)) {
+        p->surface = surface;
+        // A point selection may now point past the net: keep only what still exists.
+        std::erase_if(m_selectedPoints, [&](const ControlPointRef& r) {
+            return r.patch == id && (r.i >= surface.count(core::ParamDir::U) ||
+                                     r.j >= surface.count(core::ParamDir::V));
+        });
+        touched();
+        emit patchChanged(id);
+    }
+}
+
+void Document::setControlPoints(core::ObjectId id, const std::vector<std::pair<int, int>>& indices,
+                                const std::vector<glm::dvec3>& positions) {
+    auto* p = m_scene.findPatch(id);
+    if (!p)
+        return;
+    for (size_t k = 0; k < indices.size(); ++k)
+        p->surface.setPoint(indices[k].first, indices[k].second, positions[k]);
+    touched();
+    emit patchChanged(id);
+}
+
+void Document::setMaterial(core::ObjectId id, const core::Material& material) {
+    if (auto* p = m_scene.findPatch(id)) {
+        p->material = material;
+        touched();
+        emit materialChanged(id);
+    }
+}
+
+void Document::setPatchName(core::ObjectId id, const QString& name) {
+    if (auto* p = m_scene.findPatch(id)) {
+        p->name = name.toStdString();
+        touched();
+        emit structureChanged();
+    }
+}
+
+core::ObjectId Document::insertPatch(int index, core::PatchObject patch) {
+    if (patch.id == 0)
+        patch.id = m_nextId++;
+    index = std::clamp(index, 0, static_cast<int>(m_scene.patches.size()));
+    const core::ObjectId id = patch.id;
+    m_scene.patches.insert(m_scene.patches.begin() + index, std::move(patch));
+    touched();
+    emit structureChanged();
+    return id;
+}
+
+core::PatchObject Document::removePatch(core::ObjectId id) {
+    const int index = m_scene.patchIndex(id);
+    if (index < 0)
+        return {};
+    core::PatchObject removed = std::move(m_scene.patches[index]);
+    m_scene.patches.erase(m_scene.patches.begin() + index);
+    std::erase_if(m_selectedPoints, [&](const ControlPointRef& r) { return r.patch == id; });
+    if (m_currentPatch == id)
+        m_currentPatch = 0;
+    touched();
+    emit structureChanged();
+    emit selectionChanged();
+    return removed;
+}
+
+bool Document::isVisible(core::ObjectId id) const {
+    return std::find(m_hidden.begin(), m_hidden.end(), id) == m_hidden.end();
+}
+
+void Document::setVisible(core::ObjectId id, bool visible) {
+    if (visible == isVisible(id))
+        return;
+    if (visible)
+        std::erase(m_hidden, id);
+    else
+        m_hidden.push_back(id);
+    touched();
+    emit structureChanged();
+}
+
+void Document::setCurrentPatch(core::ObjectId id) {
+    if (id == m_currentPatch)
+        return;
+    m_currentPatch = id;
+    emit selectionChanged();
+}
+
+void Document::setSelectedPoints(std::vector<ControlPointRef> points) {
+    if (points == m_selectedPoints)
+        return;
+    m_selectedPoints = std::move(points);
+    if (!m_selectedPoints.empty())
+        m_currentPatch = m_selectedPoints.back().patch;
+    emit selectionChanged();
+}
+
+} // namespace editor

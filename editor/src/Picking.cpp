@@ -1,0 +1,113 @@
+#include "patchwork/editor/Picking.h"
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+#include <glm/vec4.hpp>
+
+#include <algorithm>
+#include <limits>
+
+namespace editor {
+
+std::optional<glm::dvec2> projectToWindow(const core::Camera& camera, const glm::dvec3& p,
+                                          int width, int height) {
+    // Inverse of Camera::ray: position along right and true up at unit forward distance.
+    const glm::dvec3 d = p - camera.eye;
+    const double z = glm::dot(d, camera.forward());
+    if (z <= 0)
+        return std::nullopt;
+    const double h = std::tan(glm::radians(camera.fovyDegrees) * 0.5);
+    const double a = double(width) / height;
+    const double sx = glm::dot(d, camera.right()) / z / (a * h);
+    const double sy = glm::dot(d, camera.trueUp()) / z / h;
+    return glm::dvec2((sx + 1.0) * 0.5 * width, (1.0 - sy) * 0.5 * height);
+}
+
+namespace {
+
+// Calls f(ref, windowPosition, worldPosition) for every control point of the visible patches
+// that lies in front of the eye.
+template <class F>
+void forEachVisiblePoint(const Document& document, int width, int height, F&& f) {
+    const core::Camera& camera = document.viewCamera();
+    for (const auto& patch : document.scene().patches) {
+        if (!document.isVisible(patch.id))
+            continue;
+        const auto& s = patch.surface;
+        for (int j = 0; j < s.count(core::ParamDir::V); ++j)
+            for (int i = 0; i < s.count(core::ParamDir::U); ++i)
+                if (const auto w = projectToWindow(camera, s.point(i, j), width, height))
+                    f(ControlPointRef{patch.id, i, j}, *w, s.point(i, j));
+    }
+}
+
+} // namespace
+
+std::optional<ControlPointRef> pickControlPoint(const Document& document, const glm::dvec2& cursor,
+                                                int width, int height, double radius) {
+    std::optional<ControlPointRef> best;
+    double bestDistance = radius;
+    double bestDepth = std::numeric_limits<double>::infinity();
+    const glm::dvec3 eye = document.viewCamera().eye;
+    forEachVisiblePoint(
+        document, width, height,
+        [&](const ControlPointRef& ref, const glm::dvec2& w, const glm::dvec3& p) {
+            const double distance = glm::length(w - cursor);
+            const double depth = glm::length(p - eye);
+            // Nearest on screen; among (nearly) coincident ones, nearest the eye.
+            if (distance < bestDistance - 0.5 ||
+                (distance <= bestDistance + 0.5 && depth < bestDepth && distance <= radius)) {
+                bestDistance = std::min(distance, bestDistance);
+                bestDepth = depth;
+                best = ref;
+            }
+        });
+    return best;
+}
+
+std::vector<ControlPointRef> pointsInRectangle(const Document& document, const glm::dvec2& a,
+                                               const glm::dvec2& b, int width, int height) {
+    const glm::dvec2 lo = glm::min(a, b), hi = glm::max(a, b);
+    std::vector<ControlPointRef> out;
+    forEachVisiblePoint(document, width, height,
+                        [&](const ControlPointRef& ref, const glm::dvec2& w, const glm::dvec3&) {
+                            if (w.x >= lo.x && w.x <= hi.x && w.y >= lo.y && w.y <= hi.y)
+                                out.push_back(ref);
+                        });
+    return out;
+}
+
+std::optional<SurfacePick> pickSurface(const std::map<core::ObjectId, core::TriangleMesh>& meshes,
+                                       const core::Ray& ray) {
+    std::optional<SurfacePick> best;
+    for (const auto& [id, mesh] : meshes)
+        for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+            const uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
+            const glm::dvec3 &p0 = mesh.positions[i0], &p1 = mesh.positions[i1],
+                             &p2 = mesh.positions[i2];
+            // Moller-Trumbore.
+            const glm::dvec3 e1 = p1 - p0, e2 = p2 - p0;
+            const glm::dvec3 pv = glm::cross(ray.direction, e2);
+            const double det = glm::dot(e1, pv);
+            if (std::abs(det) < 1e-300)
+                continue;
+            const double inv = 1.0 / det;
+            const glm::dvec3 tv = ray.origin - p0;
+            const double b1 = glm::dot(tv, pv) * inv;
+            if (b1 < 0 || b1 > 1)
+                continue;
+            const glm::dvec3 qv = glm::cross(tv, e1);
+            const double b2 = glm::dot(ray.direction, qv) * inv;
+            if (b2 < 0 || b1 + b2 > 1)
+                continue;
+            const double dist = glm::dot(e2, qv) * inv;
+            if (dist <= 0 || (best && dist >= best->t))
+                continue;
+            const glm::dvec2 uv =
+                (1 - b1 - b2) * mesh.uvs[i0] + b1 * mesh.uvs[i1] + b2 * mesh.uvs[i2];
+            best = SurfacePick{id, dist, uv.x, uv.y};
+        }
+    return best;
+}
+
+} // namespace editor

@@ -1,0 +1,36 @@
+#pragma once
+// The direct method's procedural bounding boxes: each patch's domain split into four, and again
+// while a region is not flat, up to a depth bound. Each box comes from the control net of its
+// sub-rectangle (convex hull property), so it contains its piece of surface for certain.
+#include "patchwork/render/RenderSettings.h"
+
+#include "patchwork/core/BSplineSurface.h"
+#include "patchwork/core/Bounds.h"
+
+#include <vector>
+
+namespace render {
+
+struct PatchPiece {
+    double u0, u1, v0, v1;
+    core::Bounds bounds;
+    int depth;                        // 1 = first split
+    std::vector<glm::dvec3> hull;     // the piece's control points: their convex hull holds it
+    std::vector<PatchPiece> children; // its four quarters (refinement), or none
+};
+
+// Flat: the unit normals at both pairs of diagonally opposite corners have a dot product above
+// the threshold.
+bool isFlat(const core::BSplineSurface& surface, core::EvaluatorKind evaluator, double u0,
+            double u1, double v0, double v1, double threshold);
+
+// The boxes (leaves of the flatness subdivision), each with settings.refinementLevels levels
+// of quarters below it.
+std::vector<PatchPiece> subdividePatch(const core::BSplineSurface& surface,
+                                       core::EvaluatorKind evaluator,
+                                       const SubdivisionSettings& settings);
+
+// Pieces below the boxes, all levels.
+size_t refinementCount(const std::vector<PatchPiece>& pieces);
+
+} // namespace render

@@ -1,0 +1,30 @@
+#pragma once
+// Blinn-Phong with hard shadows and mirror reflection: one code path for both methods, so any
+// difference between them comes from geometry.
+#include "patchwork/core/Lighting.h"
+#include "patchwork/render/RenderScene.h"
+
+namespace render {
+
+struct ShadingContext {
+    const RenderScene& scene;
+    const core::Lighting& lighting;
+    int maxReflectionDepth;
+    bool shadows;
+};
+
+// Secondary rays start a little off the surface on the side they leave from (against
+// self-intersection: shadow acne), and ignore hits closer than rayEpsilon.
+glm::dvec3 secondaryOrigin(const RenderScene& scene, const Hit& hit,
+                           const glm::dvec3& facingGeometricNormal);
+double rayEpsilon(const RenderScene& scene);
+
+// Linear RGB seen along the ray, tracing it first.
+glm::dvec3 radiance(const ShadingContext& context, const core::Ray& ray, RayStats& stats,
+                    int depth = 0);
+
+// Linear RGB for a ray whose nearest hit (or miss) is already known.
+glm::dvec3 shade(const ShadingContext& context, const core::Ray& ray, const std::optional<Hit>& hit,
+                 RayStats& stats, int depth = 0);
+
+} // namespace render

@@ -1,0 +1,177 @@
+#include "patchwork/render/NewtonIntersector.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace render {
+
+PlaneRay::PlaneRay(const core::Ray& ray) : origin(ray.origin), direction(ray.direction) {
+    const glm::dvec3& d = direction;
+    // Any unit vector orthogonal to d: drop the smallest component's axis.
+    n1 = std::abs(d.x) > std::abs(d.y) ? glm::normalize(glm::dvec3(d.z, 0, -d.x))
+                                       : glm::normalize(glm::dvec3(0, d.z, -d.y));
+    n2 = glm::normalize(glm::cross(d, n1));
+    d1 = -glm::dot(n1, origin);
+    d2 = -glm::dot(n2, origin);
+}
+
+NewtonResult newtonFrom(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
+                        const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
+                        const NewtonSettings& settings, double u, double v) {
+    NewtonResult result;
+    const auto [du0, du1] = surface.domain(core::ParamDir::U);
+    const auto [dv0, dv1] = surface.domain(core::ParamDir::V);
+    const double pu = piece.u1 - piece.u0, pv = piece.v1 - piece.v0;
+    double previousError = INFINITY;
+    bool perturbed = false;
+    bool wasOutside = false;
+    for (;;) {
+        if (result.iterations == settings.maxIterations) {
+            result.failed = true;
+            return result;
+        }
+        ++result.iterations;
+        const core::SurfacePoint sp = core::evaluate(evaluator, surface, u, v);
+        const double f1 = glm::dot(ray.n1, sp.position) + ray.d1;
+        const double f2 = glm::dot(ray.n2, sp.position) + ray.d2;
+        const double error = std::sqrt(f1 * f1 + f2 * f2);
+        result.closest = std::min(result.closest, error);
+        if (error < settings.tolerance) {
+            result.point = sp;
+            result.u = u;
+            result.v = v;
+            break;
+        }
+        if (error > previousError) { // diverging
+            result.failed = true;
+            return result;
+        }
+        previousError = error;
+        const double j11 = glm::dot(ray.n1, sp.du), j12 = glm::dot(ray.n1, sp.dv);
+        const double j21 = glm::dot(ray.n2, sp.du), j22 = glm::dot(ray.n2, sp.dv);
+        const double det = j11 * j22 - j12 * j21;
+        const double scale = (std::abs(j11) + std::abs(j22)) * (std::abs(j12) + std::abs(j21)) +
+                             j11 * j11 + j22 * j22;
+        if (!(std::abs(det) > 1e-14 * scale)) {
+            if (perturbed) {
+                result.failed = true;
+                return result;
+            }
+            // Singular: move a little off the degenerate spot once and try again.
+            perturbed = true;
+            u += 0.1 * pu;
+            v += 0.1 * pv;
+            previousError = INFINITY;
+            continue;
+        }
+        u -= (j22 * f1 - j12 * f2) / det;
+        v -= (j11 * f2 - j21 * f1) / det;
+        if (!std::isfinite(u) || !std::isfinite(v)) {
+            result.failed = true;
+            return result;
+        }
+        // A step past the domain edge is pulled back onto it: near an edge the linearisation
+        // often overshoots although the root is inside. Pulled back twice in a row means the
+        // root lies outside the patch: the ray leaves the domain, a failure.
+        const double cu = std::clamp(u, du0, du1), cv = std::clamp(v, dv0, dv1);
+        const bool outside = cu != u || cv != v;
+        if (outside && wasOutside) {
+            result.failed = true;
+            return result;
+        }
+        wasOutside = outside;
+        u = cu;
+        v = cv;
+    }
+    const double mu = settings.pieceMargin * pu, mv = settings.pieceMargin * pv;
+    if (u < piece.u0 - mu || u > piece.u1 + mu || v < piece.v0 - mv || v > piece.v1 + mv)
+        return result; // converged onto a neighbour's part: that piece reports it
+    result.converged = true;
+    result.t = glm::dot(result.point.position - ray.origin, ray.direction);
+    result.hit = result.t > tMin && result.t < tMax;
+    return result;
+}
+
+namespace {
+
+// True when the whole control net lies strictly on one side of one of the ray's planes: then
+// so does the surface piece (convex hull property), and the ray cannot meet it.
+bool missesHull(const PatchPiece& piece, const PlaneRay& ray) {
+    bool above1 = false, below1 = false, above2 = false, below2 = false;
+    for (const glm::dvec3& p : piece.hull) {
+        const double f1 = glm::dot(ray.n1, p) + ray.d1, f2 = glm::dot(ray.n2, p) + ray.d2;
+        above1 |= f1 >= 0;
+        below1 |= f1 <= 0;
+        above2 |= f2 >= 0;
+        below2 |= f2 <= 0;
+        if (above1 && below1 && above2 && below2)
+            return false;
+    }
+    return true;
+}
+
+// How close (relative to the piece's size) a failed run must have come to the ray to be worth
+// restarting from the quarters.
+constexpr double kNear = 0.25;
+
+// A hit this close to tangent may have a second, nearer root in the same piece.
+constexpr double kGrazing = 0.2;
+
+bool grazing(const NewtonResult& r, const PlaneRay& ray) {
+    const glm::dvec3 n = glm::cross(r.point.du, r.point.dv);
+    const double length = glm::length(n);
+    return !(length > 0) || std::abs(glm::dot(n, ray.direction)) < kGrazing * length;
+}
+
+} // namespace
+
+NewtonResult intersectPiece(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
+                            const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
+                            const NewtonSettings& settings) {
+    if (!piece.hull.empty() && missesHull(piece, ray)) {
+        NewtonResult culled;
+        culled.culled = true;
+        return culled;
+    }
+    const double pu = piece.u1 - piece.u0, pv = piece.v1 - piece.v0;
+    NewtonResult result = newtonFrom(surface, evaluator, piece, ray, tMin, tMax, settings,
+                                     piece.u0 + 0.5 * pu, piece.v0 + 0.5 * pv);
+    // A root in the piece settles it, unless the ray meets the surface almost tangentially.
+    // (A root before tMin is usually the surface a secondary ray starts from.)
+    if ((result.hit && settings.anyHit) || (result.converged && !grazing(result, ray)))
+        return result;
+    if (result.hit)
+        tMax = result.t;
+    int iterations = result.iterations;
+    auto keepNearest = [&](const NewtonResult& r) {
+        iterations += r.iterations;
+        if (r.hit && (!result.hit || r.t < result.t)) {
+            result = r;
+            tMax = r.t;
+        }
+    };
+    if (!piece.children.empty()) {
+        // Where the flatness test was not enough: the quarters, each culled by its own hull.
+        for (const PatchPiece& child : piece.children) {
+            keepNearest(intersectPiece(surface, evaluator, child, ray, tMin, tMax, settings));
+            if (result.hit && settings.anyHit)
+                break;
+        }
+    } else {
+        static constexpr double kQuarter[4][2] = {
+            {0.25, 0.25}, {0.75, 0.25}, {0.25, 0.75}, {0.75, 0.75}};
+        // The finest level: restart from the centres of the quarters, where the first run came
+        // close to the ray (most failing runs are rays that just miss: they stay far).
+        if (result.closest < kNear * glm::length(piece.bounds.extent()))
+            for (const auto& q : kQuarter)
+                keepNearest(newtonFrom(surface, evaluator, piece, ray, tMin, tMax, settings,
+                                       piece.u0 + q[0] * pu, piece.v0 + q[1] * pv));
+    }
+    result.iterations = iterations;
+    result.failed = !result.hit && result.failed;
+    return result;
+}
+
+} // namespace render

@@ -1,0 +1,389 @@
+#include "patchwork/render/RenderScene.h"
+
+#include <embree3/rtcore.h>
+
+#include <glm/geometric.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace render {
+
+RayStats& RayStats::operator+=(const RayStats& o) {
+    rays += o.rays;
+    primaryRays += o.primaryRays;
+    primaryHits += o.primaryHits;
+    newtonCalls += o.newtonCalls;
+    newtonIterations += o.newtonIterations;
+    newtonFailures += o.newtonFailures;
+    return *this;
+}
+
+namespace {
+
+// What a geometry id stands for.
+struct GeometryRecord {
+    enum class Kind { MeshTriangles, PatchTriangles, PatchPieces } kind;
+    int patchIndex = -1;
+    int meshIndex = -1;
+    const core::Material* material = nullptr;
+    // Triangles: vertex attributes for shading, indexed like Embree's index buffer.
+    std::vector<uint32_t> indices;
+    const std::vector<glm::dvec3>* normals = nullptr; // per vertex, or null: flat shading
+    const std::vector<glm::dvec2>* uvs = nullptr;
+    std::vector<glm::dvec3> positions; // double copies for exact flat normals
+    // Patch pieces.
+    const core::BSplineSurface* surface = nullptr;
+    const std::vector<PatchPiece>* pieces = nullptr;
+    core::EvaluatorKind evaluator = core::EvaluatorKind::DeBoor;
+    const NewtonSettings* newton = nullptr;
+    float boxPadding = 0;
+};
+
+// Embree hands our callbacks this context; the double-precision ray and the best patch hit
+// live beside Embree's single-precision ray.
+struct TraceContext {
+    RTCIntersectContext embree; // must stay the first member
+    const PlaneRay* ray;
+    RayStats* stats;
+    double bestT;
+    NewtonResult best;
+
+    TraceContext(const PlaneRay& planes, RayStats& rayStats, double tMax)
+        : ray(&planes), stats(&rayStats), bestT(tMax) {
+        rtcInitIntersectContext(&embree);
+        ++stats->rays;
+    }
+};
+
+void pieceBounds(const RTCBoundsFunctionArguments* args) {
+    const auto* g = static_cast<const GeometryRecord*>(args->geometryUserPtr);
+    const core::Bounds& b = (*g->pieces)[args->primID].bounds;
+    const float pad = g->boxPadding;
+    // Round outwards so the float box still contains the double one.
+    auto lo = [&](double x) {
+        return std::nextafter(static_cast<float>(x) - pad, -std::numeric_limits<float>::max());
+    };
+    auto hi = [&](double x) {
+        return std::nextafter(static_cast<float>(x) + pad, std::numeric_limits<float>::max());
+    };
+    RTCBounds* o = args->bounds_o;
+    o->lower_x = lo(b.lo.x);
+    o->lower_y = lo(b.lo.y);
+    o->lower_z = lo(b.lo.z);
+    o->upper_x = hi(b.hi.x);
+    o->upper_y = hi(b.hi.y);
+    o->upper_z = hi(b.hi.z);
+}
+
+NewtonResult newtonOn(const GeometryRecord& g, unsigned primID, TraceContext& ctx, double tMin,
+                      double tMax, bool anyHit = false) {
+    NewtonSettings settings = *g.newton;
+    settings.anyHit = anyHit;
+    const NewtonResult r = intersectPiece(*g.surface, g.evaluator, (*g.pieces)[primID], *ctx.ray,
+                                          tMin, tMax, settings);
+    ++ctx.stats->newtonCalls;
+    ctx.stats->newtonIterations += static_cast<uint64_t>(r.iterations);
+    ctx.stats->newtonFailures += r.failed ? 1 : 0;
+    return r;
+}
+
+void pieceIntersect(const RTCIntersectFunctionNArguments* args) {
+    if (!args->valid[0])
+        return;
+    const auto* g = static_cast<const GeometryRecord*>(args->geometryUserPtr);
+    auto& ctx = *reinterpret_cast<TraceContext*>(args->context);
+    auto* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
+    const double tMax = std::min(ctx.bestT, static_cast<double>(rh->ray.tfar));
+    const NewtonResult r = newtonOn(*g, args->primID, ctx, rh->ray.tnear, tMax);
+    if (!r.hit)
+        return;
+    ctx.bestT = r.t;
+    ctx.best = r;
+    rh->ray.tfar = static_cast<float>(r.t);
+    rh->hit.u = static_cast<float>(r.u);
+    rh->hit.v = static_cast<float>(r.v);
+    rh->hit.Ng_x = rh->hit.Ng_y = 0;
+    rh->hit.Ng_z = 1;
+    rh->hit.primID = args->primID;
+    rh->hit.geomID = args->geomID;
+    rh->hit.instID[0] = args->context->instID[0];
+}
+
+void pieceOccluded(const RTCOccludedFunctionNArguments* args) {
+    if (!args->valid[0])
+        return;
+    const auto* g = static_cast<const GeometryRecord*>(args->geometryUserPtr);
+    auto& ctx = *reinterpret_cast<TraceContext*>(args->context);
+    auto* ray = reinterpret_cast<RTCRay*>(args->ray);
+    if (newtonOn(*g, args->primID, ctx, ray->tnear, ray->tfar, /*anyHit=*/true).hit)
+        ray->tfar = -std::numeric_limits<float>::infinity();
+}
+
+void fillRay(RTCRay& r, const core::Ray& ray, double tMin, double tMax) {
+    r.org_x = static_cast<float>(ray.origin.x);
+    r.org_y = static_cast<float>(ray.origin.y);
+    r.org_z = static_cast<float>(ray.origin.z);
+    r.dir_x = static_cast<float>(ray.direction.x);
+    r.dir_y = static_cast<float>(ray.direction.y);
+    r.dir_z = static_cast<float>(ray.direction.z);
+    r.tnear = static_cast<float>(tMin);
+    r.tfar = tMax >= std::numeric_limits<float>::max() ? std::numeric_limits<float>::infinity()
+                                                       : static_cast<float>(tMax);
+    r.time = 0;
+    r.mask = 0xFFFFFFFF;
+    r.id = 0;
+    r.flags = 0;
+}
+
+// One Embree device for the process: creating one per scene (per edit, in live rendering) cost
+// time and raced inside Embree's thread setup (ThreadSanitizer). Devices are thread-safe.
+RTCDevice sharedDevice() {
+    static RTCDevice device = rtcNewDevice("verbose=0");
+    return device;
+}
+
+} // namespace
+
+struct RenderScene::Embree {
+    RTCDevice device = nullptr;
+    RTCScene scene = nullptr;
+    std::vector<std::unique_ptr<GeometryRecord>> records; // indexed by geometry id
+    std::vector<std::vector<uint32_t>> meshIndices;       // triangulated s3d meshes
+    ~Embree() {
+        if (scene)
+            rtcReleaseScene(scene);
+        if (device)
+            rtcReleaseDevice(device);
+    }
+
+    unsigned attach(RTCGeometry geometry, std::unique_ptr<GeometryRecord> record) {
+        rtcSetGeometryUserData(geometry, record.get());
+        rtcCommitGeometry(geometry);
+        const unsigned id = rtcAttachGeometry(scene, geometry);
+        rtcReleaseGeometry(geometry);
+        if (records.size() <= id)
+            records.resize(id + 1);
+        records[id] = std::move(record);
+        return id;
+    }
+
+    void addTriangles(const std::vector<glm::dvec3>& positions, std::vector<uint32_t> indices,
+                      std::unique_ptr<GeometryRecord> record) {
+        if (indices.empty())
+            return;
+        RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+        auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                              RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                              positions.size()));
+        for (size_t i = 0; i < positions.size(); ++i)
+            for (int c = 0; c < 3; ++c)
+                v[3 * i + c] = static_cast<float>(positions[i][c]);
+        auto* idx = static_cast<uint32_t*>(
+            rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                    3 * sizeof(uint32_t), indices.size() / 3));
+        std::copy(indices.begin(), indices.end(), idx);
+        record->indices = std::move(indices);
+        record->positions = positions;
+        attach(geom, std::move(record));
+    }
+};
+
+namespace {
+
+std::shared_ptr<const PatchGeometry> buildPatchGeometry(const core::BSplineSurface& surface,
+                                                        const GeometrySettings& settings) {
+    auto g = std::make_shared<PatchGeometry>(PatchGeometry{surface, settings, {}, {}});
+    if (settings.method == Method::Direct)
+        g->pieces = subdividePatch(surface, settings.evaluator, settings.subdivision);
+    else
+        g->triangles =
+            core::tessellateUniform(surface, settings.tessellationLevel, settings.evaluator);
+    return g;
+}
+
+bool reusable(const PatchGeometry& g, const core::BSplineSurface& s, const GeometrySettings& st) {
+    if (g.settings.method != st.method || g.settings.evaluator != st.evaluator)
+        return false;
+    if (st.method == Method::Direct ? !(g.settings.subdivision == st.subdivision)
+                                    : g.settings.tessellationLevel != st.tessellationLevel)
+        return false;
+    return g.surface == s;
+}
+
+} // namespace
+
+RenderScene::RenderScene(std::shared_ptr<const core::Scene> scene, const GeometrySettings& settings,
+                         const RenderScene* previous)
+    : RenderScene(std::move(scene), settings, previous, nullptr) {}
+
+core::Result<std::shared_ptr<const RenderScene>>
+RenderScene::build(std::shared_ptr<const core::Scene> scene, const GeometrySettings& settings,
+                   const RenderScene* previous, const std::atomic<bool>& cancel) {
+    std::shared_ptr<const RenderScene> built(
+        new RenderScene(std::move(scene), settings, previous, &cancel));
+    if (built->m_cancelled)
+        return core::Error::cancelled();
+    return built;
+}
+
+RenderScene::RenderScene(std::shared_ptr<const core::Scene> scene, const GeometrySettings& settings,
+                         const RenderScene* previous, const std::atomic<bool>* cancel)
+    : m_scene(std::move(scene)), m_settings(settings), m_embree(std::make_unique<Embree>()) {
+    const auto start = std::chrono::steady_clock::now();
+    m_sceneSize = render::sceneSize(*m_scene);
+    m_newton.tolerance = settings.newtonTolerance > 0 ? settings.newtonTolerance
+                                                      : kNewtonToleranceFraction * m_sceneSize;
+
+    m_embree->device = sharedDevice();
+    if (!m_embree->device)
+        throw core::Error::io("Embree could not create a device");
+    rtcRetainDevice(m_embree->device);
+    m_embree->scene = rtcNewScene(m_embree->device);
+    rtcSetSceneFlags(m_embree->scene, RTC_SCENE_FLAG_ROBUST);
+    if (cancel)
+        rtcSetSceneProgressMonitorFunction(
+            m_embree->scene,
+            [](void* flag, double) { return !static_cast<const std::atomic<bool>*>(flag)->load(); },
+            const_cast<std::atomic<bool>*>(cancel));
+
+    const auto& patches = m_scene->patches;
+    m_patchGeometry.resize(patches.size());
+    for (size_t i = 0; i < patches.size(); ++i) {
+        if (cancel && cancel->load()) {
+            m_cancelled = true;
+            return;
+        }
+        const auto& surface = patches[i].surface;
+        if (previous && i < previous->m_patchGeometry.size() && previous->m_patchGeometry[i] &&
+            reusable(*previous->m_patchGeometry[i], surface, settings))
+            m_patchGeometry[i] = previous->m_patchGeometry[i];
+        else
+            m_patchGeometry[i] = buildPatchGeometry(surface, settings);
+
+        const PatchGeometry& g = *m_patchGeometry[i];
+        auto record = std::make_unique<GeometryRecord>();
+        record->patchIndex = static_cast<int>(i);
+        record->material = &patches[i].material;
+        record->evaluator = settings.evaluator;
+        if (settings.method == Method::Direct) {
+            record->kind = GeometryRecord::Kind::PatchPieces;
+            record->surface = &g.surface;
+            record->pieces = &g.pieces;
+            record->newton = &m_newton;
+            record->boxPadding = static_cast<float>(1e-6 * m_sceneSize);
+            RTCGeometry geom = rtcNewGeometry(m_embree->device, RTC_GEOMETRY_TYPE_USER);
+            rtcSetGeometryUserPrimitiveCount(geom, static_cast<unsigned>(g.pieces.size()));
+            rtcSetGeometryBoundsFunction(geom, pieceBounds, record.get());
+            rtcSetGeometryIntersectFunction(geom, pieceIntersect);
+            rtcSetGeometryOccludedFunction(geom, pieceOccluded);
+            m_embree->attach(geom, std::move(record));
+        } else {
+            record->kind = GeometryRecord::Kind::PatchTriangles;
+            record->normals = &g.triangles.normals;
+            record->uvs = &g.triangles.uvs;
+            m_embree->addTriangles(g.triangles.positions, g.triangles.indices, std::move(record));
+        }
+    }
+    for (size_t i = 0; i < m_scene->meshes.size(); ++i) {
+        const core::Mesh& mesh = m_scene->meshes[i].mesh;
+        if (mesh.kind == core::Mesh::Kind::Polyline)
+            continue; // drawn in the viewport, not ray-traced
+        std::vector<uint32_t> triangles = mesh.triangleIndices();
+        auto record = std::make_unique<GeometryRecord>();
+        record->kind = GeometryRecord::Kind::MeshTriangles;
+        record->meshIndex = static_cast<int>(i);
+        record->material = &m_scene->meshes[i].material;
+        record->normals = mesh.normals.empty() ? nullptr : &mesh.normals;
+        m_embree->addTriangles(mesh.positions, std::move(triangles), std::move(record));
+    }
+    rtcCommitScene(m_embree->scene);
+    if (rtcGetDeviceError(m_embree->device) == RTC_ERROR_CANCELLED) {
+        m_cancelled = true;
+        return;
+    }
+    m_buildSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+RenderScene::~RenderScene() = default;
+
+size_t RenderScene::boxCount() const {
+    size_t n = 0;
+    for (const auto& g : m_patchGeometry)
+        n += g ? g->pieces.size() : 0;
+    return n;
+}
+
+size_t RenderScene::triangleCount() const {
+    size_t n = 0;
+    for (const auto& r : m_embree->records)
+        n += r ? r->indices.size() / 3 : 0;
+    return n;
+}
+
+std::optional<Hit> RenderScene::intersect(const core::Ray& ray, double tMin, double tMax,
+                                          RayStats& stats) const {
+    const PlaneRay planes(ray);
+    TraceContext ctx(planes, stats, tMax);
+    RTCRayHit rh;
+    fillRay(rh.ray, ray, tMin, tMax);
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(m_embree->scene, &ctx.embree, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
+        return std::nullopt;
+
+    const GeometryRecord& g = *m_embree->records[rh.hit.geomID];
+    Hit hit{};
+    hit.patchIndex = g.patchIndex;
+    hit.meshIndex = g.meshIndex;
+    hit.material = g.material;
+    if (g.kind == GeometryRecord::Kind::PatchPieces) {
+        const NewtonResult& r = ctx.best;
+        hit.t = r.t;
+        hit.u = r.u;
+        hit.v = r.v;
+        hit.position = r.point.position;
+        hit.normal = core::unitNormal(g.evaluator, *g.surface, r.u, r.v, r.point);
+        hit.geometricNormal = hit.normal;
+        return hit;
+    }
+    // Triangles: Embree's (u, v) are the barycentric weights of the second and third vertex.
+    const uint32_t* tri = &g.indices[3 * rh.hit.primID];
+    const double b1 = rh.hit.u, b2 = rh.hit.v, b0 = 1.0 - b1 - b2;
+    const glm::dvec3& p0 = g.positions[tri[0]];
+    const glm::dvec3& p1 = g.positions[tri[1]];
+    const glm::dvec3& p2 = g.positions[tri[2]];
+    hit.t = rh.ray.tfar;
+    hit.position = ray.origin + hit.t * ray.direction;
+    glm::dvec3 ng = glm::cross(p1 - p0, p2 - p0);
+    const double lng = glm::length(ng);
+    hit.geometricNormal = lng > 0 ? ng / lng : -ray.direction;
+    hit.normal = hit.geometricNormal;
+    if (g.normals) {
+        const glm::dvec3 n =
+            b0 * (*g.normals)[tri[0]] + b1 * (*g.normals)[tri[1]] + b2 * (*g.normals)[tri[2]];
+        if (glm::length(n) > 0)
+            hit.normal = glm::normalize(n);
+    }
+    if (g.uvs) {
+        const glm::dvec2 uv = b0 * (*g.uvs)[tri[0]] + b1 * (*g.uvs)[tri[1]] + b2 * (*g.uvs)[tri[2]];
+        hit.u = uv.x;
+        hit.v = uv.y;
+    }
+    return hit;
+}
+
+bool RenderScene::occluded(const core::Ray& ray, double tMin, double tMax, RayStats& stats) const {
+    const PlaneRay planes(ray);
+    TraceContext ctx(planes, stats, tMax);
+    RTCRay r;
+    fillRay(r, ray, tMin, tMax);
+    rtcOccluded1(m_embree->scene, &ctx.embree, &r);
+    return r.tfar < 0;
+}
+
+} // namespace render

@@ -1,0 +1,65 @@
+#include "patchwork/render/Shading.h"
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <limits>
+
+namespace render {
+
+glm::dvec3 secondaryOrigin(const RenderScene& scene, const Hit& hit,
+                           const glm::dvec3& facingGeometricNormal) {
+    return hit.position + facingGeometricNormal * (1e-6 * scene.sceneSize());
+}
+
+double rayEpsilon(const RenderScene& scene) {
+    return kRayEpsilonFraction * scene.sceneSize();
+}
+
+glm::dvec3 radiance(const ShadingContext& c, const core::Ray& ray, RayStats& stats, int depth) {
+    const double eps = rayEpsilon(c.scene);
+    return shade(c, ray,
+                 c.scene.intersect(ray, eps, std::numeric_limits<double>::infinity(), stats), stats,
+                 depth);
+}
+
+glm::dvec3 shade(const ShadingContext& c, const core::Ray& ray, const std::optional<Hit>& found,
+                 RayStats& stats, int depth) {
+    const double eps = rayEpsilon(c.scene);
+    if (!found)
+        return c.lighting.background;
+    const Hit& hit = *found;
+    const core::Material& m = *hit.material;
+    // Two-sided: turn both normals towards the viewer.
+    const glm::dvec3 toEye = -ray.direction;
+    glm::dvec3 n = glm::dot(hit.normal, toEye) < 0 ? -hit.normal : hit.normal;
+    const glm::dvec3 ng =
+        glm::dot(hit.geometricNormal, toEye) < 0 ? -hit.geometricNormal : hit.geometricNormal;
+    const glm::dvec3 origin = secondaryOrigin(c.scene, hit, ng);
+
+    glm::dvec3 colour = c.lighting.ambient * m.diffuse;
+    for (const core::PointLight& light : c.lighting.lights) {
+        glm::dvec3 toLight = light.position - hit.position;
+        const double distance = glm::length(toLight);
+        if (distance <= 0)
+            continue;
+        toLight /= distance;
+        const double lambert = glm::dot(n, toLight);
+        if (lambert <= 0 || glm::dot(ng, toLight) <= 0)
+            continue;
+        if (c.shadows && c.scene.occluded({origin, toLight}, eps, distance - eps, stats))
+            continue;
+        const glm::dvec3 halfway = glm::normalize(toLight + toEye);
+        const double specular = std::pow(std::max(0.0, glm::dot(n, halfway)), m.phongExponent);
+        colour += light.color * (m.diffuse * lambert + m.specular * specular);
+    }
+    if (m.reflectance > 0 && depth < c.maxReflectionDepth) {
+        const glm::dvec3 reflected =
+            glm::normalize(ray.direction - 2 * glm::dot(ray.direction, n) * n);
+        const glm::dvec3 mirrored = radiance(c, {origin, reflected}, stats, depth + 1);
+        colour = (1 - m.reflectance) * colour + m.reflectance * mirrored;
+    }
+    return colour;
+}
+
+} // namespace render

@@ -1,0 +1,66 @@
+#include "patchwork/render/TileRenderer.h"
+
+#include "patchwork/render/Shading.h"
+
+#include <QThread>
+
+#include <algorithm>
+#include <limits>
+
+namespace render {
+
+int effectiveThreads(int requested) {
+    return requested > 0 ? requested : std::max(1, QThread::idealThreadCount());
+}
+
+namespace {
+
+glm::dvec3 primarySample(const ShadingContext& ctx, const core::Ray& ray, RayStats& stats) {
+    const double eps = rayEpsilon(ctx.scene);
+    const std::optional<Hit> hit =
+        ctx.scene.intersect(ray, eps, std::numeric_limits<double>::infinity(), stats);
+    ++stats.primaryRays;
+    stats.primaryHits += hit ? 1 : 0;
+    return shade(ctx, ray, hit, stats);
+}
+
+} // namespace
+
+bool renderTile(const RenderScene& scene, const RenderJob& job, const core::Lighting& lighting,
+                const Tile& tile, const Pass& pass, Film& film, RayStats& stats,
+                const std::atomic<bool>* cancel) {
+    const ShadingContext ctx{scene, lighting, job.settings.maxReflectionDepth,
+                             job.settings.shadows};
+    const int W = job.width, H = job.height;
+    if (pass.blockSize > 1) { // coarse preview: one ray per block, filling the block
+        const int b = pass.blockSize;
+        for (int by = tile.y; by < tile.y + tile.height; by += b) {
+            if (cancel && cancel->load(std::memory_order_relaxed))
+                return false;
+            for (int bx = tile.x; bx < tile.x + tile.width; bx += b) {
+                const int bw = std::min(b, tile.x + tile.width - bx);
+                const int bh = std::min(b, tile.y + tile.height - by);
+                const core::Ray ray = job.camera.ray(bx + 0.5 * bw, by + 0.5 * bh, W, H);
+                const glm::vec3 c(primarySample(ctx, ray, stats));
+                for (int y = by; y < by + bh; ++y)
+                    for (int x = bx; x < bx + bw; ++x)
+                        film.setPreview(x, y, c);
+            }
+        }
+        return true;
+    }
+    const int n = job.settings.samplesPerPixel;
+    for (int y = tile.y; y < tile.y + tile.height; ++y) {
+        if (cancel && cancel->load(std::memory_order_relaxed))
+            return false;
+        for (int x = tile.x; x < tile.x + tile.width; ++x)
+            for (int s = pass.firstSample; s < pass.firstSample + pass.sampleCount; ++s) {
+                const glm::dvec2 p = samplePosition(x, y, s, n);
+                const core::Ray ray = job.camera.ray(x + p.x, y + p.y, W, H);
+                film.add(x, y, glm::vec3(primarySample(ctx, ray, stats)));
+            }
+    }
+    return true;
+}
+
+} // namespace render

@@ -1,0 +1,85 @@
+// Exported meshes open in other tools: read back with OpenMesh, same vertex and face counts.
+#include "TempDir.h"
+
+#include "patchwork/core/S3dReader.h"
+
+#include "patchwork/io/MeshExport.h"
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace io;
+using test_support::TempDir;
+
+namespace {
+using ReadMesh = OpenMesh::TriMesh_ArrayKernelT<>;
+
+core::Scene loadScene(const std::string& name) {
+    return core::readS3dFile(std::string(PATCHWORK_SCENES_DIR) + "/" + name).scene;
+}
+} // namespace
+
+TEST(MeshExport, EveryFormatReadsBackWithTheSameCounts) {
+    const auto scene = loadScene("two-patches.s3d");
+    const TempDir dir;
+    for (const char* name : {"out.obj", "out.ply", "out.stl", "out.off"}) {
+        const std::string path = dir.file(name);
+        ExportOptions options;
+        options.level = 4;
+        const ExportReport report = exportMesh(scene, options, path);
+        EXPECT_GT(report.triangles, 100u);
+        ReadMesh mesh;
+        OpenMesh::IO::Options read;
+        read += OpenMesh::IO::Options::VertexNormal;
+        ASSERT_TRUE(OpenMesh::IO::read_mesh(mesh, path, read)) << path;
+        EXPECT_EQ(mesh.n_faces(), report.triangles) << name;
+        if (std::string(name) != "out.stl") { // STL stores triangles; readers weld corners
+            EXPECT_EQ(mesh.n_vertices(), report.vertices) << name;
+        } else {
+            EXPECT_LE(mesh.n_vertices(), report.vertices);
+        }
+        if (std::string(name) == "out.obj" || std::string(name) == "out.ply") {
+            EXPECT_TRUE(read.check(OpenMesh::IO::Options::VertexNormal)) << name;
+        }
+    }
+}
+
+TEST(MeshExport, AdaptiveMeetsTheToleranceAndReportsIt) {
+    const auto scene = loadScene("rational-sphere.s3d");
+    const TempDir dir;
+    const auto path = dir.file("sphere.obj");
+    ExportOptions options;
+    options.tolerance = 1e-3;
+    const ExportReport fine = exportMesh(scene, options, path);
+    EXPECT_LE(fine.maxDeviation, 1e-3);
+    EXPECT_GT(fine.maxDeviation, 0);
+    options.tolerance = 1e-2;
+    const ExportReport coarse = exportMesh(scene, options, path);
+    EXPECT_LT(coarse.triangles, fine.triangles);
+    // Every exported vertex lies on the unit sphere (vertices are exact surface points).
+    ReadMesh mesh;
+    ASSERT_TRUE(OpenMesh::IO::read_mesh(mesh, path));
+    for (auto v : mesh.vertices())
+        ASSERT_NEAR(mesh.point(v).norm(), 1.0, 1e-6); // float storage in the reader's mesh
+}
+
+TEST(MeshExport, BadPathsAndPatchesAreReportedAndLeaveNothing) {
+    const auto scene = loadScene("two-patches.s3d");
+    const TempDir dir;
+    // A directory that exists but cannot hold the file: a directory of the same name is there.
+    std::filesystem::create_directory(dir.file("taken.obj"));
+    EXPECT_THROW(exportMesh(scene, {}, dir.file("taken.obj")), core::Error);
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"taken.obj"}) << "a temporary file was left";
+    EXPECT_TRUE(std::filesystem::is_directory(dir.file("taken.obj")));
+    EXPECT_THROW(exportMesh(scene, {}, dir.file("missing/out.obj")), core::Error);
+    EXPECT_THROW(exportMesh(scene, {}, dir.file("out.xyz")), core::Error);
+    ExportOptions options;
+    options.patches = {7};
+    EXPECT_THROW(exportMesh(scene, options, dir.file("out.obj")), core::Error);
+    // Nothing but the directory we made: refused exports write nothing.
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"taken.obj"});
+}

@@ -1,0 +1,67 @@
+#pragma once
+// The file lifecycle of the editor window: new, open (also recent and dropped files), save,
+// save as, the question before unsaved changes are lost, autosave and crash recovery. Dialogs
+// open on the given window; messages for the status bar come out as a signal.
+#include "patchwork/editor/Recovery.h"
+
+#include <QObject>
+#include <QTimer>
+
+#include <memory>
+
+class QMenu;
+class QWidget;
+
+namespace editor {
+class Document;
+}
+
+namespace ui {
+
+class FileController : public QObject {
+    Q_OBJECT
+public:
+    FileController(editor::Document* document, QWidget* window);
+    ~FileController() override;
+
+    // Opens a file; on failure shows the error (a dialog unless quiet) and keeps what was open.
+    bool openFile(const QString& path, bool quiet = false);
+    bool saveTo(const QString& path);
+    bool save();
+    bool saveAs();
+    void newScene();
+    void open();
+    // Asks whether to save unsaved changes; false when the user cancels.
+    bool maybeSave();
+
+    // The Open Recent menu, kept up to date.
+    void setRecentMenu(QMenu* menu);
+
+    // Crash recovery: autosave every `interval` ms while there are unsaved changes; at start,
+    // offer what a crashed session left (interactive unless `answer` says what to do).
+    editor::Recovery& recovery() { return *m_recovery; }
+    void setAutosaveInterval(int milliseconds);
+    bool autosave();
+    enum class RecoveryAnswer { Ask, Restore, Discard };
+    bool offerRecovery(RecoveryAnswer answer = RecoveryAnswer::Ask);
+    void closing(); // a normal close: nothing is left to recover
+
+    QString lastError() const { return m_lastError; }
+
+signals:
+    void message(const QString& text, int timeoutMs);
+
+private:
+    void addRecentFile(const QString& path);
+    void rebuildRecentMenu();
+    void fail(const QString& title, const QString& error, bool quiet);
+
+    editor::Document* m_document;
+    QWidget* m_window;
+    QMenu* m_recentMenu = nullptr;
+    QString m_lastError;
+    std::unique_ptr<editor::Recovery> m_recovery;
+    QTimer m_autosaveTimer;
+};
+
+} // namespace ui

@@ -1,0 +1,84 @@
+#pragma once
+// The editor window: viewport in the centre, docks around it, menus, status bar, files.
+#include "patchwork/ui/FileController.h"
+
+#include <QMainWindow>
+
+class QAction;
+class QLabel;
+class QMenu;
+
+namespace editor {
+class Document;
+class Editor;
+} // namespace editor
+
+namespace ui {
+
+class Viewport;
+class RenderWindow;
+class SceneDock;
+class ControlPointDock;
+class KnotDock;
+class PropertiesDock;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    editor::Document* document() const { return m_document; }
+    editor::Editor* editor() const { return m_editor; }
+    FileController* files() const { return m_files; }
+    Viewport* viewport() const { return m_viewport; }
+    RenderWindow* renderWindow();
+    ControlPointDock* controlPointDock() const { return m_pointDock; }
+    KnotDock* knotDock() const { return m_knotDock; }
+    PropertiesDock* propertiesDock() const { return m_propertiesDock; }
+    SceneDock* sceneDock() const { return m_sceneDock; }
+
+    // Opens a file; on failure shows the error (a dialog unless quiet) and keeps what was open.
+    bool openFile(const QString& path, bool quiet = false);
+    bool saveTo(const QString& path);
+
+    // The last error shown (a refused edit, a file that could not be opened or saved).
+    QString lastError() const;
+
+    using RecoveryAnswer = FileController::RecoveryAnswer;
+    bool offerRecovery(RecoveryAnswer answer = RecoveryAnswer::Ask) {
+        return m_files->offerRecovery(answer);
+    }
+
+public slots:
+    void newPatch();
+    void deleteSelection();
+    void showRenderWindow();
+    void exportMesh();
+    void compareMethods();
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+private:
+    void createActions();
+    void updateTitle();
+    void showMessage(const QString& text, int timeout = 5000);
+
+    editor::Document* m_document;
+    Viewport* m_viewport;
+    RenderWindow* m_renderWindow = nullptr;
+    SceneDock* m_sceneDock;
+    ControlPointDock* m_pointDock;
+    KnotDock* m_knotDock;
+    PropertiesDock* m_propertiesDock;
+    editor::Editor* m_editor;
+    FileController* m_files;
+    QLabel* m_hoverLabel;
+    QLabel* m_selectionLabel;
+    QString m_lastError; // refusals; file errors are the controller's
+};
+
+} // namespace ui

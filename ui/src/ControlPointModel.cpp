@@ -1,0 +1,139 @@
+#include "patchwork/ui/ControlPointModel.h"
+
+#include "patchwork/editor/Editor.h"
+
+#include <cmath>
+
+namespace ui {
+
+ControlPointModel::ControlPointModel(editor::Editor* editor, QObject* parent)
+    : QAbstractTableModel(parent), m_editor(editor), m_document(editor->document()) {
+    connect(m_document, &editor::Document::selectionChanged, this, &ControlPointModel::followCurrentPatch);
+    connect(m_document, &editor::Document::structureChanged, this, &ControlPointModel::followCurrentPatch);
+    connect(m_document, &editor::Document::sceneReset, this, &ControlPointModel::followCurrentPatch);
+    connect(m_document, &editor::Document::patchChanged, this, [this](core::ObjectId id) {
+        if (id != m_patch)
+            return;
+        const auto* p = m_document->patch(id);
+        const int rows =
+            p ? p->surface.count(core::ParamDir::U) * p->surface.count(core::ParamDir::V) : 0;
+        if (rows != m_rows) { // the net changed shape (knot insertion, degree elevation)
+            beginResetModel();
+            m_rows = rows;
+            endResetModel();
+        } else if (rows > 0) {
+            emit dataChanged(index(0, 0), index(rows - 1, ColumnCount - 1));
+        }
+    });
+    followCurrentPatch();
+}
+
+void ControlPointModel::followCurrentPatch() {
+    const core::ObjectId id = m_document->currentPatch();
+    const auto* p = m_document->patch(id);
+    const int rows =
+        p ? p->surface.count(core::ParamDir::U) * p->surface.count(core::ParamDir::V) : 0;
+    if (id == m_patch && rows == m_rows)
+        return;
+    beginResetModel();
+    m_patch = p ? id : 0;
+    m_rows = rows;
+    endResetModel();
+}
+
+int ControlPointModel::rowCount(const QModelIndex& parent) const {
+    return parent.isValid() ? 0 : m_rows;
+}
+int ControlPointModel::columnCount(const QModelIndex& parent) const {
+    return parent.isValid() ? 0 : ColumnCount;
+}
+
+editor::ControlPointRef ControlPointModel::pointAt(int row) const {
+    const auto* p = m_document->patch(m_patch);
+    const int nu = p ? p->surface.count(core::ParamDir::U) : 1;
+    return {m_patch, row % nu, row / nu};
+}
+
+int ControlPointModel::rowOf(const editor::ControlPointRef& ref) const {
+    const auto* p = m_document->patch(m_patch);
+    if (!p || ref.patch != m_patch)
+        return -1;
+    return ref.i + ref.j * p->surface.count(core::ParamDir::U);
+}
+
+QVariant ControlPointModel::data(const QModelIndex& index, int role) const {
+    const auto* p = m_document->patch(m_patch);
+    if (!p || !index.isValid())
+        return {};
+    const editor::ControlPointRef ref = pointAt(index.row());
+    if (role == Qt::TextAlignmentRole)
+        return int(Qt::AlignRight | Qt::AlignVCenter);
+    if (role != Qt::DisplayRole && role != Qt::EditRole)
+        return {};
+    const glm::dvec3& q = p->surface.point(ref.i, ref.j);
+    const bool edit = role == Qt::EditRole; // full precision for editing, short for reading
+    auto number = [&](double v) -> QVariant {
+        return edit ? QString::number(v, 'g', 17) : QString::number(v, 'g', 6);
+    };
+    switch (index.column()) {
+    case I:
+        return ref.i;
+    case J:
+        return ref.j;
+    case X:
+        return number(q.x);
+    case Y:
+        return number(q.y);
+    case Z:
+        return number(q.z);
+    case W:
+        return number(p->surface.weight(ref.i, ref.j));
+    }
+    return {};
+}
+
+QVariant ControlPointModel::headerData(int section, Qt::Orientation orientation, int role) const {
+    if (role != Qt::DisplayRole)
+        return {};
+    if (orientation == Qt::Vertical)
+        return section;
+    static const char* names[] = {"i", "j", "x", "y", "z", "w"};
+    return QString::fromLatin1(names[section]);
+}
+
+Qt::ItemFlags ControlPointModel::flags(const QModelIndex& index) const {
+    Qt::ItemFlags f = QAbstractTableModel::flags(index);
+    if (index.column() >= X)
+        f |= Qt::ItemIsEditable;
+    return f;
+}
+
+bool ControlPointModel::setData(const QModelIndex& index, const QVariant& value, int role) {
+    const auto* p = m_document->patch(m_patch);
+    if (!p || role != Qt::EditRole || index.column() < X)
+        return false;
+    bool ok = false;
+    const double v = value.toString().trimmed().toDouble(&ok);
+    const editor::ControlPointRef ref = pointAt(index.row());
+    const QString cell =
+        QStringLiteral("%1 of point (%2, %3)")
+            .arg(headerData(index.column(), Qt::Horizontal, Qt::DisplayRole).toString())
+            .arg(ref.i)
+            .arg(ref.j);
+    if (!ok || !std::isfinite(v)) {
+        m_document->refuse(tr("Refused: '%1' is not a number (%2)").arg(value.toString(), cell));
+        return false;
+    }
+    if (index.column() == W) {
+        if (!(v > 0)) {
+            m_document->refuse(tr("Refused: weight must be > 0 (%1)").arg(cell));
+            return false;
+        }
+        return m_editor->setWeight(ref, v).ok();
+    }
+    glm::dvec3 q = p->surface.point(ref.i, ref.j);
+    q[index.column() - X] = v;
+    return m_editor->setControlPoint(ref, q).ok();
+}
+
+} // namespace ui

@@ -1,0 +1,338 @@
+#include "patchwork/ui/MainWindow.h"
+
+#include "patchwork/ui/CompareDialog.h"
+#include "patchwork/ui/ControlPointDock.h"
+#include "patchwork/ui/FileController.h"
+#include "patchwork/ui/HistoryDock.h"
+#include "patchwork/ui/KnotDock.h"
+#include "patchwork/ui/PropertiesDock.h"
+#include "patchwork/ui/SceneDock.h"
+#include "patchwork/editor/Document.h"
+#include "patchwork/ui/ExportMeshDialog.h"
+#include "patchwork/ui/NewPatchDialog.h"
+#include "patchwork/ui/RenderWindow.h"
+#include "patchwork/ui/Viewport.h"
+#include "patchwork/editor/Editor.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QLocale>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSettings>
+#include <QStatusBar>
+
+#include <glm/geometric.hpp>
+
+namespace ui {
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+    setObjectName("MainWindow");
+    m_document = new editor::Document(this);
+    m_editor = new editor::Editor(m_document, this);
+    m_viewport = new Viewport(m_editor, this);
+    setCentralWidget(m_viewport);
+    setAcceptDrops(true);
+
+    m_sceneDock = new SceneDock(m_editor, this);
+    m_pointDock = new ControlPointDock(m_editor, this);
+    m_knotDock = new KnotDock(m_editor, this);
+    m_propertiesDock = new PropertiesDock(m_editor, this);
+    auto* history = new HistoryDock(m_document, this);
+    addDockWidget(Qt::LeftDockWidgetArea, m_sceneDock);
+    addDockWidget(Qt::LeftDockWidgetArea, m_propertiesDock);
+    addDockWidget(Qt::RightDockWidgetArea, m_pointDock);
+    addDockWidget(Qt::RightDockWidgetArea, m_knotDock);
+    addDockWidget(Qt::RightDockWidgetArea, history);
+    tabifyDockWidget(m_pointDock, m_knotDock);
+    tabifyDockWidget(m_knotDock, history);
+    m_pointDock->raise();
+    // Most of the window for the viewport; docks at useful widths.
+    resizeDocks({m_sceneDock, m_pointDock}, {230, 330}, Qt::Horizontal);
+
+    m_hoverLabel = new QLabel(this);
+    m_selectionLabel = new QLabel(this);
+    statusBar()->addWidget(m_hoverLabel, 1);
+    statusBar()->addPermanentWidget(m_selectionLabel);
+    connect(m_viewport, &Viewport::hoverInfo, m_hoverLabel, &QLabel::setText);
+    connect(m_viewport, &Viewport::statusMessage, this,
+            [this](const QString& t) { showMessage(t); });
+    connect(m_document, &editor::Document::editRefused, this, [this](const QString& reason) {
+        m_lastError = reason;
+        showMessage(reason, 8000);
+    });
+    auto updateSelection = [this] {
+        const auto* p = m_document->patch(m_document->currentPatch());
+        const size_t n = m_document->selectedPoints().size();
+        m_selectionLabel->setText(p ? tr("%1 · %n point(s) selected", nullptr, int(n))
+                                          .arg(QString::fromStdString(p->name))
+                                    : tr("nothing selected"));
+    };
+    connect(m_document, &editor::Document::selectionChanged, this, updateSelection);
+    connect(m_document, &editor::Document::structureChanged, this, updateSelection);
+    connect(m_document, &editor::Document::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(m_document, &editor::Document::filePathChanged, this, &MainWindow::updateTitle);
+
+    m_files = new FileController(m_document, this);
+    connect(m_files, &FileController::message, this, &MainWindow::showMessage);
+    createActions();
+    updateTitle();
+    updateSelection();
+
+
+    QSettings settings;
+    resize(1280, 800);
+    restoreGeometry(settings.value("window/geometry").toByteArray());
+    restoreState(settings.value("window/state").toByteArray());
+}
+
+MainWindow::~MainWindow() {
+    // The document (a child) outlives our members; its last signals must not reach them.
+    m_document->disconnect(this);
+    m_document->disconnect(m_files);
+}
+
+void MainWindow::createActions() {
+    auto* file = menuBar()->addMenu(tr("&File"));
+    auto add = [this](QMenu* menu, const QString& text, const QKeySequence& key, const QString& tip,
+                      auto slot) {
+        QAction* a = menu->addAction(text);
+        a->setShortcut(key);
+        a->setToolTip(tip);
+        a->setStatusTip(tip);
+        connect(a, &QAction::triggered, this, slot);
+        return a;
+    };
+    add(file, tr("&New"), QKeySequence::New, tr("Start an empty scene"),
+        [this] { m_files->newScene(); });
+    add(file, tr("&Open…"), QKeySequence::Open, tr("Open an s3d scene"),
+        [this] { m_files->open(); });
+    m_files->setRecentMenu(file->addMenu(tr("Open &Recent")));
+    add(file, tr("&Save"), QKeySequence::Save, tr("Save the scene with the current view"),
+        [this] { m_files->save(); });
+    add(file, tr("Save &As…"), QKeySequence::SaveAs, tr("Save the scene under a new name"),
+        [this] { m_files->saveAs(); });
+    file->addSeparator();
+    add(file, tr("&Export Mesh…"), QKeySequence(Qt::CTRL | Qt::Key_E),
+        tr("Write the tessellated surfaces as OBJ, PLY, STL or OFF"), &MainWindow::exportMesh);
+    file->addSeparator();
+    add(file, tr("&Quit"), QKeySequence::Quit, tr("Close Patchwork"), &QWidget::close);
+
+    auto* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = m_document->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    undo->setToolTip(tr("Undo the last edit"));
+    QAction* redo = m_document->createRedoAction(this, tr("&Redo"));
+    redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
+    redo->setToolTip(tr("Redo the edit undone last"));
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    add(edit, tr("&Delete Patch"), QKeySequence::Delete, tr("Delete the selected patch"),
+        &MainWindow::deleteSelection);
+    add(edit, tr("Select All Points"), QKeySequence::SelectAll,
+        tr("Select every control point of the current patch"), [this] {
+            const auto* p = m_document->patch(m_document->currentPatch());
+            if (!p)
+                return;
+            std::vector<editor::ControlPointRef> all;
+            for (int j = 0; j < p->surface.count(core::ParamDir::V); ++j)
+                for (int i = 0; i < p->surface.count(core::ParamDir::U); ++i)
+                    all.push_back({p->id, i, j});
+            m_document->setSelectedPoints(all);
+        });
+
+    auto* create = menuBar()->addMenu(tr("&Create"));
+    add(create, tr("New &Patch…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N),
+        tr("Add a flat patch at the view centre"), &MainWindow::newPatch);
+
+    auto* view = menuBar()->addMenu(tr("&View"));
+    add(view, tr("Frame &All"), QKeySequence(Qt::Key_Home), tr("Fit the whole scene in view"),
+        [this] { m_viewport->frameAll(); });
+    add(view, tr("&Frame Selection"), QKeySequence(Qt::Key_F),
+        tr("Fit the selected points (or patch) in view"), [this] { m_viewport->frameSelection(); });
+    view->addSeparator();
+    auto toggle = [&](const QString& text, bool on, const QString& tip, auto apply) {
+        QAction* a = view->addAction(text);
+        a->setCheckable(true);
+        a->setChecked(on);
+        a->setToolTip(tip);
+        a->setStatusTip(tip);
+        connect(a, &QAction::toggled, this, apply);
+        return a;
+    };
+    toggle(tr("Control &Net"), true, tr("Show control points and net lines"),
+           [this](bool on) { m_viewport->setShowControlNet(on); });
+    toggle(tr("&Grid and Axes"), true, tr("Show the ground grid and the axes"),
+           [this](bool on) { m_viewport->setShowGrid(on); });
+    toggle(tr("&Knot Isolines"), false, tr("Draw the surface curves at every knot"),
+           [this](bool on) { m_viewport->setShowIsolines(on); });
+    toggle(tr("&Bounding Boxes"), false,
+           tr("Show the direct method's subdivision boxes, coloured by depth"),
+           [this](bool on) { m_viewport->setShowBoxes(on); })
+        ->setShortcut(QKeySequence(Qt::Key_B));
+    toggle(tr("Tessellation &Wireframe"), false, tr("Show the display mesh's triangles"),
+           [this](bool on) { m_viewport->setShowWireframe(on); })
+        ->setShortcut(QKeySequence(Qt::Key_W));
+    auto* quality = view->addMenu(tr("Display &Tessellation"));
+    auto* group = new QActionGroup(this);
+    for (int steps : {2, 4, 8, 16, 32}) {
+        QAction* a = quality->addAction(tr("%1 steps per span").arg(steps));
+        a->setCheckable(true);
+        a->setChecked(steps == m_viewport->displayTessellation());
+        group->addAction(a);
+        connect(a, &QAction::triggered, this,
+                [this, steps] { m_viewport->setDisplayTessellation(steps); });
+    }
+    view->addSeparator();
+    for (QDockWidget* dock : findChildren<QDockWidget*>())
+        view->addAction(dock->toggleViewAction());
+
+    auto* renderMenu = menuBar()->addMenu(tr("&Render"));
+    add(renderMenu, tr("&Render…"), QKeySequence(Qt::Key_F12),
+        tr("Ray-trace the scene from the viewport's camera"), &MainWindow::showRenderWindow);
+    add(renderMenu, tr("&Compare Methods…"), QKeySequence(Qt::SHIFT | Qt::Key_F12),
+        tr("Render with every method and evaluator and compare them with a reference"),
+        &MainWindow::compareMethods);
+
+    auto* help = menuBar()->addMenu(tr("&Help"));
+    add(help, tr("&Controls"), QKeySequence::HelpContents, tr("Mouse and keyboard controls"),
+        [this] {
+            QMessageBox::information(
+                this, tr("Controls"),
+                tr("<b>Viewport</b><br>Left click: select a control point or patch (Shift adds)<br>"
+                   "Left drag on a point: move the selection in the view plane; hold X, Y or Z to "
+                   "move along that axis; Esc cancels<br>Left drag on empty space: rubber-band "
+                   "selection<br>Middle drag or Alt+left drag: orbit<br>Right drag or Shift+middle "
+                   "drag: pan<br>Wheel: zoom towards the cursor<br>F: frame selection, Home: frame "
+                   "all, F12: render"));
+        });
+}
+
+RenderWindow* MainWindow::renderWindow() {
+    if (!m_renderWindow)
+        m_renderWindow = new RenderWindow(m_document, m_viewport, this);
+    return m_renderWindow;
+}
+
+void MainWindow::showRenderWindow() {
+    RenderWindow* w = renderWindow();
+    w->show();
+    w->raise();
+    w->startRender();
+}
+
+void MainWindow::exportMesh() {
+    const core::Bounds b = m_document->scene().bounds();
+    ExportMeshDialog dialog(m_document->patch(m_document->currentPatch()) != nullptr,
+                            b.empty() ? 1.0 : glm::length(b.extent()), this);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    QString path = QFileDialog::getSaveFileName(
+        this, tr("Export Mesh"), QSettings().value("files/lastExportDir").toString(),
+        tr("Wavefront OBJ (*.obj);;Binary PLY (*.ply);;STL (*.stl);;OFF (*.off)"));
+    if (path.isEmpty())
+        return;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += ".obj";
+    try {
+        QApplication::setOverrideCursor(Qt::WaitCursor);
+        const io::ExportReport r = io::exportMesh(
+            m_document->scene(), dialog.options(m_document->patchIndex(m_document->currentPatch())),
+            path.toStdString());
+        QApplication::restoreOverrideCursor();
+        QSettings().setValue("files/lastExportDir", QFileInfo(path).absolutePath());
+        showMessage(tr("Exported %1: %2 triangles, largest measured deviation %3")
+                        .arg(path)
+                        .arg(r.triangles)
+                        .arg(r.maxDeviation, 0, 'g', 3),
+                    10000);
+    } catch (const core::Error& e) {
+        QApplication::restoreOverrideCursor();
+        m_lastError = QString::fromStdString(e.what());
+        QMessageBox::critical(this, tr("Cannot export mesh"), m_lastError);
+    }
+}
+
+void MainWindow::compareMethods() {
+    auto* dialog = new CompareDialog(m_document->snapshot(), m_document->viewCamera(),
+                                     m_viewport->width(), m_viewport->height(), this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->show();
+}
+
+void MainWindow::showMessage(const QString& text, int timeout) {
+    statusBar()->showMessage(text, timeout);
+}
+
+void MainWindow::updateTitle() {
+    setWindowTitle(QStringLiteral("%1[*] — Patchwork").arg(m_document->displayName()));
+    setWindowModified(m_document->isModified());
+}
+
+void MainWindow::newPatch() {
+    NewPatchDialog dialog(this);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    (void)m_editor->addPatch(dialog.surface(m_document->viewCamera().target),
+                             QStringLiteral("Patch %1").arg(m_document->scene().patches.size() + 1));
+}
+
+void MainWindow::deleteSelection() {
+    (void)m_editor->removePatch(m_document->currentPatch());
+}
+
+bool MainWindow::openFile(const QString& path, bool quiet) {
+    return m_files->openFile(path, quiet);
+}
+
+bool MainWindow::saveTo(const QString& path) {
+    return m_files->saveTo(path);
+}
+
+QString MainWindow::lastError() const {
+    return m_lastError.isEmpty() ? m_files->lastError() : m_lastError;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!m_files->maybeSave()) {
+        event->ignore();
+        return;
+    }
+    m_files->closing();
+    QSettings settings;
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState());
+    if (m_renderWindow)
+        m_renderWindow->close();
+    event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    for (const QUrl& url : event->mimeData()->urls())
+        if (url.isLocalFile() && url.toLocalFile().endsWith(".s3d", Qt::CaseInsensitive)) {
+            event->acceptProposedAction();
+            return;
+        }
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    for (const QUrl& url : event->mimeData()->urls())
+        if (url.isLocalFile() && url.toLocalFile().endsWith(".s3d", Qt::CaseInsensitive)) {
+            if (m_files->maybeSave())
+                m_files->openFile(url.toLocalFile());
+            event->acceptProposedAction();
+            return;
+        }
+}
+
+} // namespace ui

@@ -1,0 +1,298 @@
+#include "patchwork/ui/RenderWindow.h"
+
+#include "patchwork/ui/Viewport.h"
+
+#include "patchwork/io/ImageFile.h"
+#include "patchwork/core/Lighting.h"
+
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMessageBox>
+#include <QPainter>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSpinBox>
+#include <QThread>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace ui {
+
+void ImageView::setImage(const QImage& image) {
+    m_image = image;
+    update();
+}
+
+void ImageView::paintEvent(QPaintEvent*) {
+    QPainter painter(this);
+    painter.fillRect(rect(), QColor(30, 31, 34));
+    if (m_image.isNull())
+        return;
+    // Fit without distortion; 1:1 when it fits, so pixels can be inspected.
+    QSize s = m_image.size();
+    if (s.width() > width() || s.height() > height())
+        s.scale(size(), Qt::KeepAspectRatio);
+    const QRect target(QPoint((width() - s.width()) / 2, (height() - s.height()) / 2), s);
+    painter.setRenderHint(QPainter::SmoothPixmapTransform, s != m_image.size());
+    painter.drawImage(target, m_image);
+}
+
+RenderWindow::RenderWindow(editor::Document* document, Viewport* viewport, QWidget* parent)
+    : QWidget(parent, Qt::Window), m_document(document), m_viewport(viewport) {
+    const render::RenderSettings defaults; // every default comes from render::RenderSettings
+    setWindowTitle(tr("Render — Patchwork"));
+    auto* layout = new QHBoxLayout(this);
+    m_view = new ImageView(this);
+    m_view->setMinimumSize(320, 240);
+    layout->addWidget(m_view, 1);
+
+    auto* side = new QVBoxLayout;
+    auto* form = new QFormLayout;
+    m_method = new QComboBox(this);
+    m_method->addItem(tr("Direct (Newton)"), int(render::Method::Direct));
+    m_method->addItem(tr("Tessellated"), int(render::Method::Tessellated));
+    m_method->setToolTip(tr("Direct ray/surface intersection, or triangles from tessellation"));
+    m_evaluator = new QComboBox(this);
+    m_evaluator->addItem(tr("de Boor"), int(core::EvaluatorKind::DeBoor));
+    m_evaluator->addItem(tr("Basis functions"), int(core::EvaluatorKind::Basis));
+    m_evaluator->setToolTip(tr("Surface evaluator used for intersection and tessellation"));
+    m_spp = new QSpinBox(this);
+    m_spp->setRange(1, render::kMaxSamplesPerPixel);
+    m_spp->setValue(defaults.samplesPerPixel);
+    m_spp->setToolTip(tr("Samples per pixel (stratified)"));
+    m_threads = new QSpinBox(this);
+    m_threads->setRange(1, render::kMaxThreads);
+    m_threads->setValue(std::max(1, QThread::idealThreadCount()));
+    m_threads->setToolTip(tr("Worker threads"));
+    m_tess = new QSpinBox(this);
+    m_tess->setRange(1, render::kMaxTessellationLevel);
+    m_tess->setValue(defaults.geometry.tessellationLevel);
+    m_tess->setToolTip(tr("Tessellation steps per knot span (tessellated method)"));
+    m_flatness = new QDoubleSpinBox(this);
+    m_flatness->setRange(-1, 0.9999);
+    m_flatness->setDecimals(3);
+    m_flatness->setSingleStep(0.05);
+    m_flatness->setValue(defaults.geometry.subdivision.flatness);
+    m_flatness->setObjectName("flatness");
+    m_flatness->setToolTip(tr("Subdivide a patch piece while its corner normals' dot product is "
+                              "at or below this"));
+    m_depth = new QSpinBox(this);
+    m_depth->setRange(1, render::kMaxSubdivisionDepth);
+    m_depth->setValue(defaults.geometry.subdivision.maxDepth);
+    m_depth->setObjectName("depth");
+    m_depth->setToolTip(tr("Subdivision depth bound (direct method)"));
+    form->addRow(tr("Method"), m_method);
+    form->addRow(tr("Evaluator"), m_evaluator);
+    form->addRow(tr("Samples"), m_spp);
+    form->addRow(tr("Threads"), m_threads);
+    form->addRow(tr("Tessellation"), m_tess);
+    form->addRow(tr("Flatness"), m_flatness);
+    form->addRow(tr("Depth"), m_depth);
+    side->addLayout(form);
+    m_live = new QCheckBox(tr("Live: re-render on every edit"), this);
+    side->addWidget(m_live);
+    auto* buttons = new QHBoxLayout;
+    m_renderButton = new QPushButton(tr("Render"), this);
+    m_renderButton->setToolTip(tr("Render from the viewport's camera (F12)"));
+    m_stopButton = new QPushButton(tr("Stop"), this);
+    m_stopButton->setToolTip(tr("Cancel the render"));
+    buttons->addWidget(m_renderButton);
+    buttons->addWidget(m_stopButton);
+    side->addLayout(buttons);
+    m_saveButton = new QPushButton(tr("Save Image…"), this);
+    m_saveButton->setToolTip(tr("Save as PNG, EXR or TIFF"));
+    side->addWidget(m_saveButton);
+    m_progress = new QProgressBar(this);
+    m_progress->setRange(0, 1000);
+    m_progress->setTextVisible(false);
+    side->addWidget(m_progress);
+    m_stats = new QLabel(this);
+    m_stats->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_stats->setMinimumWidth(220);
+    m_stats->setWordWrap(true);
+    side->addWidget(m_stats);
+    side->addStretch();
+    layout->addLayout(side);
+
+    QSettings settings;
+    m_lastSaveDir = settings.value("render/saveDir").toString();
+    m_method->setCurrentIndex(settings.value("render/method", 0).toInt());
+    m_evaluator->setCurrentIndex(settings.value("render/evaluator", 0).toInt());
+
+    connect(m_renderButton, &QPushButton::clicked, this, &RenderWindow::startRender);
+    connect(m_stopButton, &QPushButton::clicked, this, &RenderWindow::stopRender);
+    connect(m_saveButton, &QPushButton::clicked, this, &RenderWindow::saveImage);
+    connect(m_live, &QCheckBox::toggled, this, [this](bool on) {
+        if (on)
+            startRender();
+    });
+    for (QWidget* w : std::initializer_list<QWidget*>{m_method, m_evaluator})
+        connect(qobject_cast<QComboBox*>(w), &QComboBox::currentIndexChanged, this, [this] {
+            QSettings s;
+            s.setValue("render/method", m_method->currentIndex());
+            s.setValue("render/evaluator", m_evaluator->currentIndex());
+            if (m_live->isChecked())
+                m_liveTimer.start();
+        });
+
+    // The viewport's box overlay follows the subdivision settings as they change.
+    auto subdivisionChanged = [this] {
+        m_viewport->setSubdivision({m_flatness->value(), m_depth->value()});
+        if (m_live->isChecked())
+            m_liveTimer.start();
+    };
+    connect(m_flatness, &QDoubleSpinBox::valueChanged, this, subdivisionChanged);
+    connect(m_depth, &QSpinBox::valueChanged, this, subdivisionChanged);
+
+    m_liveTimer.setSingleShot(true);
+    m_liveTimer.setInterval(30);
+    connect(&m_liveTimer, &QTimer::timeout, this, &RenderWindow::startRender);
+    auto edited = [this] {
+        if (m_live->isChecked() && isVisible())
+            m_liveTimer.start();
+    };
+    connect(m_document, &editor::Document::patchChanged, this, edited);
+    connect(m_document, &editor::Document::materialChanged, this, edited);
+    connect(m_document, &editor::Document::structureChanged, this, edited);
+    connect(m_document, &editor::Document::sceneReset, this, edited);
+    connect(m_document, &editor::Document::viewCameraChanged, this, edited);
+
+    m_displayTimer.setSingleShot(true);
+    m_displayTimer.setInterval(40);
+    connect(&m_displayTimer, &QTimer::timeout, this, [this] {
+        m_view->setImage(m_image);
+        updateStats();
+    });
+    connect(&m_renderer, &render::ProgressiveRenderer::tileFinished, this, &RenderWindow::onTile);
+    connect(&m_renderer, &render::ProgressiveRenderer::progressChanged, this,
+            [this](quint64, double f) { m_progress->setValue(int(std::lround(f * 1000))); });
+    connect(&m_renderer, &render::ProgressiveRenderer::finished, this, [this](quint64) {
+        m_view->setImage(m_image);
+        m_progress->setValue(1000);
+        updateStats();
+        m_stopButton->setEnabled(false);
+        m_saveButton->setEnabled(true);
+        emit renderFinished();
+    });
+    connect(&m_renderer, &render::ProgressiveRenderer::failed, this,
+            [this](quint64, const QString& message) {
+                m_stats->setText(tr("Render failed: %1").arg(message));
+                m_stopButton->setEnabled(false);
+            });
+    m_stopButton->setEnabled(false);
+    m_saveButton->setEnabled(false);
+    resize(1100, 700);
+}
+
+render::RenderSettings RenderWindow::settings() const {
+    render::RenderSettings s;
+    s.geometry.method = render::Method(m_method->currentData().toInt());
+    s.geometry.evaluator = core::EvaluatorKind(m_evaluator->currentData().toInt());
+    s.geometry.tessellationLevel = m_tess->value();
+    s.geometry.subdivision.flatness = m_flatness->value();
+    s.geometry.subdivision.maxDepth = m_depth->value();
+    s.samplesPerPixel = m_spp->value();
+    s.threads = m_threads->value();
+    return s;
+}
+
+void RenderWindow::setLive(bool live) {
+    m_live->setChecked(live);
+}
+
+void RenderWindow::startRender() {
+    render::RenderJob job;
+    job.camera = m_document->viewCamera();
+    job.width = std::max(1, m_viewport->width());
+    job.height = std::max(1, m_viewport->height());
+    job.settings = settings();
+    if (m_image.size() != QSize(job.width, job.height)) {
+        m_image = QImage(job.width, job.height, QImage::Format_RGB888);
+        m_image.fill(QColor(30, 31, 34));
+    }
+    m_renderer.start(m_document->snapshot(), job);
+    m_stopButton->setEnabled(true);
+    m_saveButton->setEnabled(false);
+    m_progress->setValue(0);
+}
+
+void RenderWindow::stopRender() {
+    m_renderer.cancel();
+    m_stopButton->setEnabled(false);
+    m_stats->setText(m_stats->text() + tr("<br><i>stopped</i>"));
+}
+
+void RenderWindow::onTile(quint64 generation, int, int x, int y, int w, int h) {
+    const render::Film* film = m_renderer.film();
+    if (generation != m_renderer.generation() || !film)
+        return;
+    for (int row = y; row < y + h; ++row) {
+        uchar* line = m_image.scanLine(row);
+        for (int col = x; col < x + w; ++col) {
+            const glm::vec3 c = film->pixel(col, row);
+            for (int k = 0; k < 3; ++k)
+                line[3 * col + k] = uchar(std::lround(core::linearToSrgb(c[k]) * 255.0));
+        }
+    }
+    if (!m_displayTimer.isActive())
+        m_displayTimer.start();
+}
+
+void RenderWindow::updateStats() {
+    const render::RenderStats s = m_renderer.stats();
+    const render::RenderJob* job = m_renderer.job();
+    if (!job)
+        return;
+    QString text = tr("<b>%1</b>, %2<br>%3 x %4, %5 spp, %6 thread(s)<br>"
+                      "elapsed %7 s (build %8 ms)<br>%9 Mrays/s, %10 rays")
+                       .arg(m_method->currentText(), m_evaluator->currentText())
+                       .arg(job->width)
+                       .arg(job->height)
+                       .arg(job->settings.samplesPerPixel)
+                       .arg(job->settings.threads)
+                       .arg(s.seconds, 0, 'f', 3)
+                       .arg(s.buildSeconds * 1e3, 0, 'f', 1)
+                       .arg(s.raysPerSecond() * 1e-6, 0, 'f', 2)
+                       .arg(qulonglong(s.rays.rays));
+    if (job->settings.geometry.method == render::Method::Direct)
+        text += tr("<br>%1 boxes, %2 Newton iterations per call, %3 failures")
+                    .arg(s.boxes)
+                    .arg(s.meanNewtonIterations(), 0, 'f', 2)
+                    .arg(qulonglong(s.rays.newtonFailures));
+    else
+        text += tr("<br>%1 triangles").arg(s.triangles);
+    m_stats->setText(text);
+}
+
+void RenderWindow::saveImage() {
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Save Image"),
+        m_lastSaveDir.isEmpty() ? QString("render.png") : m_lastSaveDir + "/render.png",
+        tr("PNG image (*.png);;OpenEXR (*.exr);;TIFF (*.tif *.tiff)"));
+    if (path.isEmpty() || !m_renderer.film())
+        return;
+    try {
+        io::writeImage(path.toStdString(), render::toImage(*m_renderer.film()));
+    } catch (const core::Error& e) {
+        QMessageBox::warning(this, tr("Save Image"), QString::fromStdString(e.what()));
+        return;
+    }
+    m_lastSaveDir = QFileInfo(path).absolutePath();
+    QSettings().setValue("render/saveDir", m_lastSaveDir);
+}
+
+void RenderWindow::closeEvent(QCloseEvent* event) {
+    m_renderer.cancel(); // never render for a window nobody sees
+    m_live->setChecked(false);
+    event->accept();
+}
+
+} // namespace ui
