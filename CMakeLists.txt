@@ -75,4 +75,4 @@ if(PATCHWORK_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# include(cmake/Install.cmake)
+include(cmake/Install.cmake)

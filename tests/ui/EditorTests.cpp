@@ -17,6 +17,8 @@
 #include "patchwork/core/S3dReader.h"
 #include "patchwork/core/Lighting.h"
 #include "patchwork/render/RenderScene.h"
+#include "patchwork/render/Shading.h"
+#include "patchwork/render/TileRenderer.h"
 
 #include <QAbstractItemModel>
 #include <QDoubleSpinBox>
@@ -465,6 +467,47 @@ private slots:
         QVERIFY(m_window->saveTo(dir.filePath("saved.s3d")));
         QVERIFY(!doc()->isModified());
         QVERIFY(!QFile::exists(m_window->files()->recovery().ownPath()));
+    }
+
+    void viewportLightsEveryLightOfTheScene() {
+        // Twelve lights: eleven dim ones far behind the patch, the twelfth bright, in front.
+        // A viewport that drops lights past the eighth shows the patch ambient-only, darker
+        // than the ray tracer; here the pixel at the patch centre must match its render.
+        core::Scene scene;
+        core::SurfaceData d;
+        d.knots[0] = d.knots[1] = core::clampedUniformKnots(3, 4);
+        for (int j = 0; j < 4; ++j)
+            for (int i = 0; i < 4; ++i)
+                d.points.push_back({i / 1.5 - 1.0, 0.0, j / 1.5 - 1.0});
+        scene.addPatch(core::BSplineSurface(d), core::Material{});
+        scene.camera = core::Camera{{0, -4, 0}, {0, 0, 0}, {0, 0, 1}, 40};
+        for (int k = 0; k < 11; ++k)
+            scene.lights.push_back({{0, 50.0, double(k)}, glm::dvec3(0.01)});
+        scene.lights.push_back({{0, -4, 0}, glm::dvec3(1.0)});
+        doc()->reset(scene);
+        QTest::qWait(50);
+        view()->update();
+        QTest::qWait(50);
+        const QImage frame = view()->grabFramebuffer();
+        const QRgb centre = frame.pixel(frame.width() / 2, frame.height() / 2);
+        // The ray tracer's colour of the same point: diffuse 0.8 lit head-on by a white light
+        // (plus ambient and the highlight), far brighter than ambient alone (0.08 linear).
+        const render::RenderScene traced(doc()->snapshot(), render::GeometrySettings{});
+        render::RenderJob job{doc()->viewCamera(), frame.width(), frame.height(), {}};
+        const core::Ray ray = job.camera.ray(frame.width() / 2 + 0.5, frame.height() / 2 + 0.5,
+                                             frame.width(), frame.height());
+        render::RayStats stats;
+        const auto hit = traced.intersect(ray, 0, 1e30, stats);
+        QVERIFY(hit.has_value());
+        const core::Lighting lighting = core::effectiveLighting(doc()->scene(), job.camera);
+        QCOMPARE(int(lighting.lights.size()), 12);
+        const render::ShadingContext context{traced, lighting, 0, false};
+        const glm::dvec3 expected = render::shade(context, ray, hit, stats);
+        const int expectedGreen = int(std::lround(core::linearToSrgb(expected.y) * 255));
+        QVERIFY2(std::abs(qGreen(centre) - expectedGreen) <= 6,
+                 qPrintable(QString("viewport %1, ray tracer %2").arg(qGreen(centre)).arg(expectedGreen)));
+        const int ambientOnly = int(std::lround(core::linearToSrgb(0.1 * 0.8) * 255));
+        QVERIFY(qGreen(centre) > ambientOnly + 60);
     }
 
     void newPatchDeleteAndUndo() {

@@ -4,6 +4,9 @@
 #include "patchwork/editor/Document.h"
 #include "patchwork/editor/Picking.h"
 
+#include "patchwork/ui/DisplayMeshCache.h"
+#include "patchwork/ui/DragController.h"
+
 #include "patchwork/core/Tessellator.h"
 #include "patchwork/render/PatchPieces.h"
 
@@ -12,7 +15,7 @@
 
 #include <map>
 #include <memory>
-#include <set>
+#include <optional>
 
 class QRubberBand;
 
@@ -22,7 +25,7 @@ class Editor;
 
 namespace ui {
 
-class ViewportGl; // GL resources, defined in the .cpp
+class ViewportRenderer; // GL resources (ui/src)
 
 class Viewport : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
     Q_OBJECT
@@ -38,9 +41,9 @@ public:
     void setShowBoxes(bool show);
     void setShowWireframe(bool show);
     void setSubdivision(const render::SubdivisionSettings& settings);
-    const render::SubdivisionSettings& subdivision() const { return m_subdivision; }
+    const render::SubdivisionSettings& subdivision() const { return m_cache.subdivision(); }
     size_t boxCount(); // boxes of the visible patches under the current subdivision
-    int displayTessellation() const { return m_steps; }
+    int displayTessellation() const { return m_cache.steps(); }
     bool showControlNet() const { return m_showNet; }
     bool showGrid() const { return m_showGrid; }
     bool showIsolines() const { return m_showIsolines; }
@@ -78,31 +81,22 @@ private:
     void dragTo(const QPointF& position);
     void endDrag();
     double aspect() const;
+    std::optional<editor::ControlPointRef> pointUnder(const QPointF& position) const;
 
     editor::Editor* m_editor;
     editor::Document* m_document;
-    std::unique_ptr<ViewportGl> m_gl;
+    std::unique_ptr<ViewportRenderer> m_gl;
     QMetaObject::Connection m_contextConnection;
-    std::map<core::ObjectId, core::TriangleMesh> m_meshes;
-    std::set<core::ObjectId> m_dirty;
-    bool m_allDirty = true;
-    int m_steps = 8;
+    DisplayMeshCache m_cache;
     bool m_showNet = true, m_showGrid = true, m_showIsolines = false;
     bool m_showBoxes = false, m_showWireframe = false;
-    render::SubdivisionSettings m_subdivision;
-    std::map<core::ObjectId, std::vector<render::PatchPiece>> m_pieces; // cache for the overlay
-    const std::vector<render::PatchPiece>& piecesOf(const core::PatchObject& patch);
 
     Mode m_mode = Mode::None;
     QPointF m_pressPosition, m_lastPosition;
     QRubberBand* m_rubberBand = nullptr;
-    // Drag state: the grabbed point, the plane it moves in, and where the selection started.
-    glm::dvec3 m_dragAnchor{0.0};
-    std::vector<editor::ControlPointRef> m_dragPoints;
-    std::vector<glm::dvec3> m_dragStart;
-    int m_dragId = 0;
+    DragController m_drag;
+    glm::dvec3 m_grabbed{0.0}; // the control point under the press
     bool m_dragPushed = false;
-    char m_axisConstraint = 0; // 'x', 'y', 'z' while the key is held
 };
 
 } // namespace ui

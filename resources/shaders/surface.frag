@@ -1,0 +1,34 @@
+#version 330 core
+in vec3 worldPosition;
+in vec3 worldNormal;
+uniform vec3 eye;
+uniform vec3 diffuse;
+uniform vec3 specular;
+uniform float exponent;
+uniform vec3 ambient;
+// Every light of the scene, however many: texel 2i is light i's position, 2i + 1 its colour.
+uniform samplerBuffer lights;
+uniform int lightCount;
+uniform vec3 tint;
+out vec4 fragColor;
+vec3 toSrgb(vec3 c) {
+    c = clamp(c, 0.0, 1.0);
+    return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
+}
+void main() {
+    vec3 n = normalize(worldNormal);
+    vec3 v = normalize(eye - worldPosition);
+    if (dot(n, v) < 0.0) n = -n;
+    vec3 c = ambient * diffuse;
+    for (int i = 0; i < lightCount; ++i) {
+        vec3 lightPosition = texelFetch(lights, 2 * i).xyz;
+        vec3 lightColor = texelFetch(lights, 2 * i + 1).xyz;
+        vec3 l = normalize(lightPosition - worldPosition);
+        float ndl = dot(n, l);
+        if (ndl > 0.0) {
+            vec3 h = normalize(l + v);
+            c += lightColor * (diffuse * ndl + specular * pow(max(dot(n, h), 0.0), exponent));
+        }
+    }
+    fragColor = vec4(toSrgb(c) + tint, 1.0);
+}

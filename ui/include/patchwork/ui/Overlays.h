@@ -1,0 +1,48 @@
+#pragma once
+// What the viewport draws as lines and points, built without GL (tested on their own): the
+// ground grid and axes, polylines, knot isolines, control nets, the tessellation wireframe
+// and the direct method's bounding boxes.
+#include "patchwork/core/Bounds.h"
+#include "patchwork/core/Scene.h"
+#include "patchwork/core/Tessellator.h"
+#include "patchwork/render/PatchPieces.h"
+
+#include <glm/vec3.hpp>
+
+#include <vector>
+
+namespace ui {
+
+struct ColoredVertex {
+    float x, y, z, r, g, b;
+};
+using LineList = std::vector<ColoredVertex>; // two vertices a segment (GL_LINES)
+
+namespace colours {
+inline constexpr glm::vec3 kNet{0.55f, 0.57f, 0.62f};
+inline constexpr glm::vec3 kCurrentNet{1.0f, 0.62f, 0.15f};
+inline constexpr glm::vec3 kSelectedPoint{1.0f, 0.95f, 0.3f};
+inline constexpr glm::vec3 kIsoline{0.12f, 0.12f, 0.14f};
+inline constexpr glm::vec3 kGrid{0.16f, 0.17f, 0.19f};
+} // namespace colours
+
+inline constexpr int kIsolineSamples = 64; // segments per knot isoline
+inline constexpr int kMaxDepthColours = 5; // boxes at this depth and deeper share the last
+
+void addPoint(std::vector<ColoredVertex>& out, const glm::dvec3& p, const glm::vec3& colour);
+void addSegment(LineList& out, const glm::dvec3& a, const glm::dvec3& b, const glm::vec3& colour);
+
+// A ground grid at z = 0 (or under the scene when it reaches below) around `bounds`, with
+// decimal spacing from `radius`, and the x, y, z axes in red, green, blue.
+void addGrid(LineList& lines, const core::Bounds& bounds, double radius);
+// The curves of the surface at every interior and end knot, in both directions.
+void addKnotIsolines(LineList& lines, const core::BSplineSurface& surface);
+// Net lines between neighbouring control points, and the points themselves.
+void addControlNet(LineList& lines, std::vector<ColoredVertex>& points,
+                   const core::BSplineSurface& surface, const glm::vec3& colour);
+void addWireframe(LineList& lines, const core::TriangleMesh& mesh);
+// The twelve edges of each piece's box, coloured by depth (green shallow, red deep).
+void addBoxes(LineList& lines, const std::vector<render::PatchPiece>& pieces);
+glm::vec3 depthColour(int depth);
+
+} // namespace ui

@@ -1,0 +1,102 @@
+#include "patchwork/ui/Overlays.h"
+
+#include "patchwork/core/Evaluator.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ui {
+
+void addPoint(std::vector<ColoredVertex>& out, const glm::dvec3& p, const glm::vec3& c) {
+    out.push_back({float(p.x), float(p.y), float(p.z), c.x, c.y, c.z});
+}
+
+void addSegment(LineList& out, const glm::dvec3& a, const glm::dvec3& b, const glm::vec3& c) {
+    addPoint(out, a, c);
+    addPoint(out, b, c);
+}
+
+void addGrid(LineList& lines, const core::Bounds& bounds, double radius) {
+    const double step = std::pow(10.0, std::floor(std::log10(radius)));
+    const int n = int(std::ceil(2.0 * radius / step)) + 1;
+    // At z = 0, or under the scene when it reaches below, so no line cuts a surface.
+    const double ground = std::min(0.0, bounds.lo.z);
+    const glm::dvec3 c(std::round(bounds.center().x / step) * step,
+                       std::round(bounds.center().y / step) * step, ground);
+    for (int k = -n; k <= n; ++k) {
+        addSegment(lines, c + glm::dvec3(k * step, -n * step, 0),
+                   c + glm::dvec3(k * step, n * step, 0), colours::kGrid);
+        addSegment(lines, c + glm::dvec3(-n * step, k * step, 0),
+                   c + glm::dvec3(n * step, k * step, 0), colours::kGrid);
+    }
+    const double axis = n * step;
+    const glm::dvec3 o(0, 0, ground);
+    addSegment(lines, o, o + glm::dvec3(axis, 0, 0), {0.8f, 0.25f, 0.25f});
+    addSegment(lines, o, o + glm::dvec3(0, axis, 0), {0.3f, 0.75f, 0.3f});
+    addSegment(lines, o, o + glm::dvec3(0, 0, axis), {0.3f, 0.45f, 0.9f});
+}
+
+void addKnotIsolines(LineList& lines, const core::BSplineSurface& s) {
+    for (core::ParamDir dir : {core::ParamDir::U, core::ParamDir::V}) {
+        const auto other = dir == core::ParamDir::U ? core::ParamDir::V : core::ParamDir::U;
+        const auto [lo, hi] = s.domain(other);
+        const auto [d0, d1] = s.domain(dir);
+        for (const auto& run : core::knotRuns(s.knots(dir))) {
+            if (run.value < d0 || run.value > d1)
+                continue;
+            auto at = [&](double t) {
+                return dir == core::ParamDir::U ? core::evaluateDeBoor(s, run.value, t).position
+                                                : core::evaluateDeBoor(s, t, run.value).position;
+            };
+            for (int k = 0; k < kIsolineSamples; ++k)
+                addSegment(lines, at(lo + (hi - lo) * k / kIsolineSamples),
+                           at(lo + (hi - lo) * (k + 1) / kIsolineSamples), colours::kIsoline);
+        }
+    }
+}
+
+void addControlNet(LineList& lines, std::vector<ColoredVertex>& points,
+                   const core::BSplineSurface& s, const glm::vec3& colour) {
+    const int nu = s.count(core::ParamDir::U), nv = s.count(core::ParamDir::V);
+    for (int j = 0; j < nv; ++j)
+        for (int i = 0; i < nu; ++i) {
+            if (i + 1 < nu)
+                addSegment(lines, s.point(i, j), s.point(i + 1, j), colour);
+            if (j + 1 < nv)
+                addSegment(lines, s.point(i, j), s.point(i, j + 1), colour);
+            addPoint(points, s.point(i, j), colour);
+        }
+}
+
+void addWireframe(LineList& lines, const core::TriangleMesh& mesh) {
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+        for (int e = 0; e < 3; ++e)
+            addSegment(lines, mesh.positions[mesh.indices[t + e]],
+                       mesh.positions[mesh.indices[t + (e + 1) % 3]], colours::kIsoline);
+}
+
+glm::vec3 depthColour(int depth) {
+    // Depth 1 green through yellow and orange to red at kMaxDepthColours and beyond.
+    static constexpr glm::vec3 kDepthColours[kMaxDepthColours] = {{0.3f, 0.85f, 0.4f},
+                                                                  {0.75f, 0.85f, 0.3f},
+                                                                  {0.95f, 0.7f, 0.25f},
+                                                                  {0.95f, 0.45f, 0.2f},
+                                                                  {0.9f, 0.2f, 0.2f}};
+    return kDepthColours[std::clamp(depth, 1, kMaxDepthColours) - 1];
+}
+
+void addBoxes(LineList& lines, const std::vector<render::PatchPiece>& pieces) {
+    for (const render::PatchPiece& piece : pieces) {
+        const glm::vec3 colour = depthColour(piece.depth);
+        const glm::dvec3 lo = piece.bounds.lo, hi = piece.bounds.hi;
+        auto corner = [&](int k) {
+            return glm::dvec3(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z);
+        };
+        for (int k = 0; k < 8; ++k)
+            for (int bit : {1, 2, 4})
+                if (!(k & bit))
+                    addSegment(lines, corner(k), corner(k | bit), colour);
+    }
+}
+
+} // namespace ui
