@@ -22,3 +22,9 @@ if(PATCHWORK_BUILD_BENCHMARKS)
 endif()
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
          $<TARGET_FILE:patchwork-cli> ${PROJECT_SOURCE_DIR}/scenes)
+
+# Installing and packaging, as users do (not in sanitizer builds: nobody installs those).
+if(PATCHWORK_BUILD_GUI AND NOT PATCHWORK_SANITIZE)
+  add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh
+           ${PROJECT_BINARY_DIR} ${PROJECT_VERSION})
+endif()

@@ -1,5 +1,7 @@
 #include "patchwork/editor/CameraControl.h"
 
+#include "patchwork/editor/Document.h"
+
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
@@ -61,6 +63,25 @@ core::Camera frame(const core::Camera& c, const core::Bounds& bounds, double asp
     out.target = bounds.center();
     out.eye = out.target - c.forward() * distance;
     return out;
+}
+
+core::Bounds selectionBounds(const Document& document) {
+    core::Bounds b;
+    for (const auto& ref : document.selectedPoints())
+        if (const auto* p = document.patch(ref.patch))
+            b.add(p->surface.point(ref.i, ref.j));
+    if (b.empty())
+        if (const auto* p = document.patch(document.currentPatch()))
+            for (const auto& q : p->surface.points())
+                b.add(q);
+    if (b.empty())
+        return document.scene().bounds();
+    if (glm::length(b.extent()) < 1e-9) { // one point: keep some room around it
+        const double r = 0.05 * std::max(1e-3, glm::length(document.scene().bounds().extent()));
+        b.add(b.lo - glm::dvec3(r));
+        b.add(b.hi + glm::dvec3(r));
+    }
+    return b;
 }
 
 } // namespace editor

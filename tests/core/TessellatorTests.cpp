@@ -85,20 +85,41 @@ TEST(Tessellator, AdaptiveMeetsItsToleranceOnEveryScene) {
                     ASSERT_LE(distance(evaluateDeBoor(s, u, v).position, flat), tolerance)
                         << entry.path() << " " << patch.name << " at " << u << ", " << v;
                 }
-                // Crack-free: a full grid, every interior edge shared by exactly two triangles.
+                // Crack-free, checked in the parameter plane rather than from how the grid
+                // was built: the triangles' (u, v) images tile the domain exactly (same
+                // orientation, areas summing to the domain's), and every edge used by a single
+                // triangle lies on the domain's boundary. A T-junction or a gap leaves an
+                // interior edge with one triangle; an overlap or a fold breaks the area sum.
+                const auto [u0, u1] = s.domain(ParamDir::U);
+                const auto [v0, v1] = s.domain(ParamDir::V);
+                const auto& uv = r.mesh.uvs;
+                ASSERT_EQ(uv.size(), r.mesh.positions.size());
+                double area = 0;
                 std::map<std::pair<uint32_t, uint32_t>, int> edges;
-                for (size_t t = 0; t < r.mesh.indices.size(); t += 3)
+                for (size_t t = 0; t < r.mesh.indices.size(); t += 3) {
+                    const glm::dvec2 a = uv[r.mesh.indices[t]], b = uv[r.mesh.indices[t + 1]],
+                                     c = uv[r.mesh.indices[t + 2]];
+                    const double signedArea =
+                        0.5 * ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+                    ASSERT_GT(signedArea, 0.0) << "a flipped or empty triangle";
+                    area += signedArea;
                     for (int e = 0; e < 3; ++e) {
-                        uint32_t a = r.mesh.indices[t + e], b = r.mesh.indices[t + (e + 1) % 3];
-                        ++edges[{std::min(a, b), std::max(a, b)}];
+                        uint32_t p = r.mesh.indices[t + e], q = r.mesh.indices[t + (e + 1) % 3];
+                        ++edges[{std::min(p, q), std::max(p, q)}];
                     }
-                const size_t rows = r.vs.size();
-                size_t boundary = 0;
+                }
+                EXPECT_NEAR(area, (u1 - u0) * (v1 - v0), 1e-9 * (u1 - u0) * (v1 - v0));
+                auto onBoundary = [&](const glm::dvec2& a, const glm::dvec2& b) {
+                    return (a.x == u0 && b.x == u0) || (a.x == u1 && b.x == u1) ||
+                           (a.y == v0 && b.y == v0) || (a.y == v1 && b.y == v1);
+                };
                 for (const auto& [edge, count] : edges) {
                     ASSERT_LE(count, 2);
-                    boundary += count == 1;
+                    if (count == 1)
+                        ASSERT_TRUE(onBoundary(uv[edge.first], uv[edge.second]))
+                            << "an open edge inside the domain at (" << uv[edge.first].x << ", "
+                            << uv[edge.first].y << ")";
                 }
-                EXPECT_EQ(boundary, 2 * (cols - 1) + 2 * (rows - 1));
             }
         }
     }

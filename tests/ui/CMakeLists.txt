@@ -11,3 +11,8 @@ if(PATCHWORK_SANITIZE MATCHES "address")
   set_tests_properties(editor_tests PROPERTIES ENVIRONMENT
     "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:detect_stack_use_after_return=1")
 endif()
+
+# The viewport's parts without GL (no display needed).
+add_executable(viewport_parts_tests ViewportPartsTests.cpp)
+target_link_libraries(viewport_parts_tests PRIVATE patchwork_ui GTest::gtest_main patchwork_warnings)
+gtest_discover_tests(viewport_parts_tests)

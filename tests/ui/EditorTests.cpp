@@ -16,6 +16,8 @@
 
 #include "patchwork/core/S3dReader.h"
 #include "patchwork/core/Lighting.h"
+#include "patchwork/io/ImageFile.h"
+#include "patchwork/render/Film.h"
 #include "patchwork/render/RenderScene.h"
 #include "patchwork/render/Shading.h"
 #include "patchwork/render/TileRenderer.h"
@@ -135,6 +137,7 @@ private slots:
         const QPoint end = start + QPoint(40, -25);
         const int undoBefore = doc()->historyCount();
         QTest::mousePress(view(), Qt::LeftButton, Qt::NoModifier, start);
+        const QImage frameBefore = view()->grabFramebuffer(); // the point selected, not moved
         for (int k = 1; k <= 5; ++k)
             QTest::mouseMove(view(), start + (end - start) * k / 5);
         QTest::mouseRelease(view(), Qt::LeftButton, Qt::NoModifier, end);
@@ -148,11 +151,16 @@ private slots:
                  qPrintable(QString("moved to %1 %2 %3").arg(after.x).arg(after.y).arg(after.z)));
         QCOMPARE(doc()->historyCount(), undoBefore + 1); // the whole drag: one step
         QVERIFY(doc()->isModified());
+        // The viewport redraws the moved surface: its pixels differ from before the drag, and
+        // undo brings back the very same picture.
+        const QImage frameMoved = view()->grabFramebuffer();
+        QVERIFY(frameMoved != frameBefore);
         doc()->undo();
         QCOMPARE(doc()->patch(id)->surface.point(2, 1), before); // exactly
+        QCOMPARE(view()->grabFramebuffer(), frameBefore);
         doc()->redo();
         QCOMPARE(doc()->patch(id)->surface.point(2, 1), after);
-        // The viewport redraws the moved surface: its pixels differ from before the drag.
+        QCOMPARE(view()->grabFramebuffer(), frameMoved);
     }
 
     void axisConstraintKeepsTheOtherCoordinates() {
@@ -361,8 +369,19 @@ private slots:
             }
         const double iou = double(both) / double(either);
         QVERIFY2(iou >= 0.995, qPrintable(QString("IoU %1").arg(iou)));
-        // And the render window's image shows the same coverage as its film.
+        // And the render window shows exactly its film (sRGB, 8 bits), pixel for pixel.
         QCOMPARE(rw->image().size(), view()->size());
+        const std::vector<uint8_t> expected = io::toSrgb8(render::toImage(*film));
+        const QImage shown = rw->image().convertToFormat(QImage::Format_RGB888);
+        size_t wrong = 0;
+        for (int y = 0; y < shown.height(); ++y)
+            for (int x = 0; x < shown.width(); ++x) {
+                const QRgb p = shown.pixel(x, y);
+                const size_t i = (size_t(y) * shown.width() + x) * 3;
+                wrong += qRed(p) != expected[i] || qGreen(p) != expected[i + 1] ||
+                         qBlue(p) != expected[i + 2];
+            }
+        QCOMPARE(wrong, size_t(0));
     }
 
     void boxOverlayShowsTheRayTracersBoxesAndFollowsTheSettings() {
@@ -483,14 +502,15 @@ private slots:
         scene.camera = core::Camera{{0, -4, 0}, {0, 0, 0}, {0, 0, 1}, 40};
         for (int k = 0; k < 11; ++k)
             scene.lights.push_back({{0, 50.0, double(k)}, glm::dvec3(0.01)});
-        scene.lights.push_back({{0, -4, 0}, glm::dvec3(1.0)});
+        scene.lights.push_back({{0, -4, 0}, glm::dvec3(0.5)});
         doc()->reset(scene);
+        doc()->setCurrentPatch(0); // no highlight tint on the patch
         QTest::qWait(50);
         view()->update();
         QTest::qWait(50);
         const QImage frame = view()->grabFramebuffer();
         const QRgb centre = frame.pixel(frame.width() / 2, frame.height() / 2);
-        // The ray tracer's colour of the same point: diffuse 0.8 lit head-on by a white light
+        // The ray tracer's colour of the same point: diffuse 0.8 lit head-on by a grey light
         // (plus ambient and the highlight), far brighter than ambient alone (0.08 linear).
         const render::RenderScene traced(doc()->snapshot(), render::GeometrySettings{});
         render::RenderJob job{doc()->viewCamera(), frame.width(), frame.height(), {}};

@@ -1,6 +1,9 @@
 #include "patchwork/ui/Overlays.h"
 
+#include "patchwork/ui/DisplayMeshCache.h"
+
 #include "patchwork/core/Evaluator.h"
+#include "patchwork/editor/Document.h"
 
 #include <algorithm>
 #include <cmath>
@@ -97,6 +100,41 @@ void addBoxes(LineList& lines, const std::vector<render::PatchPiece>& pieces) {
                 if (!(k & bit))
                     addSegment(lines, corner(k), corner(k | bit), colour);
     }
+}
+
+OverlayGeometry buildOverlays(const editor::Document& document, DisplayMeshCache& cache,
+                              const OverlayOptions& options, const core::Bounds& bounds,
+                              double radius) {
+    OverlayGeometry out;
+    const core::Scene& scene = document.scene();
+    if (options.grid)
+        addGrid(out.lines, bounds, radius);
+    for (const auto& m : scene.meshes)
+        if (m.mesh.kind == core::Mesh::Kind::Polyline && document.isVisible(m.id))
+            for (size_t k = 0; k + 1 < m.mesh.positions.size(); ++k)
+                addSegment(out.lines, m.mesh.positions[k], m.mesh.positions[k + 1],
+                           glm::vec3(m.material.diffuse));
+    for (const auto& p : scene.patches) {
+        if (!document.isVisible(p.id))
+            continue;
+        if (options.isolines)
+            addKnotIsolines(out.lines, p.surface);
+        if (options.controlNet)
+            addControlNet(out.lines, out.points, p.surface,
+                          p.id == document.currentPatch() ? colours::kCurrentNet : colours::kNet);
+        if (options.boxes) {
+            const auto& pieces = cache.boxes(p);
+            addBoxes(out.lines, pieces);
+            out.boxes += pieces.size();
+        }
+    }
+    for (const auto& ref : document.selectedPoints())
+        if (const auto* p = document.patch(ref.patch); p && document.isVisible(ref.patch))
+            addPoint(out.selected, p->surface.point(ref.i, ref.j), colours::kSelectedPoint);
+    if (options.wireframe)
+        for (const auto& [id, mesh] : cache.meshes(document))
+            addWireframe(out.lines, mesh);
+    return out;
 }
 
 } // namespace ui

@@ -178,44 +178,16 @@ void Viewport::paintGL() {
     m_gl->endSurfaces();
 
     // --- lines and points, rebuilt every frame (a few thousand vertices at most)
-    LineList lines;
-    std::vector<ColoredVertex> points, selected;
-    if (m_showGrid)
-        addGrid(lines, bounds, radius);
-    for (const auto& m : scene.meshes)
-        if (m.mesh.kind == core::Mesh::Kind::Polyline && m_document->isVisible(m.id))
-            for (size_t k = 0; k + 1 < m.mesh.positions.size(); ++k)
-                addSegment(lines, m.mesh.positions[k], m.mesh.positions[k + 1],
-                           glm::vec3(m.material.diffuse));
-    size_t boxes = 0;
-    for (const auto& p : scene.patches) {
-        if (!m_document->isVisible(p.id))
-            continue;
-        if (m_showIsolines)
-            addKnotIsolines(lines, p.surface);
-        if (m_showNet)
-            addControlNet(lines, points, p.surface,
-                          p.id == m_document->currentPatch() ? colours::kCurrentNet
-                                                             : colours::kNet);
-        if (m_showBoxes) {
-            const auto& pieces = m_cache.boxes(p);
-            addBoxes(lines, pieces);
-            boxes += pieces.size();
-        }
-    }
-    for (const auto& ref : m_document->selectedPoints())
-        if (const auto* p = m_document->patch(ref.patch); p && m_document->isVisible(ref.patch))
-            addPoint(selected, p->surface.point(ref.i, ref.j), colours::kSelectedPoint);
-    if (m_showWireframe)
-        for (const auto& [id, mesh] : meshes)
-            addWireframe(lines, mesh);
-    m_gl->drawLines(viewProjection, lines, points, selected);
+    const OverlayGeometry overlays = buildOverlays(
+        *m_document, m_cache, {m_showGrid, m_showNet, m_showIsolines, m_showBoxes, m_showWireframe},
+        bounds, radius);
+    m_gl->drawLines(viewProjection, overlays.lines, overlays.points, overlays.selected);
 
     if (m_showBoxes) { // the count, in the corner
         QPainter painter(this);
         painter.setPen(QColor(230, 230, 230));
         painter.drawText(QRect(8, 6, width() - 16, 20), Qt::AlignLeft,
-                         tr("%n box(es), flatness %1, depth %2", nullptr, int(boxes))
+                         tr("%n box(es), flatness %1, depth %2", nullptr, int(overlays.boxes))
                              .arg(subdivision().flatness)
                              .arg(subdivision().maxDepth));
     }
@@ -234,24 +206,8 @@ void Viewport::frameAll() {
 }
 
 void Viewport::frameSelection() {
-    core::Bounds b;
-    for (const auto& ref : m_document->selectedPoints())
-        if (const auto* p = m_document->patch(ref.patch))
-            b.add(p->surface.point(ref.i, ref.j));
-    if (b.empty())
-        if (const auto* p = m_document->patch(m_document->currentPatch()))
-            for (const auto& q : p->surface.points())
-                b.add(q);
-    if (b.empty()) {
-        frameAll();
-        return;
-    }
-    if (glm::length(b.extent()) < 1e-9) { // one point: keep some room around it
-        const double r = 0.05 * std::max(1e-3, glm::length(m_document->scene().bounds().extent()));
-        b.add(b.lo - glm::dvec3(r));
-        b.add(b.hi + glm::dvec3(r));
-    }
-    m_document->setViewCamera(editor::frame(m_document->viewCamera(), b, aspect()));
+    m_document->setViewCamera(
+        editor::frame(m_document->viewCamera(), editor::selectionBounds(*m_document), aspect()));
 }
 
 void Viewport::mousePressEvent(QMouseEvent* event) {

@@ -6,6 +6,8 @@
 
 namespace editor {
 
+class Document;
+
 // Turns the eye around the target: yaw about the up vector, pitch about the right vector
 // (radians). Pitch stops short of the poles so the view never flips.
 core::Camera orbit(const core::Camera& camera, double yaw, double pitch);
@@ -16,6 +18,10 @@ core::Camera pan(const core::Camera& camera, double dxPixels, double dyPixels, i
 // Moves eye and target towards `focus` (a world point under the cursor) by `factor` of the
 // eye's distance to it (factor < 1 zooms in), keeping the point under the cursor.
 core::Camera zoomToward(const core::Camera& camera, const glm::dvec3& focus, double factor);
+
+// What "frame selection" shows: the selected points, else the current patch's net, else the
+// whole scene; a single point gets room around it.
+core::Bounds selectionBounds(const Document& document);
 
 // Keeps the view direction and fits the box's bounding sphere.
 core::Camera frame(const core::Camera& camera, const core::Bounds& bounds, double aspect);

@@ -11,7 +11,13 @@
 
 #include <vector>
 
+namespace editor {
+class Document;
+}
+
 namespace ui {
+
+class DisplayMeshCache;
 
 struct ColoredVertex {
     float x, y, z, r, g, b;
@@ -44,5 +50,21 @@ void addWireframe(LineList& lines, const core::TriangleMesh& mesh);
 // The twelve edges of each piece's box, coloured by depth (green shallow, red deep).
 void addBoxes(LineList& lines, const std::vector<render::PatchPiece>& pieces);
 glm::vec3 depthColour(int depth);
+
+struct OverlayOptions {
+    bool grid = true, controlNet = true, isolines = false, boxes = false, wireframe = false;
+};
+
+struct OverlayGeometry {
+    LineList lines;
+    std::vector<ColoredVertex> points;   // control points
+    std::vector<ColoredVertex> selected; // selected control points, drawn larger
+    size_t boxes = 0;                    // boxes drawn
+};
+
+// Everything the viewport draws over the shaded surfaces for the document as it is now.
+OverlayGeometry buildOverlays(const editor::Document& document, DisplayMeshCache& cache,
+                              const OverlayOptions& options, const core::Bounds& bounds,
+                              double radius);
 
 } // namespace ui

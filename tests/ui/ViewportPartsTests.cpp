@@ -1,0 +1,124 @@
+// The viewport's parts that need no GL: overlay builders, the display-mesh cache and the drag
+// geometry, checked against the model they draw.
+#include "patchwork/ui/DisplayMeshCache.h"
+#include "patchwork/ui/DragController.h"
+#include "patchwork/ui/Overlays.h"
+
+#include "patchwork/core/KnotVector.h"
+#include "patchwork/editor/Document.h"
+#include "patchwork/editor/Editor.h"
+
+#include <glm/geometric.hpp>
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+using namespace ui;
+
+namespace {
+
+core::BSplineSurface net(int nu, int nv) {
+    core::SurfaceData d;
+    d.degree[0] = d.degree[1] = 2;
+    d.count[0] = nu;
+    d.count[1] = nv;
+    d.knots[0] = core::clampedUniformKnots(2, nu);
+    d.knots[1] = core::clampedUniformKnots(2, nv);
+    for (int j = 0; j < nv; ++j)
+        for (int i = 0; i < nu; ++i)
+            d.points.push_back({double(i), double(j), 0.1 * i * j});
+    return core::BSplineSurface(d);
+}
+
+glm::dvec3 at(const ColoredVertex& v) {
+    return {v.x, v.y, v.z};
+}
+
+} // namespace
+
+TEST(Overlays, ControlNetJoinsNeighboursAndMarksEveryPoint) {
+    const core::BSplineSurface s = net(5, 4);
+    LineList lines;
+    std::vector<ColoredVertex> points;
+    addControlNet(lines, points, s, colours::kNet);
+    EXPECT_EQ(points.size(), 20u);
+    EXPECT_EQ(lines.size(), 2u * ((5 - 1) * 4 + 5 * (4 - 1)));
+    // Every segment joins two control points one index apart in exactly one direction.
+    for (size_t k = 0; k < lines.size(); k += 2) {
+        const glm::dvec3 a = at(lines[k]), b = at(lines[k + 1]);
+        const double di = std::abs(a.x - b.x), dj = std::abs(a.y - b.y);
+        EXPECT_DOUBLE_EQ(di + dj, 1.0);
+    }
+}
+
+TEST(Overlays, BoxesAreTwelveEdgesOnEachPiecesBounds) {
+    const core::BSplineSurface s = net(4, 4);
+    const auto pieces = render::subdividePatch(s, core::EvaluatorKind::DeBoor, {0.8, 2, 0});
+    LineList lines;
+    addBoxes(lines, pieces);
+    ASSERT_EQ(lines.size(), pieces.size() * 24);
+    for (size_t b = 0; b < pieces.size(); ++b) {
+        const core::Bounds& box = pieces[b].bounds;
+        for (size_t k = b * 24; k < (b + 1) * 24; k += 2) {
+            const glm::dvec3 p = at(lines[k]), q = at(lines[k + 1]);
+            int changed = 0;
+            for (int c = 0; c < 3; ++c) {
+                changed += p[c] != q[c];
+                for (double v : {p[c], q[c]}) // float storage of the corners
+                    EXPECT_TRUE(std::abs(v - box.lo[c]) < 1e-6 || std::abs(v - box.hi[c]) < 1e-6);
+            }
+            EXPECT_EQ(changed, 1) << "an edge runs along one axis";
+        }
+    }
+}
+
+TEST(DisplayMeshCache, RebuildsOnlyTheEditedPatch) {
+    editor::Document document;
+    editor::Editor edits(&document);
+    const auto a = edits.addPatch(net(4, 4), "A");
+    const auto b = edits.addPatch(net(5, 4), "B");
+    ASSERT_TRUE(a.ok() && b.ok());
+    DisplayMeshCache cache;
+    ASSERT_EQ(cache.meshes(document).size(), 2u);
+    const uint64_t va = cache.version(*a), vb = cache.version(*b);
+    const auto* p = document.patch(*b);
+    const glm::dvec3 q = p->surface.point(1, 1);
+    ASSERT_TRUE(edits.moveControlPoints({{*b, 1, 1}}, {q}, {q + glm::dvec3(0, 0, 1)}).ok());
+    cache.invalidate(*b); // what the viewport does on patchChanged
+    const auto& meshes = cache.meshes(document);
+    EXPECT_EQ(cache.version(*a), va);
+    EXPECT_NE(cache.version(*b), vb);
+    // The rebuilt mesh is the new surface's tessellation.
+    const core::TriangleMesh fresh = core::tessellateUniform(document.patch(*b)->surface, 8);
+    EXPECT_EQ(meshes.at(*b).positions, fresh.positions);
+    document.setVisible(*a, false);
+    cache.invalidate(*a);
+    EXPECT_EQ(cache.meshes(document).count(*a), 0u);
+}
+
+TEST(DragController, MovesInTheViewPlaneOrAlongOneAxis) {
+    const core::Camera camera{{0, -10, 0}, {0, 0, 0}, {0, 0, 1}, 40};
+    const glm::dvec3 anchor(1, 0, 1);
+    const int W = 200, H = 150;
+    DragController drag;
+    const core::Ray press = camera.ray(120, 40, W, H);
+    drag.begin({{1, 0, 0}}, {anchor}, anchor, press);
+    const core::Ray now = camera.ray(150, 90, W, H);
+    const auto free = drag.delta(camera, now);
+    ASSERT_TRUE(free.has_value());
+    EXPECT_NEAR(glm::dot(*free, camera.forward()), 0.0, 1e-12); // stays in the plane
+    // Independent: both rays meet the plane y = 0 (through the anchor, facing the camera).
+    auto onPlane = [](const core::Ray& r) { return r.origin + r.direction * (-r.origin.y / r.direction.y); };
+    const glm::dvec3 expected = onPlane(now) - onPlane(press);
+    EXPECT_NEAR(glm::length(*free - expected), 0.0, 1e-12);
+    drag.setAxis('z');
+    const auto alongZ = drag.delta(camera, now);
+    EXPECT_EQ(alongZ->x, 0.0);
+    EXPECT_EQ(alongZ->y, 0.0);
+    EXPECT_NEAR(alongZ->z, expected.z, 1e-12);
+    EXPECT_EQ(drag.positions(*alongZ).front(), anchor + *alongZ);
+    const int id = drag.id();
+    drag.end();
+    EXPECT_NE(drag.id(), id); // the next drag is a new undo step
+}
