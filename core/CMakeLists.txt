@@ -10,6 +10,7 @@ patchwork_add_library(core
     src/Evaluator.cpp
     src/KnotVector.cpp
     src/Lighting.cpp
+    src/S3dLexer.cpp
     src/S3dReader.cpp
     src/S3dWriter.cpp
     src/Scene.cpp

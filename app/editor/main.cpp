@@ -3,6 +3,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QIcon>
 #include <QSurfaceFormat>
 
 int main(int argc, char** argv) {
@@ -18,6 +19,8 @@ int main(int argc, char** argv) {
     QApplication::setApplicationName("Patchwork");
     QApplication::setOrganizationName("Patchwork");
     QApplication::setApplicationVersion(PATCHWORK_VERSION);
+    QApplication::setWindowIcon(QIcon(":/icons/patchwork-256.png"));
+    QGuiApplication::setDesktopFileName("patchwork"); // matches resources/patchwork.desktop
 
     QCommandLineParser parser;
     parser.setApplicationDescription("Model and ray-trace tensor-product B-spline surfaces.");

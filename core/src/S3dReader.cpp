@@ -1,5 +1,7 @@
 #include "patchwork/core/S3dReader.h"
 
+#include "S3dLexer.h"
+
 #include "patchwork/core/Text.h"
 
 #include <charconv>
@@ -11,35 +13,16 @@ namespace core {
 
 namespace {
 
-// A name comment, written by Patchwork before a block: "#@name Left wing".
-constexpr std::string_view kNameComment = "#@name ";
-
-struct Line {
-    int number = 0;
-    std::vector<std::string_view> tokens;
-};
-
-class Parser {
+class Parser : S3dLexer {
 public:
-    Parser(std::string_view text, std::string file) : m_text(text), m_file(std::move(file)) {}
+    Parser(std::string_view text, std::string file) : S3dLexer(text, std::move(file)) {}
 
     S3dReadResult parse();
 
 private:
-    // --- lexing
-    bool next(Line& line); // the next line with a command; false at end of file
-    [[noreturn]] void fail(int line, const std::string& message) const {
-        throw Error::badInput(message, m_file, line);
-    }
     void warn(int line, const std::string& message) {
-        m_result.warnings.push_back(cat(m_file, ":", line, ": ", message));
+        m_result.warnings.push_back(cat(file(), ":", line, ": ", message));
     }
-    double number(const Line& l, size_t field) const;
-    int wholeNumber(const Line& l, size_t field) const;
-    void requireFields(const Line& l, size_t count) const;  // exactly count fields
-    void requireAtLeast(const Line& l, size_t count) const; // headers: unused fields ignored
-    glm::dvec3 vec3(const Line& l, size_t first) const;
-    glm::dvec3 colour(const Line& l) const; // three fields in 0..1
 
     // --- commands and blocks
     void material(const Line& l);
@@ -49,133 +32,11 @@ private:
     void triangleMesh(const Line& open);
     void patch(const Line& open);
     void skipBlock(const Line& open);
-    Line blockLine(const Line& open); // next line inside a block; fails at end of file
-    [[noreturn]] void unexpected(const Line& l, const Line& open) const;
 
-    std::string_view m_text;
-    size_t m_pos = 0;
-    int m_lineNo = 0;
-    std::string m_file;
-    std::string m_pendingName;
     bool m_polygonOpen = false; // the previous block was a P that can take more polygons
     Material m_material;
     S3dReadResult m_result;
 };
-
-bool isSpace(char c) {
-    return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
-}
-
-bool Parser::next(Line& line) {
-    while (m_pos < m_text.size()) {
-        const size_t end = std::min(m_text.find('\n', m_pos), m_text.size());
-        std::string_view raw = m_text.substr(m_pos, end - m_pos);
-        m_pos = end + 1;
-        ++m_lineNo;
-        if (raw.size() > kMaxLineLength)
-            fail(m_lineNo,
-                 cat("line is ", raw.size(), " characters long, the limit is ", kMaxLineLength));
-        for (size_t i = 0; i < raw.size(); ++i) {
-            const auto c = static_cast<unsigned char>(raw[i]);
-            if (c < 0x20 && !isSpace(raw[i]))
-                fail(m_lineNo, cat("this is not a text file (control byte 0x", std::hex,
-                                   static_cast<int>(c), std::dec, " at column ", i + 1, ")"));
-        }
-        size_t start = 0;
-        while (start < raw.size() && isSpace(raw[start]))
-            ++start;
-        if (raw.substr(start).starts_with(kNameComment)) {
-            m_pendingName = normalizedName(raw.substr(start + kNameComment.size()));
-            continue;
-        }
-        if (const size_t hash = raw.find('#'); hash != std::string_view::npos)
-            raw = raw.substr(0, hash);
-        line.number = m_lineNo;
-        line.tokens.clear();
-        size_t i = 0;
-        while (i < raw.size()) {
-            while (i < raw.size() && isSpace(raw[i]))
-                ++i;
-            const size_t b = i;
-            while (i < raw.size() && !isSpace(raw[i]))
-                ++i;
-            if (i > b)
-                line.tokens.push_back(raw.substr(b, i - b));
-        }
-        if (!line.tokens.empty())
-            return true;
-    }
-    return false;
-}
-
-double Parser::number(const Line& l, size_t field) const {
-    std::string_view t = l.tokens[field];
-    std::string_view digits = t;
-    if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-')
-        digits.remove_prefix(1); // from_chars has no '+'
-    double value = 0;
-    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-    if (ec == std::errc::result_out_of_range)
-        fail(l.number, cat("field ", field, " of '", l.tokens[0], "' (", t, ") is out of range"));
-    if (ec != std::errc() || end != digits.data() + digits.size())
-        fail(l.number, cat("field ", field, " of '", l.tokens[0], "' (", t, ") is not a number"));
-    if (!std::isfinite(value))
-        fail(l.number, cat("field ", field, " of '", l.tokens[0], "' (", t, ") is not finite"));
-    return value;
-}
-
-int Parser::wholeNumber(const Line& l, size_t field) const {
-    const double v = number(l, field);
-    if (v != std::floor(v) || std::abs(v) > 2e9)
-        fail(l.number, cat("field ", field, " of '", l.tokens[0], "' (", l.tokens[field],
-                           ") must be a whole number"));
-    return static_cast<int>(v);
-}
-
-void Parser::requireFields(const Line& l, size_t count) const {
-    if (l.tokens.size() - 1 != count)
-        fail(l.number,
-             cat("'", l.tokens[0], "' has ", l.tokens.size() - 1, " field(s), expected ", count));
-}
-
-void Parser::requireAtLeast(const Line& l, size_t count) const {
-    if (l.tokens.size() - 1 < count)
-        fail(l.number, cat("'", l.tokens[0], "' has ", l.tokens.size() - 1,
-                           " field(s), expected at least ", count));
-}
-
-glm::dvec3 Parser::vec3(const Line& l, size_t first) const {
-    return {number(l, first), number(l, first + 1), number(l, first + 2)};
-}
-
-glm::dvec3 Parser::colour(const Line& l) const {
-    requireFields(l, 3);
-    const glm::dvec3 c = vec3(l, 1);
-    for (int i = 0; i < 3; ++i)
-        if (c[i] < 0 || c[i] > 1)
-            fail(l.number, cat("colour component ", i + 1, " of '", l.tokens[0], "' is ", c[i],
-                               ", expected 0..1"));
-    return c;
-}
-
-Line Parser::blockLine(const Line& open) {
-    Line l;
-    if (!next(l))
-        fail(open.number, cat("end of file inside the '", open.tokens[0],
-                              "' block opened here: missing 'E 0 0 0'"));
-    return l;
-}
-
-void Parser::unexpected(const Line& l, const Line& open) const {
-    const std::string_view c = l.tokens[0];
-    static const std::string_view blocks[] = {"P", "L", "M", "T", "C", "B"};
-    for (auto b : blocks)
-        if (c == b)
-            fail(l.number, cat("'", c, "' inside the '", open.tokens[0], "' block opened at line ",
-                               open.number, ": missing 'E 0 0 0'"));
-    fail(l.number, cat("unexpected command '", c, "' inside the '", open.tokens[0],
-                       "' block opened at line ", open.number));
-}
 
 void Parser::material(const Line& l) {
     const std::string_view c = l.tokens[0];
@@ -491,8 +352,8 @@ void Parser::skipBlock(const Line& open) {
 }
 
 S3dReadResult Parser::parse() {
-    if (m_text.size() > kMaxFileSize)
-        fail(1, cat("file is ", m_text.size(), " bytes, the limit is ", kMaxFileSize));
+    if (textSize() > kMaxFileSize)
+        fail(1, cat("file is ", textSize(), " bytes, the limit is ", kMaxFileSize));
     Line l;
     while (next(l)) {
         const std::string_view c = l.tokens[0];
