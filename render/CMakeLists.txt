@@ -3,10 +3,12 @@
 # (QThreadPool); no widgets, no GL.
 patchwork_add_library(render
   SOURCES
+    src/BezierClip.cpp
     src/BlockingRender.cpp
     src/Comparison.cpp
     src/NewtonIntersector.cpp
     src/PatchPieces.cpp
+    src/ReferenceIntersector.cpp
     src/ProgressiveRenderer.cpp
     src/RenderScene.cpp
     src/RenderSettings.cpp

@@ -2,7 +2,8 @@ find_package(GTest CONFIG REQUIRED)
 include(GoogleTest)
 
 # Test-only helpers over the ray tracer (hole and acne counting by exhaustive search).
-add_library(patchwork_testsupport STATIC support/HoleCount.cpp support/HoleCount.h support/TempDir.h)
+add_library(patchwork_testsupport STATIC support/HoleCount.cpp support/HoleCount.h
+            support/ReferenceAudit.cpp support/ReferenceAudit.h support/TempDir.h)
 target_include_directories(patchwork_testsupport PUBLIC support)
 target_link_libraries(patchwork_testsupport PUBLIC patchwork_render PRIVATE patchwork_warnings)
 

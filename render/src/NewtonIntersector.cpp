@@ -1,5 +1,7 @@
 #include "patchwork/render/NewtonIntersector.h"
 
+#include "patchwork/render/BezierClip.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -59,10 +61,11 @@ NewtonResult newtonFrom(const core::BSplineSurface& surface, core::EvaluatorKind
                 result.failed = true;
                 return result;
             }
-            // Singular: move a little off the degenerate spot once and try again.
+            // Singular (a pole, a collapsed edge): move a little off the degenerate spot, into
+            // the piece (a step towards its edge would be clamped straight back), once.
             perturbed = true;
-            u += 0.1 * pu;
-            v += 0.1 * pv;
+            u += (u < 0.5 * (piece.u0 + piece.u1) ? 0.1 : -0.1) * pu;
+            v += (v < 0.5 * (piece.v0 + piece.v1) ? 0.1 : -0.1) * pv;
             previousError = INFINITY;
             continue;
         }
@@ -116,13 +119,40 @@ bool missesHull(const PatchPiece& piece, const PlaneRay& ray) {
 // restarting from the quarters.
 constexpr double kNear = 0.25;
 
-// A hit this close to tangent may have a second, nearer root in the same piece.
-constexpr double kGrazing = 0.2;
+// Whether any control point lies nearer along the ray than tMax (and beyond tMin): if none
+// does, the piece cannot hold a root in (tMin, tMax).
+bool hullReachesBefore(const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const glm::dvec3& p : piece.hull) {
+        const double t = glm::dot(p - ray.origin, ray.direction);
+        lo = std::min(lo, t);
+        hi = std::max(hi, t);
+    }
+    return lo < tMax && hi > tMin;
+}
 
-bool grazing(const NewtonResult& r, const PlaneRay& ray) {
-    const glm::dvec3 n = glm::cross(r.point.du, r.point.dv);
-    const double length = glm::length(n);
-    return !(length > 0) || std::abs(glm::dot(n, ray.direction)) < kGrazing * length;
+NewtonResult clipSearch(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
+                        const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
+                        const NewtonSettings& settings) {
+    NewtonResult result;
+    const std::vector<BezierNet> nets = bezierNets(surface, piece.u0, piece.u1, piece.v0, piece.v1);
+    std::vector<const BezierNet*> pointers;
+    for (const BezierNet& net : nets)
+        pointers.push_back(&net);
+    size_t boxes = 0;
+    const auto hit = nearestRoot(pointers, {ray.origin, ray.direction}, tMin, tMax,
+                                 settings.tolerance, &boxes);
+    result.iterations = int(std::min<size_t>(boxes, 1u << 20));
+    if (!hit)
+        return result;
+    result.u = hit->u;
+    result.v = hit->v;
+    result.point = core::evaluate(evaluator, surface, hit->u, hit->v);
+    result.t = hit->t;
+    result.converged = true;
+    result.hit = result.t > tMin && result.t < tMax;
+    result.closest = 0;
+    return result;
 }
 
 } // namespace
@@ -138,9 +168,11 @@ NewtonResult intersectPiece(const core::BSplineSurface& surface, core::Evaluator
     const double pu = piece.u1 - piece.u0, pv = piece.v1 - piece.v0;
     NewtonResult result = newtonFrom(surface, evaluator, piece, ray, tMin, tMax, settings,
                                      piece.u0 + 0.5 * pu, piece.v0 + 0.5 * pv);
-    // A root in the piece settles it, unless the ray meets the surface almost tangentially.
-    // (A root before tMin is usually the surface a secondary ray starts from.)
-    if ((result.hit && settings.anyHit) || (result.converged && !grazing(result, ray)))
+    // A root settles the piece when the piece cannot hold a second one along this ray (its
+    // normal cone keeps the ray off every tangent plane): then it is the nearest, and when it
+    // lies outside (tMin, tMax) there is none inside. Otherwise search the quarters.
+    if ((result.hit && settings.anyHit) ||
+        (result.converged && piece.singleRootFor(ray.direction)))
         return result;
     if (result.hit)
         tMax = result.t;
@@ -168,6 +200,12 @@ NewtonResult intersectPiece(const core::BSplineSurface& surface, core::Evaluator
             for (const auto& q : kQuarter)
                 keepNearest(newtonFrom(surface, evaluator, piece, ray, tMin, tMax, settings,
                                        piece.u0 + q[0] * pu, piece.v0 + q[1] * pv));
+        // Newton cannot prove there is no nearer root here, nor that a ray through the hull
+        // misses the surface: subdivision can. It runs where the piece may hold a second root
+        // nearer than the one found, or where no root was found although the hull is hit.
+        const bool settled = result.hit && piece.singleRootFor(ray.direction);
+        if (!settled && hullReachesBefore(piece, ray, tMin, tMax))
+            keepNearest(clipSearch(surface, evaluator, piece, ray, tMin, tMax, settings));
     }
     result.iterations = iterations;
     result.failed = !result.hit && result.failed;

@@ -32,9 +32,90 @@ double splitValue(const core::BSplineSurface& net, core::ParamDir dir, double lo
     return best;
 }
 
+// Weights w(i, j) = a(i) b(j), as surfaces of revolution and extrusions have: then each row
+// of the net is one rational curve with the same weights in every row.
+bool separableWeights(const core::BSplineSurface& net) {
+    const int nu = net.count(core::ParamDir::U), nv = net.count(core::ParamDir::V);
+    const double w00 = net.weight(0, 0);
+    for (int j = 0; j < nv; ++j)
+        for (int i = 0; i < nu; ++i) {
+            const double product = net.weight(i, 0) * net.weight(0, j);
+            if (std::abs(net.weight(i, j) * w00 - product) > 1e-12 * product)
+                return false;
+        }
+    return true;
+}
+
+// The generators of the piece's tangent directions: S_u is a non-negative combination of the
+// u-differences of the net (consecutive ones for polynomial nets; for rational ones every
+// P(k, l) - P(i, j) with k > i, or with separable weights every P(k, j) - P(i, j): a rational
+// curve's derivative is a non-negative combination of its control points' forward
+// differences, Floater 1992), likewise S_v; so every normal S_u x S_v is a non-negative
+// combination of the generators' cross products. Their cone bounds the normals.
+void computeNormalCone(PatchPiece& piece, const core::BSplineSurface& net) {
+    const int nu = net.count(core::ParamDir::U), nv = net.count(core::ParamDir::V);
+    std::vector<glm::dvec3> alongU, alongV;
+    auto add = [](std::vector<glm::dvec3>& out, const glm::dvec3& d) {
+        if (glm::length(d) > 0) // coincident points (collapsed edges) add nothing
+            out.push_back(glm::normalize(d));
+    };
+    if (!net.isRational()) {
+        for (int j = 0; j < nv; ++j)
+            for (int i = 0; i < nu; ++i) {
+                if (i + 1 < nu)
+                    add(alongU, net.point(i + 1, j) - net.point(i, j));
+                if (j + 1 < nv)
+                    add(alongV, net.point(i, j + 1) - net.point(i, j));
+            }
+    } else if (separableWeights(net)) {
+        for (int j = 0; j < nv; ++j)
+            for (int i = 0; i < nu; ++i) {
+                for (int k = i + 1; k < nu; ++k)
+                    add(alongU, net.point(k, j) - net.point(i, j));
+                for (int l = j + 1; l < nv; ++l)
+                    add(alongV, net.point(i, l) - net.point(i, j));
+            }
+    } else {
+        for (int j = 0; j < nv; ++j)
+            for (int i = 0; i < nu; ++i)
+                for (int l = 0; l < nv; ++l)
+                    for (int k = 0; k < nu; ++k) {
+                        if (k > i)
+                            add(alongU, net.point(k, l) - net.point(i, j));
+                        if (l > j)
+                            add(alongV, net.point(k, l) - net.point(i, j));
+                    }
+    }
+    std::vector<glm::dvec3> normals;
+    normals.reserve(alongU.size() * alongV.size());
+    glm::dvec3 sum(0.0);
+    for (const auto& a : alongU)
+        for (const auto& b : alongV) {
+            const glm::dvec3 c = glm::cross(a, b);
+            const double length = glm::length(c);
+            if (!(length > 0))
+                return; // parallel generators: no cone
+            normals.push_back(c / length);
+            sum += c / length;
+        }
+    if (normals.empty() || !(glm::length(sum) > 0))
+        return;
+    const glm::dvec3 axis = glm::normalize(sum);
+    double minCos = 1.0;
+    for (const auto& n : normals)
+        minCos = std::min(minCos, glm::dot(n, axis));
+    if (!(minCos > 0))
+        return; // a cone of 90 degrees or more certifies nothing
+    piece.normalAxis = axis;
+    // |d . axis| > sin(half-angle) keeps d . n away from 0 for every n in the cone; a small
+    // margin covers rounding in the generators.
+    piece.normalSine = std::sqrt(std::max(0.0, 1.0 - minCos * minCos)) + 1e-9;
+}
+
 PatchPiece makePiece(const core::BSplineSurface& net, double u0, double u1, double v0, double v1,
                      int depth, int refinementLevels) {
     PatchPiece p{u0, u1, v0, v1, {}, depth, net.points(), {}};
+    computeNormalCone(p, net);
     for (const auto& q : net.points())
         p.bounds.add(q);
     if (refinementLevels > 0) {
@@ -79,6 +160,10 @@ void split(const core::BSplineSurface& piece, core::EvaluatorKind kind,
 
 } // namespace
 
+bool PatchPiece::singleRootFor(const glm::dvec3& d) const {
+    return std::abs(glm::dot(d, normalAxis)) > normalSine;
+}
+
 bool isFlat(const core::BSplineSurface& s, core::EvaluatorKind kind, double u0, double u1,
             double v0, double v1, double threshold) {
     const glm::dvec3 n00 = normalAt(s, kind, u0, v0), n11 = normalAt(s, kind, u1, v1);
@@ -92,6 +177,13 @@ std::vector<PatchPiece> subdividePatch(const core::BSplineSurface& surface,
     std::vector<PatchPiece> pieces;
     split(core::clamped(surface), evaluator, settings, 1, pieces);
     return pieces;
+}
+
+PatchPiece wholePatchPiece(const core::BSplineSurface& surface) {
+    const core::BSplineSurface net = core::clamped(surface);
+    const auto [u0, u1] = net.domain(core::ParamDir::U);
+    const auto [v0, v1] = net.domain(core::ParamDir::V);
+    return makePiece(net, u0, u1, v0, v1, 0, 0);
 }
 
 size_t refinementCount(const std::vector<PatchPiece>& pieces) {

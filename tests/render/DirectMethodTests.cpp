@@ -114,7 +114,8 @@ TEST(PatchPieces, FlatPatchStopsAtTheFirstSplitAndDepthIsBounded) {
 
 TEST(Newton, ConvergesOnAPlaneAndReportsMisses) {
     const core::BSplineSurface flat; // z = 0 over [0,1]^2
-    PatchPiece whole{0, 1, 0, 1, {}, 1, flat.points(), {}};
+    const PatchPiece whole = wholePatchPiece(flat);
+    EXPECT_TRUE(whole.singleRootFor({0, 0, -1})); // a plane: one root for every ray not in it
     const PlaneRay down(core::Ray{{0.3, 0.7, 2.0}, {0, 0, -1}});
     const NewtonResult r =
         intersectPiece(flat, core::EvaluatorKind::DeBoor, whole, down, 0, 10, {});

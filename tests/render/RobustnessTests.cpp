@@ -3,6 +3,7 @@
 #include "RenderTestSupport.h"
 
 #include "HoleCount.h"
+#include "ReferenceAudit.h"
 #include "patchwork/io/ImageFile.h"
 
 #include <gtest/gtest.h>
@@ -42,17 +43,25 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Holes,
                              return n;
                          });
 
-TEST(HolesWithoutRefinement, AreFoundAndCounted) {
-    // The measurement can fail: without the refinement below the boxes these scenes show holes
-    // (Newton cannot cross their C0 knots from the box centres).
-    for (const char* name : {"nonuniform-knots.s3d", "rational-torus.s3d"}) {
-        const auto scene = loadScene(name);
-        GeometrySettings g;
-        g.subdivision.refinementLevels = 0;
-        const RenderScene rs(scene, g);
-        const core::Camera camera = scene->effectiveCamera(double(kWidth) / kHeight);
-        EXPECT_GT(countHoles(rs, camera, kWidth, kHeight).holes, 10u) << name;
-    }
+TEST(ReferenceAudit, SeesMissingAndWrongSurfaces) {
+    // The measurement can fail: against the reference of the real scene, a scene with one
+    // patch gone misses pixels, and one with a patch pushed back shows it at the wrong depth.
+    const auto scene = loadScene("two-patches.s3d");
+    const core::Camera camera = scene->effectiveCamera(double(kWidth) / kHeight);
+    const ReferenceIntersector reference(*scene);
+    auto without = std::make_shared<core::Scene>(*scene);
+    without->patches.erase(without->patches.begin());
+    const auto gone = test_support::auditAgainstReference(RenderScene(without, {}), reference,
+                                                          camera, kWidth, kHeight);
+    EXPECT_GT(gone.misses, 100u);
+    auto moved = std::make_shared<core::Scene>(*scene);
+    auto& s = moved->patches[1].surface;
+    for (int j = 0; j < s.count(core::ParamDir::V); ++j)
+        for (int i = 0; i < s.count(core::ParamDir::U); ++i)
+            s.setPoint(i, j, s.point(i, j) + 0.01 * (camera.target - camera.eye));
+    const auto pushed = test_support::auditAgainstReference(RenderScene(moved, {}), reference,
+                                                            camera, kWidth, kHeight);
+    EXPECT_GT(pushed.wrongDepth, 100u);
 }
 
 TEST(ShadowAcne, NoneOnAConvexSurface) {

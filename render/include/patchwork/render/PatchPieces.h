@@ -17,6 +17,13 @@ struct PatchPiece {
     int depth;                        // 1 = first split
     std::vector<glm::dvec3> hull;     // the piece's control points: their convex hull holds it
     std::vector<PatchPiece> children; // its four quarters (refinement), or none
+    // A cone holding every normal the piece can have (from its tangent generators): a ray
+    // whose direction d has |d . axis| > sine is nowhere tangent to the piece, so it meets
+    // the piece at most once (the ray's projection of the piece is one to one). sine > 1: no
+    // such cone (the piece folds too much to tell).
+    glm::dvec3 normalAxis{0.0};
+    double normalSine = 2.0;
+    bool singleRootFor(const glm::dvec3& d) const;
 };
 
 // Flat: the unit normals at both pairs of diagonally opposite corners have a dot product above
@@ -29,6 +36,9 @@ bool isFlat(const core::BSplineSurface& surface, core::EvaluatorKind evaluator, 
 std::vector<PatchPiece> subdividePatch(const core::BSplineSurface& surface,
                                        core::EvaluatorKind evaluator,
                                        const SubdivisionSettings& settings);
+
+// The whole patch as one piece (its net, bounds and normal cone), without refinement.
+PatchPiece wholePatchPiece(const core::BSplineSurface& surface);
 
 // Pieces below the boxes, all levels.
 size_t refinementCount(const std::vector<PatchPiece>& pieces);

@@ -1,0 +1,66 @@
+#pragma once
+// The truth the direct method is measured against: an intersector that shares nothing with the
+// renderer's Newton iteration. Every patch is cut into its Bezier pieces (exact knot
+// insertion); for a ray, each piece's control net is written in the ray's frame (two planes
+// containing the ray and the distance along it, homogeneous for rational pieces) and split
+// recursively by de Casteljau, best first by the nearest distance the net allows. A box is
+// dropped only when its control points' convex hull provably excludes the ray or the
+// distance range: so no root is missed, and the first box small enough to stop on is the
+// nearest root, to within the tolerance (its certificate). Slow by design; use it in tests and
+// as the comparison's reference.
+#include "patchwork/render/BezierClip.h"
+
+#include "patchwork/core/Camera.h"
+#include "patchwork/core/Scene.h"
+
+
+#include <optional>
+#include <vector>
+
+namespace render {
+
+struct ReferenceHit {
+    // Distance along the ray of a point within tolerance() of the ray and of the nearest root
+    // (along the ray that is tolerance() / |cos| at angle to the surface; a final Newton polish
+    // removes most of it).
+    double t;
+    int patchIndex;     // -1 for plain meshes
+    int meshIndex;      // -1 for patches
+    double u, v;        // patch parameters at the hit (patches only)
+    bool certain;       // false: the subdivision bound was reached before the tolerance
+};
+
+struct ReferenceStats {
+    size_t boxes = 0; // boxes examined
+    size_t rays = 0;
+};
+
+class ReferenceIntersector {
+public:
+    // `tolerance` in world units; 0: 1e-9 of the scene's size.
+    explicit ReferenceIntersector(const core::Scene& scene, double tolerance = 0);
+
+    std::optional<ReferenceHit> nearest(const core::Ray& ray, double tMin, double tMax,
+                                        ReferenceStats* stats = nullptr) const;
+    double tolerance() const { return m_tolerance; }
+    size_t pieceCount() const { return m_pieces.size(); }
+
+    struct Piece {
+        int patch;
+        BezierNet net;
+        core::Bounds bounds;
+    };
+    struct Triangle {
+        glm::dvec3 a, b, c;
+        int mesh;
+    };
+
+private:
+    std::vector<core::BSplineSurface> m_surfaces; // clamped patches, for the final polish
+    std::vector<Piece> m_pieces;
+    std::vector<Triangle> m_triangles;
+    core::Bounds m_triangleBounds;
+    double m_tolerance;
+};
+
+} // namespace render

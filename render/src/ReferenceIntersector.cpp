@@ -1,0 +1,113 @@
+#include "patchwork/render/ReferenceIntersector.h"
+
+#include "patchwork/render/RenderSettings.h"
+
+#include "patchwork/core/SurfaceEdits.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace render {
+
+namespace {
+
+constexpr double kReferenceToleranceFraction = 1e-9; // of the scene size
+
+bool slabHits(const core::Bounds& b, const core::Ray& ray, double tMin, double tMax) {
+    double t0 = tMin, t1 = tMax;
+    for (int k = 0; k < 3; ++k) {
+        const double inv = 1.0 / ray.direction[k];
+        double a = (b.lo[k] - ray.origin[k]) * inv, c = (b.hi[k] - ray.origin[k]) * inv;
+        if (std::isnan(a) || std::isnan(c)) { // direction 0 and origin on the slab plane
+            if (ray.origin[k] < b.lo[k] || ray.origin[k] > b.hi[k])
+                return false;
+            continue;
+        }
+        if (a > c)
+            std::swap(a, c);
+        t0 = std::max(t0, a);
+        t1 = std::min(t1, c);
+        if (t0 > t1)
+            return false;
+    }
+    return true;
+}
+
+// Moeller-Trumbore in double.
+std::optional<double> triangleHit(const ReferenceIntersector::Triangle& tri, const core::Ray& ray) {
+    const glm::dvec3 e1 = tri.b - tri.a, e2 = tri.c - tri.a;
+    const glm::dvec3 p = glm::cross(ray.direction, e2);
+    const double det = glm::dot(e1, p);
+    if (det == 0)
+        return std::nullopt;
+    const glm::dvec3 s = ray.origin - tri.a;
+    const double u = glm::dot(s, p) / det;
+    if (u < 0 || u > 1)
+        return std::nullopt;
+    const glm::dvec3 q = glm::cross(s, e1);
+    const double v = glm::dot(ray.direction, q) / det;
+    if (v < 0 || u + v > 1)
+        return std::nullopt;
+    return glm::dot(e2, q) / det;
+}
+
+} // namespace
+
+ReferenceIntersector::ReferenceIntersector(const core::Scene& scene, double tolerance)
+    : m_tolerance(tolerance > 0 ? tolerance : kReferenceToleranceFraction * sceneSize(scene)) {
+    m_surfaces.reserve(scene.patches.size()); // the nets point into it
+    for (size_t index = 0; index < scene.patches.size(); ++index) {
+        m_surfaces.push_back(core::clamped(scene.patches[index].surface));
+        const core::BSplineSurface& surface = m_surfaces.back();
+        const auto [u0, u1] = surface.domain(core::ParamDir::U);
+        const auto [v0, v1] = surface.domain(core::ParamDir::V);
+        for (BezierNet& net : bezierNets(surface, u0, u1, v0, v1)) {
+            Piece piece{int(index), std::move(net), {}};
+            for (const glm::dvec4& h : piece.net.points)
+                piece.bounds.add(glm::dvec3(h) / h.w);
+            m_pieces.push_back(std::move(piece));
+        }
+    }
+    for (size_t m = 0; m < scene.meshes.size(); ++m) {
+        const core::Mesh& mesh = scene.meshes[m].mesh;
+        if (mesh.kind == core::Mesh::Kind::Polyline)
+            continue;
+        const std::vector<uint32_t> indices = mesh.triangleIndices();
+        for (size_t k = 0; k + 2 < indices.size(); k += 3)
+            m_triangles.push_back({mesh.positions[indices[k]], mesh.positions[indices[k + 1]],
+                                   mesh.positions[indices[k + 2]], int(m)});
+        m_triangleBounds.add(mesh.bounds());
+    }
+}
+
+std::optional<ReferenceHit> ReferenceIntersector::nearest(const core::Ray& ray, double tMin,
+                                                          double tMax,
+                                                          ReferenceStats* stats) const {
+    std::optional<ReferenceHit> best;
+    if (stats)
+        ++stats->rays;
+    // Plain triangles first: exact in double, and they tighten tMax for the patches.
+    if (!m_triangles.empty() && slabHits(m_triangleBounds, ray, tMin, tMax))
+        for (const Triangle& tri : m_triangles)
+            if (const auto t = triangleHit(tri, ray); t && *t > tMin && *t < tMax) {
+                tMax = *t;
+                best = ReferenceHit{*t, -1, tri.mesh, 0, 0, true};
+            }
+    std::vector<const BezierNet*> nets;
+    std::vector<int> patches;
+    for (const Piece& piece : m_pieces)
+        if (slabHits(piece.bounds, ray, tMin - m_tolerance, tMax + m_tolerance)) {
+            nets.push_back(&piece.net);
+            patches.push_back(piece.patch);
+        }
+    size_t boxes = 0;
+    if (const auto hit = nearestRoot(nets, ray, tMin, tMax, m_tolerance, &boxes))
+        best = ReferenceHit{hit->t, patches[hit->net], -1, hit->u, hit->v, hit->certain};
+    if (stats)
+        stats->boxes += boxes;
+    return best;
+}
+
+} // namespace render

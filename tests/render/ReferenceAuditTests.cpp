@@ -1,0 +1,47 @@
+// The direct method against the reference, pixel by pixel, on every scene: no pixel may show
+// a farther surface, miss one, or show one that is not there.
+#include "RenderTestSupport.h"
+#include "ReferenceAudit.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+using namespace render;
+using namespace render_test;
+
+namespace {
+
+class Audit : public ::testing::TestWithParam<const char*> {};
+
+} // namespace
+
+TEST_P(Audit, DirectMethodShowsTheNearestSurfaceInEveryPixel) {
+    const auto scene = loadScene(GetParam());
+    const int W = std::getenv("PATCHWORK_AUDIT_WIDTH") ? std::atoi(std::getenv("PATCHWORK_AUDIT_WIDTH")) : 200;
+    const int H = W * 3 / 4;
+    const core::Camera camera = scene->effectiveCamera(double(W) / H);
+    const RenderScene direct(scene, GeometrySettings{});
+    const ReferenceIntersector reference(*scene);
+    const test_support::PixelAudit a =
+        test_support::auditAgainstReference(direct, reference, camera, W, H);
+    std::printf("AUDIT %-24s %dx%d hits %zu misses %zu extras %zu wrong-depth %zu\n", GetParam(), W, H,
+                a.hits, a.misses, a.extras, a.wrongDepth);
+    EXPECT_GT(a.hits, 0u);
+    EXPECT_EQ(a.wrong(), 0u) << a.misses << " misses, " << a.extras << " extras, "
+                             << a.wrongDepth << " wrong depths";
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, Audit,
+                         ::testing::Values("two-patches.s3d", "32-patches.s3d", "mixed-degrees.s3d",
+                                           "nonuniform-knots.s3d", "rational-sphere.s3d",
+                                           "rational-torus.s3d", "stress-degenerate.s3d",
+                                           "stress-folds.s3d", "stress-saddle.s3d"),
+                         [](const auto& info) {
+                             std::string n = std::filesystem::path(info.param).stem().string();
+                             for (char& c : n)
+                                 if (c == '-')
+                                     c = '_';
+                             return n;
+                         });
