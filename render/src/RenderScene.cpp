@@ -353,12 +353,26 @@ std::optional<Hit> RenderScene::intersect(const core::Ray& ray, double tMin, dou
     }
     // Triangles: Embree's (u, v) are the barycentric weights of the second and third vertex.
     const uint32_t* tri = &g.indices[3 * rh.hit.primID];
-    const double b1 = rh.hit.u, b2 = rh.hit.v, b0 = 1.0 - b1 - b2;
     const glm::dvec3& p0 = g.positions[tri[0]];
     const glm::dvec3& p1 = g.positions[tri[1]];
     const glm::dvec3& p2 = g.positions[tri[2]];
+    // Embree works in float: its t is off by about 6e-8 t, which from a far camera exceeds
+    // any offset for secondary rays (acne). The hit again in double, on the triangle found.
+    double b1 = rh.hit.u, b2 = rh.hit.v;
     hit.t = rh.ray.tfar;
-    hit.position = ray.origin + hit.t * ray.direction;
+    {
+        const glm::dvec3 e1 = p1 - p0, e2 = p2 - p0;
+        const glm::dvec3 p = glm::cross(ray.direction, e2);
+        const double det = glm::dot(e1, p);
+        if (det != 0) {
+            const glm::dvec3 s = ray.origin - p0, q = glm::cross(s, e1);
+            b1 = glm::dot(s, p) / det;
+            b2 = glm::dot(ray.direction, q) / det;
+            hit.t = glm::dot(e2, q) / det;
+        }
+    }
+    const double b0 = 1.0 - b1 - b2;
+    hit.position = b0 * p0 + b1 * p1 + b2 * p2;
     glm::dvec3 ng = glm::cross(p1 - p0, p2 - p0);
     const double lng = glm::length(ng);
     hit.geometricNormal = lng > 0 ? ng / lng : -ray.direction;

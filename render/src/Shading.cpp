@@ -2,6 +2,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -9,7 +10,13 @@ namespace render {
 
 glm::dvec3 secondaryOrigin(const RenderScene& scene, const Hit& hit,
                            const glm::dvec3& facingGeometricNormal) {
-    return hit.position + facingGeometricNormal * (1e-6 * scene.sceneSize());
+    // Relative to the scene, plus what double can resolve at the hit's distance from the
+    // origin (far from the origin the scene-relative offset alone drowns in rounding).
+    const glm::dvec3 a = glm::abs(hit.position);
+    const double magnitude = std::max({a.x, a.y, a.z});
+    const double offset = kSecondaryOffsetFraction * scene.sceneSize() +
+                          kOffsetUlps * std::numeric_limits<double>::epsilon() * magnitude;
+    return hit.position + facingGeometricNormal * offset;
 }
 
 double rayEpsilon(const RenderScene& scene) {

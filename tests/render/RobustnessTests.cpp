@@ -6,6 +6,8 @@
 #include "ReferenceAudit.h"
 #include "patchwork/io/ImageFile.h"
 
+#include <glm/trigonometric.hpp>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -62,6 +64,28 @@ TEST(ReferenceAudit, SeesMissingAndWrongSurfaces) {
     const auto pushed = test_support::auditAgainstReference(RenderScene(moved, {}), reference,
                                                             camera, kWidth, kHeight);
     EXPECT_GT(pushed.wrongDepth, 100u);
+}
+
+TEST(ShadowAcne, NoneFromFarCameras) {
+    // The sphere seen from 10, 100 and 1000 times its distance (the view narrowed to match):
+    // hit points must stay exact enough that no shadow ray starts inside the surface.
+    const auto scene = loadScene("rational-sphere.s3d");
+    for (Method method : {Method::Direct, Method::Tessellated})
+        for (double factor : {10.0, 100.0, 1000.0}) {
+            GeometrySettings g;
+            g.method = method;
+            g.tessellationLevel = 16;
+            core::Camera camera = scene->effectiveCamera(double(kWidth) / kHeight);
+            camera.eye = camera.target + factor * (camera.eye - camera.target);
+            camera.fovyDegrees = 2.0 * glm::degrees(std::atan(
+                std::tan(glm::radians(camera.fovyDegrees / 2)) / factor));
+            // The light moves out with the camera, as a headlight would.
+            auto far = std::make_shared<core::Scene>(*scene);
+            far->lights = {{camera.eye + glm::dvec3(0, 0, 0.1 * factor), glm::dvec3(1.0)}};
+            const RenderScene lit(far, g);
+            EXPECT_EQ(countShadowAcne(lit, camera, kWidth, kHeight), 0u)
+                << toString(method) << " at " << factor << "x";
+        }
 }
 
 TEST(ShadowAcne, NoneOnAConvexSurface) {

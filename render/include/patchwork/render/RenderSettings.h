@@ -21,7 +21,9 @@ std::optional<Method> methodFromString(std::string_view text);
 // Tolerances relative to the scene's size (its bounding-box diagonal), so a scene behaves the
 // same in millimetres and in metres.
 inline constexpr double kNewtonToleranceFraction = 1e-9; // |F| of a converged Newton root
-inline constexpr double kRayEpsilonFraction = 1e-7;      // secondary-ray offset and t minimum
+inline constexpr double kRayEpsilonFraction = 1e-7;      // secondary rays' t minimum
+inline constexpr double kSecondaryOffsetFraction = 1e-6; // secondary rays start this far out
+inline constexpr double kOffsetUlps = 64; // ... plus this many ulps of the hit's magnitude
 
 // The bounding-box diagonal of the scene's control nets and meshes (1 when empty, never 0).
 double sceneSize(const core::Scene& scene);
