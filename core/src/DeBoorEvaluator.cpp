@@ -17,6 +17,12 @@ namespace core {
 
 namespace {
 
+// (1 - w) a + w b rather than a + w (b - a): exactly a at w = 0 and exactly b at w = 1, so
+// patches that share a boundary net give bit-identical points along it.
+template <class Vec> [[gnu::always_inline]] inline Vec lerp(const Vec& a, const Vec& b, double w) {
+    return (1.0 - w) * a + w * b;
+}
+
 // Weights of the de Boor levels 1..P-1 for span k at t: alpha[r][c] for c = r..P, plus the
 // final level's weight and the derivative factor P / (t_k+1 - t_k).
 template <int P> struct LevelWeights {
@@ -49,7 +55,7 @@ template <int P, class Vec>
     for (int r = 1; r < P; ++r)
 #pragma GCC unroll 8
         for (int c = P; c >= r; --c)
-            pts[c] = pts[c - 1] + w.alpha[r][c] * (pts[c] - pts[c - 1]);
+            pts[c] = lerp(pts[c - 1], pts[c], w.alpha[r][c]);
 }
 
 template <bool Rational> struct Net;
@@ -166,11 +172,11 @@ Homogeneous<Rational> fused(const BSplineSurface& s, double u, double v) {
     reduce<Q>(colA, wv);
     reduce<Q>(colB, wv);
     const Vec &A0 = colA[Q - 1], &A1 = colA[Q], &B0 = colB[Q - 1], &B1 = colB[Q];
-    const Vec A = A0 + wv.last * (A1 - A0);
-    const Vec B = B0 + wv.last * (B1 - B0);
+    const Vec A = lerp(A0, A1, wv.last);
+    const Vec B = lerp(B0, B1, wv.last);
     const Vec dA = A1 - A0, dB = B1 - B0;
-    return {A + wu.last * (B - A), wu.derivativeFactor * (B - A),
-            wv.derivativeFactor * (dA + wu.last * (dB - dA))};
+    return {lerp(A, B, wu.last), wu.derivativeFactor * (B - A),
+            wv.derivativeFactor * lerp(dA, dB, wu.last)};
 }
 
 template <bool Rational> Homogeneous<Rational> deBoor(const BSplineSurface& s, double u, double v) {
@@ -191,10 +197,10 @@ template <bool Rational> Homogeneous<Rational> deBoor(const BSplineSurface& s, d
     rows[p - 1](s, u, q, kv, colA, colB, a, du);
     columns[q - 1](s, v, kv, colA, colB, b, dv);
     const Vec &A0 = colA[0], &A1 = colA[1], &B0 = colB[0], &B1 = colB[1];
-    const Vec A = A0 + b * (A1 - A0);
-    const Vec B = B0 + b * (B1 - B0);
+    const Vec A = lerp(A0, A1, b);
+    const Vec B = lerp(B0, B1, b);
     const Vec dA = A1 - A0, dB = B1 - B0;
-    return {A + a * (B - A), du * (B - A), dv * (dA + a * (dB - dA))};
+    return {lerp(A, B, a), du * (B - A), dv * lerp(dA, dB, a)};
 }
 
 } // namespace

@@ -133,3 +133,33 @@ TEST(Tessellator, AdaptiveUsesFewerTrianglesWhereTheSurfaceIsFlat) {
     EXPECT_EQ(r.mesh.triangleCount(), 2u);
     EXPECT_LT(r.deviation, 1e-12);
 }
+
+TEST(Tessellator, NeighboursShareBitIdenticalBoundaryVertices) {
+    // 32-patches.s3d is one surface cut into patches: where two meet, their tessellations'
+    // boundary vertices at the same place must be the same doubles, or exported meshes crack.
+    const Scene scene = readS3dFile(std::string(PATCHWORK_SCENES_DIR) + "/32-patches.s3d").scene;
+    std::vector<std::vector<glm::dvec3>> boundaries;
+    for (const auto& patch : scene.patches) {
+        const TriangleMesh mesh = tessellateUniform(patch.surface, 4);
+        const auto [u0, u1] = patch.surface.domain(ParamDir::U);
+        const auto [v0, v1] = patch.surface.domain(ParamDir::V);
+        std::vector<glm::dvec3> edge;
+        for (size_t i = 0; i < mesh.uvs.size(); ++i) {
+            const glm::dvec2 uv = mesh.uvs[i];
+            if (uv.x == u0 || uv.x == u1 || uv.y == v0 || uv.y == v1)
+                edge.push_back(mesh.positions[i]);
+        }
+        boundaries.push_back(std::move(edge));
+    }
+    size_t shared = 0, differing = 0;
+    for (size_t a = 0; a < boundaries.size(); ++a)
+        for (size_t b = a + 1; b < boundaries.size(); ++b)
+            for (const glm::dvec3& p : boundaries[a])
+                for (const glm::dvec3& q : boundaries[b])
+                    if (distance(p, q) < 1e-9) {
+                        ++shared;
+                        differing += p != q;
+                    }
+    EXPECT_GT(shared, 100u);
+    EXPECT_EQ(differing, 0u) << differing << " of " << shared << " shared vertices differ";
+}
