@@ -48,7 +48,7 @@ int runExport(const QStringList& args) {
 
     const core::Scene scene = loadScene(arguments.file(0));
     const io::ExportReport r = io::exportMesh(scene, options, output);
-    std::printf("%s: %zu triangles, %zu vertices, largest measured deviation %.3g\n",
+    std::printf("%s: %zu triangles, %zu vertices, deviation at most %.3g\n",
                 output.c_str(), r.triangles, r.vertices, r.maxDeviation);
     return kSuccess;
 }

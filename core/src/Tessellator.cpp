@@ -1,5 +1,7 @@
 #include "patchwork/core/Tessellator.h"
 
+#include "patchwork/core/SurfaceEdits.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -80,7 +82,60 @@ CellError cellError(const BSplineSurface& s, EvaluatorKind kind, double u0, doub
     return e;
 }
 
+glm::dvec3 bilinear(const glm::dvec3& c00, const glm::dvec3& c10, const glm::dvec3& c01,
+                    const glm::dvec3& c11, double x, double y) {
+    return (1 - y) * ((1 - x) * c00 + x * c10) + y * ((1 - x) * c01 + x * c11);
+}
+
 } // namespace
+
+CellBound cellDeviationBound(const BSplineSurface& s, double u0, double u1, double v0,
+                             double v1) {
+    // The cell's Bezier net (a cell never straddles a knot).
+    const BSplineSurface net = extractRegion(s, u0, u1, v0, v1);
+    const int p = net.degree(ParamDir::U), q = net.degree(ParamDir::V);
+    const int nu = net.count(ParamDir::U), nv = net.count(ParamDir::V);
+    const glm::dvec3 c00 = net.point(0, 0), c10 = net.point(nu - 1, 0);
+    const glm::dvec3 c01 = net.point(0, nv - 1), c11 = net.point(nu - 1, nv - 1);
+    // The bilinear patch of the corners is a Bezier patch of degree (p, q) with points at
+    // (i / p, j / q) (degree elevation), so for a polynomial net |S - L| <= max |P - L_ij|.
+    double offNet = 0, spread = 0, wLo = INFINITY, wHi = 0;
+    const glm::dvec3 centre = 0.25 * (c00 + c10 + c01 + c11);
+    CellBound bound;
+    for (int j = 0; j < nv; ++j)
+        for (int i = 0; i < nu; ++i) {
+            const glm::dvec3 l = bilinear(c00, c10, c01, c11, double(i) / p, double(j) / q);
+            offNet = std::max(offNet, glm::length(net.point(i, j) - l));
+            spread = std::max(spread, glm::length(l - centre));
+            wLo = std::min(wLo, net.weight(i, j));
+            wHi = std::max(wHi, net.weight(i, j));
+            if (i > 0 && i + 1 < nu)
+                bound.bendU = std::max(bound.bendU, glm::length(net.point(i + 1, j) -
+                                                                2.0 * net.point(i, j) +
+                                                                net.point(i - 1, j)));
+            if (j > 0 && j + 1 < nv)
+                bound.bendV = std::max(bound.bendV, glm::length(net.point(i, j + 1) -
+                                                                2.0 * net.point(i, j) +
+                                                                net.point(i, j - 1)));
+        }
+    // A rational net weighs its points by w B / W instead of B: the difference moves the point
+    // by at most (w_max - w_min) / w_min times the net's spread around its centre.
+    const double reparametrisation = net.isRational() ? (wHi - wLo) / wLo * spread : 0.0;
+    // The two triangles (a, b, d), (a, d, c) differ from the bilinear patch by at most a
+    // quarter of the twist.
+    bound.twist = 0.25 * glm::length(c00 - c10 - c01 + c11);
+    bound.total = offNet + reparametrisation + bound.twist;
+    return bound;
+}
+
+double deviationBound(const BSplineSurface& s, const std::vector<double>& us,
+                      const std::vector<double>& vs) {
+    double worst = 0;
+    for (size_t j = 0; j + 1 < vs.size(); ++j)
+        for (size_t i = 0; i + 1 < us.size(); ++i)
+            worst = std::max(worst, cellDeviationBound(s, us[i], us[i + 1], vs[j], vs[j + 1]).total);
+    return worst;
+}
 
 double measuredDeviation(const BSplineSurface& s, const std::vector<double>& us,
                          const std::vector<double>& vs, int samplesPerCell, EvaluatorKind kind) {
@@ -101,38 +156,29 @@ double measuredDeviation(const BSplineSurface& s, const std::vector<double>& us,
 
 AdaptiveResult tessellateAdaptive(const BSplineSurface& s, double tolerance, EvaluatorKind kind,
                                   int maxLines) {
-    // Sampling finds a cell's largest deviation only to within a few percent: aim a quarter
-    // below the tolerance so the guarantee holds between the samples too.
-    constexpr double kSafety = 0.75;
     AdaptiveResult r;
     r.us = uniformParameters(s, ParamDir::U, 1);
     r.vs = uniformParameters(s, ParamDir::V, 1);
     for (;;) {
-        const TriangleMesh grid = tessellateGrid(s, r.us, r.vs, kind);
-        const size_t cols = r.us.size();
         std::vector<bool> splitU(r.us.size() - 1, false), splitV(r.vs.size() - 1, false);
         double worst = 0;
         for (size_t j = 0; j + 1 < r.vs.size(); ++j)
-            for (size_t i = 0; i + 1 < cols; ++i) {
-                const auto& p = grid.positions;
-                const CellError e = cellError(s, kind, r.us[i], r.us[i + 1], r.vs[j], r.vs[j + 1],
-                                              p[i + j * cols], p[i + 1 + j * cols],
-                                              p[i + (j + 1) * cols], p[i + 1 + (j + 1) * cols], 4);
-                worst = std::max(worst, e.worst());
-                if (e.worst() <= kSafety * tolerance)
+            for (size_t i = 0; i + 1 < r.us.size(); ++i) {
+                const CellBound b = cellDeviationBound(s, r.us[i], r.us[i + 1], r.vs[j], r.vs[j + 1]);
+                worst = std::max(worst, b.total);
+                if (b.total <= tolerance)
                     continue;
-                // Split along the direction whose edges bend most; both when the error is
-                // in the interior (twist) rather than along the edges.
-                const bool alongU = e.uEdges >= 0.5 * e.worst();
-                const bool alongV = e.vEdges >= 0.5 * e.worst();
-                splitU[i] = splitU[i] || alongU || !alongV;
-                splitV[j] = splitV[j] || alongV || !alongU;
+                // Split along the direction that bends most; both where the twist dominates.
+                const double bend = std::max(b.bendU, b.bendV);
+                const bool twisted = b.twist >= 0.5 * b.total;
+                splitU[i] = splitU[i] || twisted || b.bendU >= 0.5 * bend;
+                splitV[j] = splitV[j] || twisted || b.bendV >= 0.5 * bend;
             }
         r.deviation = worst;
-        r.converged = worst <= kSafety * tolerance;
+        r.converged = worst <= tolerance;
         const bool room = r.us.size() < size_t(maxLines) && r.vs.size() < size_t(maxLines);
         if (r.converged || !room) {
-            r.mesh = grid;
+            r.mesh = tessellateGrid(s, r.us, r.vs, kind);
             return r;
         }
         auto refine = [](const std::vector<double>& t, const std::vector<bool>& split) {

@@ -97,8 +97,7 @@ ExportReport exportMesh(const core::Scene& scene, const ExportOptions& options,
         } else {
             const auto us = core::uniformParameters(s, core::ParamDir::U, options.level);
             const auto vs = core::uniformParameters(s, core::ParamDir::V, options.level);
-            report.maxDeviation = std::max(
-                report.maxDeviation, core::measuredDeviation(s, us, vs, 4, options.evaluator));
+            report.maxDeviation = std::max(report.maxDeviation, core::deviationBound(s, us, vs));
             append(mesh, core::tessellateGrid(s, us, vs, options.evaluator));
         }
     }

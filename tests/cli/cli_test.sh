@@ -102,7 +102,7 @@ check "render unknown format" 1 "$cli" render "$scenes/two-patches.s3d" -o "$tmp
 # export
 for ext in obj ply stl off; do
     check "export $ext" 0 "$cli" export "$scenes/two-patches.s3d" -o "$tmp/m.$ext" --tess 4
-    expect_in "export report $ext" "$tmp/out" "triangles, .* vertices, largest measured deviation"
+    expect_in "export report $ext" "$tmp/out" "triangles, .* vertices, deviation at most"
 done
 check "export adaptive patch" 0 "$cli" export "$scenes/rational-sphere.s3d" -o "$tmp/s.obj" --tolerance 0.001 --patch 0
 check "export both tess and tolerance" 2 "$cli" export "$scenes/two-patches.s3d" -o "$tmp/m.obj" --tess 4 --tolerance 0.1

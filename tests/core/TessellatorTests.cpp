@@ -163,3 +163,63 @@ TEST(Tessellator, NeighboursShareBitIdenticalBoundaryVertices) {
     EXPECT_GT(shared, 100u);
     EXPECT_EQ(differing, 0u) << differing << " of " << shared << " shared vertices differ";
 }
+
+TEST(Tessellator, AdaptiveBoundHoldsOnASurfaceBuiltToHideItsDeviation) {
+    // z(u) = c (u - 0)(u - 1/8)(u - 3/8)(u - 1/2)(u - 5/8)(u - 7/8)(u - 1): degree 7 in u,
+    // linear in v, zero at every parameter a 4 x 4 sampler and the edge midpoints look at,
+    // yet 0.05 away from the flat pair of triangles in between.
+    const double roots[7] = {0, 0.125, 0.375, 0.5, 0.625, 0.875, 1.0};
+    std::vector<long double> power{1.0L}; // coefficients of prod (u - r), lowest first
+    for (double r : roots) {
+        std::vector<long double> next(power.size() + 1, 0.0L);
+        for (size_t k = 0; k < power.size(); ++k) {
+            next[k + 1] += power[k];
+            next[k] -= r * power[k];
+        }
+        power = next;
+    }
+    auto zAt = [&](double u) {
+        long double z = 0;
+        for (size_t k = power.size(); k-- > 0;)
+            z = z * u + power[k];
+        return double(z);
+    };
+    double peak = 0;
+    for (int k = 0; k <= 4000; ++k)
+        peak = std::max(peak, std::abs(zAt(k / 4000.0)));
+    const double scale = 0.05 / peak;
+    // Bernstein coefficients from the power basis: b_i = sum_k C(i, k) / C(7, k) a_k.
+    auto choose = [](int n, int k) {
+        double c = 1;
+        for (int m = 1; m <= k; ++m)
+            c = c * (n - k + m) / m;
+        return c;
+    };
+    SurfaceData d;
+    d.degree[0] = 7;
+    d.degree[1] = 1;
+    d.count[0] = 8;
+    d.count[1] = 2;
+    d.knots[0] = clampedUniformKnots(7, 8);
+    d.knots[1] = clampedUniformKnots(1, 2);
+    for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 8; ++i) {
+            long double b = 0;
+            for (int k = 0; k <= i; ++k)
+                b += choose(i, k) / choose(7, k) * power[k];
+            d.points.push_back({i / 7.0, double(j), scale * double(b)});
+        }
+    const BSplineSurface s(d);
+    ASSERT_NEAR(s.point(0, 0).z, 0.0, 1e-15);
+    // The sampler is blind here: the grid of the single span reads as exact.
+    const auto us = uniformParameters(s, ParamDir::U, 1), vs = uniformParameters(s, ParamDir::V, 1);
+    EXPECT_LT(measuredDeviation(s, us, vs), 1e-12);
+    // The bound is not.
+    EXPECT_GE(deviationBound(s, us, vs), 0.05 * 0.999);
+    // Adaptive to 1e-3: the reported bound holds against dense sampling.
+    const AdaptiveResult r = tessellateAdaptive(s, 1e-3);
+    ASSERT_TRUE(r.converged);
+    EXPECT_LE(r.deviation, 1e-3);
+    EXPECT_GT(r.mesh.triangleCount(), 2u);
+    EXPECT_LE(measuredDeviation(s, r.us, r.vs, 32), r.deviation * (1 + 1e-9));
+}

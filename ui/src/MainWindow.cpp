@@ -251,7 +251,7 @@ void MainWindow::exportMesh() {
             path.toStdString());
         QApplication::restoreOverrideCursor();
         QSettings().setValue("files/lastExportDir", QFileInfo(path).absolutePath());
-        showMessage(tr("Exported %1: %2 triangles, largest measured deviation %3")
+        showMessage(tr("Exported %1: %2 triangles, deviation at most %3")
                         .arg(path)
                         .arg(r.triangles)
                         .arg(r.maxDeviation, 0, 'g', 3),

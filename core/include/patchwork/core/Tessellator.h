@@ -35,15 +35,30 @@ double measuredDeviation(const BSplineSurface& surface, const std::vector<double
                          const std::vector<double>& vs, int samplesPerCell = 4,
                          EvaluatorKind evaluator = EvaluatorKind::DeBoor);
 
+// A proven upper bound on how far a grid cell's surface lies from the cell's two triangles
+// (at the same parameters), from the cell's Bezier net: its points' distance from the
+// bilinear patch of its corners, the reparametrisation of a rational net, and a quarter of
+// the twist. The cell must lie inside one knot span.
+struct CellBound {
+    double total = 0;
+    double bendU = 0, bendV = 0; // largest second differences of the net along u and v
+    double twist = 0;
+};
+CellBound cellDeviationBound(const BSplineSurface& surface, double u0, double u1, double v0,
+                             double v1);
+// The largest cell bound of a grid whose lines include every knot.
+double deviationBound(const BSplineSurface& surface, const std::vector<double>& us,
+                      const std::vector<double>& vs);
+
 struct AdaptiveResult {
     TriangleMesh mesh;
     std::vector<double> us, vs; // the grid's parameter lines
-    double deviation;           // measured, with measuredDeviation's default sampling
+    double deviation;           // a proven upper bound (deviationBound of the grid)
     bool converged;             // deviation <= tolerance within the refinement bound
 };
 
-// Refines a tensor grid (starting at every knot span) until every cell lies within
-// `tolerance` (world units) of the surface. The grid stays a full tensor grid, so the mesh has
+// Refines a tensor grid (starting at every knot span) until every cell's proven bound is
+// within `tolerance` (world units). The grid stays a full tensor grid, so the mesh has
 // no cracks and no T-junctions inside the patch. Refinement stops after `maxLines` parameter
 // lines per direction.
 AdaptiveResult tessellateAdaptive(const BSplineSurface& surface, double tolerance,

@@ -21,7 +21,7 @@ struct ExportOptions {
 struct ExportReport {
     size_t vertices = 0;
     size_t triangles = 0;
-    double maxDeviation = 0; // largest measured distance between patch surfaces and the mesh
+    double maxDeviation = 0; // proven upper bound on the distance between surfaces and mesh
 };
 
 // Writes the mesh; the format follows the extension. The file appears whole or not at all;
