@@ -14,6 +14,7 @@ patchwork_add_library(core
     src/S3dReader.cpp
     src/S3dWriter.cpp
     src/Scene.cpp
+    src/SharedEdges.cpp
     src/SurfaceEdits.cpp
     src/Tessellator.cpp
   PUBLIC glm::glm)

@@ -2,13 +2,19 @@
 
 #include "patchwork/io/AtomicFile.h"
 
+#include "patchwork/core/SharedEdges.h"
 #include "patchwork/core/Tessellator.h"
+
+#include <glm/geometric.hpp>
 
 // OpenMesh's IO header must come before the mesh headers.
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <unordered_map>
 #include <filesystem>
 
 namespace io {
@@ -23,29 +29,72 @@ struct Traits : OpenMesh::DefaultTraits {
 };
 using Mesh = OpenMesh::TriMesh_ArrayKernelT<Traits>;
 
-void append(Mesh& mesh, const core::TriangleMesh& t) {
-    std::vector<Mesh::VertexHandle> handles;
-    handles.reserve(t.positions.size());
-    for (size_t i = 0; i < t.positions.size(); ++i) {
-        const auto& p = t.positions[i];
-        const auto h = mesh.add_vertex(Mesh::Point(p.x, p.y, p.z));
+// Vertices this close (a fraction of the scene size) are one vertex of the exported mesh.
+constexpr double kWeldFraction = 1e-9;
+
+// Adds triangle meshes to one OpenMesh mesh, making positions within `tolerance` of each
+// other one vertex (found through a grid of that cell size).
+class Welder {
+public:
+    Welder(Mesh& mesh, double tolerance) : m_mesh(mesh), m_tolerance(tolerance) {}
+
+    void append(const core::TriangleMesh& t) {
+        std::vector<Mesh::VertexHandle> handles;
+        handles.reserve(t.positions.size());
+        for (size_t i = 0; i < t.positions.size(); ++i)
+            handles.push_back(vertex(t, i));
+        for (size_t k = 0; k + 2 < t.indices.size(); k += 3) {
+            const auto a = handles[t.indices[k]], b = handles[t.indices[k + 1]],
+                       c = handles[t.indices[k + 2]];
+            // Degenerate triangles (at poles) carry no area: skipping them keeps the mesh
+            // manifold.
+            if (a == b || b == c || a == c)
+                continue;
+            m_mesh.add_face(a, b, c);
+        }
+    }
+
+private:
+    using Cell = std::array<int64_t, 3>;
+    struct CellHash {
+        size_t operator()(const Cell& c) const {
+            return size_t(c[0] * 73856093) ^ size_t(c[1] * 19349663) ^ size_t(c[2] * 83492791);
+        }
+    };
+
+    Cell cellOf(const glm::dvec3& p) const {
+        return {int64_t(std::floor(p.x / m_tolerance)), int64_t(std::floor(p.y / m_tolerance)),
+                int64_t(std::floor(p.z / m_tolerance))};
+    }
+
+    Mesh::VertexHandle vertex(const core::TriangleMesh& t, size_t i) {
+        const glm::dvec3& p = t.positions[i];
+        const Cell c = cellOf(p);
+        for (int64_t dx = -1; dx <= 1; ++dx)
+            for (int64_t dy = -1; dy <= 1; ++dy)
+                for (int64_t dz = -1; dz <= 1; ++dz) {
+                    const auto it = m_cells.find({c[0] + dx, c[1] + dy, c[2] + dz});
+                    if (it == m_cells.end())
+                        continue;
+                    for (const auto h : it->second) {
+                        const auto q = m_mesh.point(h);
+                        if (glm::length(glm::dvec3(q[0], q[1], q[2]) - p) <= m_tolerance)
+                            return h;
+                    }
+                }
+        const auto h = m_mesh.add_vertex(Mesh::Point(p.x, p.y, p.z));
         const auto& n = t.normals[i];
-        mesh.set_normal(h, Mesh::Normal(n.x, n.y, n.z));
+        m_mesh.set_normal(h, Mesh::Normal(n.x, n.y, n.z));
         const glm::dvec2 uv = i < t.uvs.size() ? t.uvs[i] : glm::dvec2(0.0);
-        mesh.set_texcoord2D(h, Mesh::TexCoord2D(uv.x, uv.y));
-        handles.push_back(h);
+        m_mesh.set_texcoord2D(h, Mesh::TexCoord2D(uv.x, uv.y));
+        m_cells[c].push_back(h);
+        return h;
     }
-    for (size_t k = 0; k + 2 < t.indices.size(); k += 3) {
-        const auto a = handles[t.indices[k]], b = handles[t.indices[k + 1]],
-                   c = handles[t.indices[k + 2]];
-        // Degenerate triangles (at poles) carry no area: skipping them keeps the mesh manifold.
-        if (a == b || b == c || a == c || (mesh.point(a) - mesh.point(b)).norm() == 0 ||
-            (mesh.point(b) - mesh.point(c)).norm() == 0 ||
-            (mesh.point(a) - mesh.point(c)).norm() == 0)
-            continue;
-        mesh.add_face(a, b, c);
-    }
-}
+
+    Mesh& m_mesh;
+    double m_tolerance;
+    std::unordered_map<Cell, std::vector<Mesh::VertexHandle>, CellHash> m_cells;
+};
 
 core::TriangleMesh fromPolygons(const core::Mesh& m) {
     core::TriangleMesh t;
@@ -81,7 +130,7 @@ ExportReport exportMesh(const core::Scene& scene, const ExportOptions& options,
         for (size_t i = 0; i < scene.patches.size(); ++i)
             selected.push_back(int(i));
     ExportReport report;
-    Mesh mesh;
+    std::vector<core::PatchGrid> grids;
     for (int index : selected) {
         if (index < 0 || index >= int(scene.patches.size()))
             throw core::Error::badInput("there is no patch " + std::to_string(index) +
@@ -90,21 +139,27 @@ ExportReport exportMesh(const core::Scene& scene, const ExportOptions& options,
                                         {}, 0, "patch");
         const core::BSplineSurface& s = scene.patches[index].surface;
         if (options.tolerance > 0) {
-            const core::AdaptiveResult r =
-                core::tessellateAdaptive(s, options.tolerance, options.evaluator);
-            report.maxDeviation = std::max(report.maxDeviation, r.deviation);
-            append(mesh, r.mesh);
+            core::AdaptiveResult r = core::tessellateAdaptive(s, options.tolerance, options.evaluator);
+            grids.push_back({&s, std::move(r.us), std::move(r.vs)});
         } else {
-            const auto us = core::uniformParameters(s, core::ParamDir::U, options.level);
-            const auto vs = core::uniformParameters(s, core::ParamDir::V, options.level);
-            report.maxDeviation = std::max(report.maxDeviation, core::deviationBound(s, us, vs));
-            append(mesh, core::tessellateGrid(s, us, vs, options.evaluator));
+            grids.push_back({&s, core::uniformParameters(s, core::ParamDir::U, options.level),
+                             core::uniformParameters(s, core::ParamDir::V, options.level)});
         }
+    }
+    // Patches meeting along an edge get the same points along it (no T-junctions), and equal
+    // positions become one vertex: the mesh is closed wherever the surfaces are.
+    const double size = std::max(glm::length(scene.bounds().extent()), 1e-300);
+    core::mergeSharedEdgeLines(grids, core::findSharedEdges(grids, kWeldFraction * size));
+    Mesh mesh;
+    Welder welder(mesh, kWeldFraction * size);
+    for (const core::PatchGrid& g : grids) {
+        report.maxDeviation = std::max(report.maxDeviation, core::deviationBound(*g.surface, g.us, g.vs));
+        welder.append(core::tessellateGrid(*g.surface, g.us, g.vs, options.evaluator));
     }
     if (whole)
         for (const auto& m : scene.meshes)
             if (m.mesh.kind != core::Mesh::Kind::Polyline)
-                append(mesh, fromPolygons(m.mesh));
+                welder.append(fromPolygons(m.mesh));
     report.vertices = mesh.n_vertices();
     report.triangles = mesh.n_faces();
 

@@ -83,3 +83,40 @@ TEST(MeshExport, BadPathsAndPatchesAreReportedAndLeaveNothing) {
     // Nothing but the directory we made: refused exports write nothing.
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"taken.obj"});
 }
+
+TEST(MeshExport, PatchesThatMeetExportWatertight) {
+    // 32-patches.s3d is one surface cut into patches, refined differently by the adaptive
+    // tessellation. Where two meet, the exported mesh must be closed: no edge open on one side
+    // while a neighbour's edge runs along it (a crack or a T-junction). Open edges remain only
+    // on the surface's outer border.
+    const auto scene = loadScene("32-patches.s3d");
+    const TempDir dir;
+    ExportOptions options;
+    options.tolerance = 1e-3;
+    exportMesh(scene, options, dir.file("w.obj"));
+    ReadMesh mesh;
+    ASSERT_TRUE(OpenMesh::IO::read_mesh(mesh, dir.file("w.obj")));
+    std::vector<std::pair<OpenMesh::Vec3f, OpenMesh::Vec3f>> open;
+    for (auto e : mesh.edges())
+        if (mesh.is_boundary(e)) {
+            const auto h = mesh.halfedge_handle(e, 0);
+            open.push_back({mesh.point(mesh.from_vertex_handle(h)), mesh.point(mesh.to_vertex_handle(h))});
+        }
+    ASSERT_FALSE(open.empty()); // the border
+    auto distanceToSegment = [](const OpenMesh::Vec3f& p, const OpenMesh::Vec3f& a,
+                                const OpenMesh::Vec3f& b) {
+        const OpenMesh::Vec3f ab = b - a;
+        const float t = std::clamp((p - a).dot(ab) / ab.sqrnorm(), 0.0f, 1.0f);
+        return (p - (a + t * ab)).norm();
+    };
+    size_t cracks = 0;
+    for (size_t i = 0; i < open.size(); ++i) {
+        const OpenMesh::Vec3f mid = 0.5f * (open[i].first + open[i].second);
+        for (size_t j = 0; j < open.size(); ++j)
+            if (j != i && distanceToSegment(mid, open[j].first, open[j].second) < 1e-5f) {
+                ++cracks;
+                break;
+            }
+    }
+    EXPECT_EQ(cracks, 0u) << cracks << " of " << open.size() << " open edges run along another";
+}
