@@ -86,7 +86,7 @@ core::EvaluatorKind Arguments::evaluator() const {
 render::Method Arguments::method() const {
     const auto method = render::methodFromString(m_parser.value("method").toStdString());
     if (!method)
-        throw core::Error::usage("--method must be direct or tessellated", "--method");
+        throw core::Error::usage("--method must be direct, tessellated or reference", "--method");
     return *method;
 }
 

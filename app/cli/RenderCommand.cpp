@@ -56,7 +56,7 @@ int runRender(const QStringList& args) {
     arguments.options({
         {{"o", "output"}, "Image to write: .png, .exr or .tif.", "OUT"},
         {"method",
-         Arguments::withDefault("direct or tessellated",
+         Arguments::withDefault("direct, tessellated or reference (the slow, independent truth)",
                                 QString::fromUtf8(render::toString(geometry.method))),
          "M", QString::fromUtf8(render::toString(geometry.method))},
         evaluatorOption(),

@@ -19,7 +19,7 @@ void printUsage(FILE* out) {
                "  convert IN OUT              read an s3d scene and write it again\n"
                "  eval FILE --patch I (--uv U,V | --uv-file F) [--evaluator deboor|basis]\n"
                "                              point and partials of patch I\n"
-               "  render FILE -o OUT [--method direct|tessellated] [--evaluator deboor|basis]\n"
+               "  render FILE -o OUT [--method direct|tessellated|reference] [--evaluator deboor|basis]\n"
                "         [--size WxH] [--spp N] [--threads N] [--tess N] [--flatness F]\n"
                "         [--max-depth D] [--aov AOV.exr] [--stats]\n"
                "                              ray-trace the scene from its camera\n"

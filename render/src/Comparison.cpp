@@ -99,9 +99,10 @@ std::string htmlReport(const ComparisonResult& r, const std::string& folder) {
          "pixelated}figure{display:inline-block;margin:6px}figcaption{font-size:12px}</style>"
          "</head><body><h1>Method comparison</h1><p>"
       << r.width << " x " << r.height
-      << " pixels. Differences are measured in sRGB against the reference (direct method, "
-         "tight Newton tolerance, deeper subdivision, 16 samples per pixel). A pixel differs "
-         "visibly when a channel differs by more than "
+      << " pixels. Differences are measured in sRGB against the reference: an independent "
+         "intersector (recursive Bezier subdivision of every patch, certified nearest root "
+         "within 1e-9 of the scene size, no Newton iteration of the methods compared), 16 "
+         "samples per pixel. A pixel differs visibly when a channel differs by more than "
       << kVisibleDifference << ".</p>";
     h << "<table><tr><th class=l>variant</th><th>spp</th><th>seconds</th><th>Mrays/s</th>"
          "<th>RMSE</th><th>PSNR dB</th><th>visible %</th><th>silhouette px</th><th>Newton "
@@ -182,11 +183,11 @@ std::vector<ComparisonVariant> standardVariants(int threads) {
 }
 
 ComparisonVariant referenceVariant(int threads) {
-    ComparisonVariant v = variant("reference", "reference (direct, converged, 16 spp)",
-                                  Method::Direct, core::EvaluatorKind::DeBoor, 8, 16, threads);
-    v.settings.geometry.subdivision = {0.95, 7};
-    v.settings.geometry.newtonTolerance = 0; // set relative to the scene below
-    return v;
+    // The independent intersector (Bezier subdivision, not the direct method's Newton), so
+    // the direct method's own errors show in the report too.
+    return variant("reference",
+                   "reference (independent subdivision, within 1e-9 of the scene size, 16 spp)",
+                   Method::Reference, core::EvaluatorKind::DeBoor, 8, 16, threads);
 }
 
 ImageDifference compareImages(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
@@ -220,9 +221,7 @@ ComparisonResult compare(std::shared_ptr<const core::Scene> scene, const core::C
     result.width = width;
     result.height = height;
     const std::vector<ComparisonVariant> variants = standardVariants(threads);
-    ComparisonVariant reference = referenceVariant(threads);
-    const double size = sceneSize(*scene);
-    reference.settings.geometry.newtonTolerance = 1e-12 * size;
+    const ComparisonVariant reference = referenceVariant(threads);
     // The reference costs about as much as all the others together: weight progress so.
     const double total = double(variants.size()) + 4.0;
     double done = 0;

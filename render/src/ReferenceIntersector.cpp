@@ -93,7 +93,8 @@ std::optional<ReferenceHit> ReferenceIntersector::nearest(const core::Ray& ray, 
         for (const Triangle& tri : m_triangles)
             if (const auto t = triangleHit(tri, ray); t && *t > tMin && *t < tMax) {
                 tMax = *t;
-                best = ReferenceHit{*t, -1, tri.mesh, 0, 0, true};
+                best = ReferenceHit{*t, -1, tri.mesh, 0, 0, true,
+                                    glm::normalize(glm::cross(tri.b - tri.a, tri.c - tri.a))};
             }
     std::vector<const BezierNet*> nets;
     std::vector<int> patches;
@@ -104,7 +105,7 @@ std::optional<ReferenceHit> ReferenceIntersector::nearest(const core::Ray& ray, 
         }
     size_t boxes = 0;
     if (const auto hit = nearestRoot(nets, ray, tMin, tMax, m_tolerance, &boxes))
-        best = ReferenceHit{hit->t, patches[hit->net], -1, hit->u, hit->v, hit->certain};
+        best = ReferenceHit{hit->t, patches[hit->net], -1, hit->u, hit->v, hit->certain, {}};
     if (stats)
         stats->boxes += boxes;
     return best;

@@ -251,6 +251,13 @@ RenderScene::RenderScene(std::shared_ptr<const core::Scene> scene, const Geometr
 
     const auto& patches = m_scene->patches;
     m_patchGeometry.resize(patches.size());
+    if (settings.method == Method::Reference) { // no Embree geometry: the reference does all
+        m_reference = std::make_unique<const ReferenceIntersector>(*m_scene, settings.newtonTolerance);
+        rtcCommitScene(m_embree->scene);
+        m_buildSeconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return;
+    }
     for (size_t i = 0; i < patches.size(); ++i) {
         if (cancel && cancel->load()) {
             m_cancelled = true;
@@ -326,6 +333,8 @@ size_t RenderScene::triangleCount() const {
 
 std::optional<Hit> RenderScene::intersect(const core::Ray& ray, double tMin, double tMax,
                                           RayStats& stats) const {
+    if (m_reference)
+        return referenceHit(ray, tMin, tMax, stats);
     const PlaneRay planes(ray);
     TraceContext ctx(planes, stats, tMax);
     RTCRayHit rh;
@@ -391,7 +400,38 @@ std::optional<Hit> RenderScene::intersect(const core::Ray& ray, double tMin, dou
     return hit;
 }
 
+std::optional<Hit> RenderScene::referenceHit(const core::Ray& ray, double tMin, double tMax,
+                                             RayStats& stats) const {
+    ++stats.rays;
+    const auto r = m_reference->nearest(ray, tMin, tMax);
+    if (!r)
+        return std::nullopt;
+    Hit hit{};
+    hit.t = r->t;
+    hit.patchIndex = r->patchIndex;
+    hit.meshIndex = r->meshIndex;
+    hit.u = r->u;
+    hit.v = r->v;
+    if (r->patchIndex >= 0) {
+        const core::PatchObject& patch = m_scene->patches[r->patchIndex];
+        const core::SurfacePoint p = core::evaluate(m_settings.evaluator, patch.surface, r->u, r->v);
+        hit.position = p.position;
+        hit.normal = core::unitNormal(m_settings.evaluator, patch.surface, r->u, r->v, p);
+        hit.material = &patch.material;
+    } else {
+        hit.position = ray.origin + r->t * ray.direction;
+        hit.normal = r->normal;
+        hit.material = &m_scene->meshes[r->meshIndex].material;
+    }
+    hit.geometricNormal = hit.normal;
+    return hit;
+}
+
 bool RenderScene::occluded(const core::Ray& ray, double tMin, double tMax, RayStats& stats) const {
+    if (m_reference) {
+        ++stats.rays;
+        return m_reference->nearest(ray, tMin, tMax).has_value();
+    }
     const PlaneRay planes(ray);
     TraceContext ctx(planes, stats, tMax);
     RTCRay r;

@@ -3,7 +3,15 @@
 namespace render {
 
 std::string_view toString(Method method) {
-    return method == Method::Direct ? "direct" : "tessellated";
+    switch (method) {
+    case Method::Direct:
+        return "direct";
+    case Method::Tessellated:
+        return "tessellated";
+    case Method::Reference:
+        return "reference";
+    }
+    return "direct";
 }
 
 std::optional<Method> methodFromString(std::string_view text) {
@@ -11,6 +19,8 @@ std::optional<Method> methodFromString(std::string_view text) {
         return Method::Direct;
     if (text == "tessellated")
         return Method::Tessellated;
+    if (text == "reference")
+        return Method::Reference;
     return std::nullopt;
 }
 

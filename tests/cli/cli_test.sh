@@ -112,7 +112,7 @@ check "export bad format" 1 "$cli" export "$scenes/two-patches.s3d" -o "$tmp/m.d
 
 # compare
 check "compare" 0 "$cli" compare "$scenes/rational-sphere.s3d" --out "$tmp/cmp" --size 40x30
-expect_in "compare table" "$tmp/out" "reference (direct, converged, 16 spp)"
+expect_in "compare table" "$tmp/out" "reference (independent subdivision"
 for f in report.html report.csv reference.png direct-deboor-difference.png; do
     if [ -s "$tmp/cmp/$f" ]; then passes=$((passes + 1)); else echo "FAIL: compare wrote no $f"; failures=$((failures + 1)); fi
 done

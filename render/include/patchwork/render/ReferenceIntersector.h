@@ -28,6 +28,7 @@ struct ReferenceHit {
     int meshIndex;      // -1 for patches
     double u, v;        // patch parameters at the hit (patches only)
     bool certain;       // false: the subdivision bound was reached before the tolerance
+    glm::dvec3 normal{0.0}; // plain meshes: the triangle's unit normal
 };
 
 struct ReferenceStats {

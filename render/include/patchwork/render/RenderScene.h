@@ -3,6 +3,7 @@
 // meshes, tessellated patches) and, for the direct method, a user geometry whose primitives are
 // patch pieces intersected by Newton iteration. Safe to trace from many threads at once.
 #include "patchwork/render/NewtonIntersector.h"
+#include "patchwork/render/ReferenceIntersector.h"
 #include "patchwork/render/RenderSettings.h"
 
 #include "patchwork/core/Error.h"
@@ -77,8 +78,11 @@ public:
 private:
     RenderScene(std::shared_ptr<const core::Scene> scene, const GeometrySettings& settings,
                 const RenderScene* previous, const std::atomic<bool>* cancel);
+    std::optional<Hit> referenceHit(const core::Ray& ray, double tMin, double tMax,
+                                    RayStats& stats) const;
     struct Embree;
     std::shared_ptr<const core::Scene> m_scene;
+    std::unique_ptr<const ReferenceIntersector> m_reference; // Method::Reference only
     GeometrySettings m_settings;
     NewtonSettings m_newton;
     double m_sceneSize = 1;

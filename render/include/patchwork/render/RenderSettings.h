@@ -13,6 +13,7 @@ namespace render {
 enum class Method {
     Direct,      // Newton iteration on the exact surface, seeded from subdivided patch pieces
     Tessellated, // triangles from a uniform grid per knot span, exact vertex normals
+    Reference,   // the independent subdivision intersector: slow, the truth for comparisons
 };
 
 std::string_view toString(Method method);
