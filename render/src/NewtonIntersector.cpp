@@ -135,7 +135,19 @@ NewtonResult clipSearch(const core::BSplineSurface& surface, core::EvaluatorKind
                         const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
                         const NewtonSettings& settings) {
     NewtonResult result;
-    const std::vector<BezierNet> nets = bezierNets(surface, piece.u0, piece.u1, piece.v0, piece.v1);
+    std::vector<BezierNet> nets;
+    if (piece.bezierDegree[0] > 0) { // the piece's own net is already Bezier
+        BezierNet net{piece.bezierDegree[0], piece.bezierDegree[1], piece.u0, piece.u1,
+                      piece.v0, piece.v1, {}, &surface};
+        net.points.reserve(piece.hull.size());
+        for (size_t k = 0; k < piece.hull.size(); ++k) {
+            const double w = piece.weights.empty() ? 1.0 : piece.weights[k];
+            net.points.push_back(glm::dvec4(piece.hull[k] * w, w));
+        }
+        nets.push_back(std::move(net));
+    } else {
+        nets = bezierNets(surface, piece.u0, piece.u1, piece.v0, piece.v1);
+    }
     std::vector<const BezierNet*> pointers;
     for (const BezierNet& net : nets)
         pointers.push_back(&net);

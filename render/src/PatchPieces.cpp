@@ -116,6 +116,12 @@ PatchPiece makePiece(const core::BSplineSurface& net, double u0, double u1, doub
                      int depth, int refinementLevels) {
     PatchPiece p{u0, u1, v0, v1, {}, depth, net.points(), {}};
     computeNormalCone(p, net);
+    const int du = net.degree(core::ParamDir::U), dv = net.degree(core::ParamDir::V);
+    if (net.count(core::ParamDir::U) == du + 1 && net.count(core::ParamDir::V) == dv + 1) {
+        p.bezierDegree[0] = du;
+        p.bezierDegree[1] = dv;
+        p.weights = net.weights();
+    }
     for (const auto& q : net.points())
         p.bounds.add(q);
     if (refinementLevels > 0) {

@@ -23,6 +23,10 @@ struct PatchPiece {
     // such cone (the piece folds too much to tell).
     glm::dvec3 normalAxis{0.0};
     double normalSine = 2.0;
+    // When the piece lies in one knot span its net is a Bezier net: its degrees and (rational
+    // nets) weights, so the subdivision fallback can use it without extracting it again.
+    int bezierDegree[2] = {0, 0}; // 0: the net spans several knot spans
+    std::vector<double> weights;  // empty: polynomial
     bool singleRootFor(const glm::dvec3& d) const;
 };
 
