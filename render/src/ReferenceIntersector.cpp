@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace render {
 
@@ -70,6 +71,11 @@ ReferenceIntersector::ReferenceIntersector(const core::Scene& scene, double tole
             m_pieces.push_back(std::move(piece));
         }
     }
+    const core::Bounds bounds = scene.bounds();
+    if (!bounds.empty()) {
+        const glm::dvec3 hi = glm::max(glm::abs(bounds.lo), glm::abs(bounds.hi));
+        m_magnitude = std::max({hi.x, hi.y, hi.z});
+    }
     for (size_t m = 0; m < scene.meshes.size(); ++m) {
         const core::Mesh& mesh = scene.meshes[m].mesh;
         if (mesh.kind == core::Mesh::Kind::Polyline)
@@ -103,8 +109,13 @@ std::optional<ReferenceHit> ReferenceIntersector::nearest(const core::Ray& ray, 
             nets.push_back(&piece.net);
             patches.push_back(piece.patch);
         }
+    // Far from the origin double cannot resolve the scene-relative tolerance: grow it with
+    // the coordinates' magnitude.
+    const glm::dvec3 a = glm::abs(ray.origin);
+    const double tolerance = std::max(
+        m_tolerance, 64 * std::numeric_limits<double>::epsilon() * std::max({a.x, a.y, a.z, m_magnitude}));
     size_t boxes = 0;
-    if (const auto hit = nearestRoot(nets, ray, tMin, tMax, m_tolerance, &boxes))
+    if (const auto hit = nearestRoot(nets, ray, tMin, tMax, tolerance, &boxes))
         best = ReferenceHit{hit->t, patches[hit->net], -1, hit->u, hit->v, hit->certain, {}};
     if (stats)
         stats->boxes += boxes;

@@ -33,6 +33,22 @@ TEST_P(Audit, DirectMethodShowsTheNearestSurfaceInEveryPixel) {
                              << a.wrongDepth << " wrong depths";
 }
 
+TEST(Audit, MirrorRaysOfTheFoldsFindTheirNearestSurface) {
+    // Reflection rays start on the surface and leave at every angle: where the folds turn
+    // back, they meet the same patch again at short range.
+    const auto scene = loadScene("stress-folds.s3d");
+    const int W = 160, H = 120;
+    const core::Camera camera = scene->effectiveCamera(double(W) / H);
+    const RenderScene direct(scene, GeometrySettings{});
+    const ReferenceIntersector reference(*scene);
+    const auto a = test_support::auditReflections(direct, reference, camera, W, H);
+    std::printf("AUDIT reflections stress-folds %dx%d rays %zu hits %zu misses %zu extras %zu "
+                "wrong-depth %zu\n", W, H, a.pixels, a.hits, a.misses, a.extras, a.wrongDepth);
+    EXPECT_GT(a.hits, 100u);
+    EXPECT_EQ(a.wrong(), 0u) << a.misses << " misses, " << a.extras << " extras, "
+                             << a.wrongDepth << " wrong depths";
+}
+
 INSTANTIATE_TEST_SUITE_P(Scenes, Audit,
                          ::testing::Values("two-patches.s3d", "32-patches.s3d", "mixed-degrees.s3d",
                                            "nonuniform-knots.s3d", "rational-sphere.s3d",

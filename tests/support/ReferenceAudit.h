@@ -22,4 +22,11 @@ PixelAudit auditAgainstReference(const render::RenderScene& scene,
                                  const core::Camera& camera, int width, int height,
                                  double depthTolerance = 0);
 
+// The same for mirror rays: from each pixel's reference hit (a little off the surface),
+// reflected about the exact normal, traced by both.
+PixelAudit auditReflections(const render::RenderScene& scene,
+                            const render::ReferenceIntersector& reference,
+                            const core::Camera& camera, int width, int height,
+                            double depthTolerance = 0);
+
 } // namespace test_support

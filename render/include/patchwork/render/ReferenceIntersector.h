@@ -62,6 +62,7 @@ private:
     std::vector<Triangle> m_triangles;
     core::Bounds m_triangleBounds;
     double m_tolerance;
+    double m_magnitude = 0; // largest coordinate of the scene
 };
 
 } // namespace render
