@@ -115,10 +115,11 @@ TEST(Tessellator, AdaptiveMeetsItsToleranceOnEveryScene) {
                 };
                 for (const auto& [edge, count] : edges) {
                     ASSERT_LE(count, 2);
-                    if (count == 1)
+                    if (count == 1) {
                         ASSERT_TRUE(onBoundary(uv[edge.first], uv[edge.second]))
                             << "an open edge inside the domain at (" << uv[edge.first].x << ", "
                             << uv[edge.first].y << ")";
+                    }
                 }
             }
         }
