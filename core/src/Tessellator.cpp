@@ -53,17 +53,12 @@ TriangleMesh tessellateUniform(const BSplineSurface& s, int stepsPerSpan, Evalua
 
 namespace {
 
-// Deviation of one cell: surface against its two triangles (a, b, d) and (a, d, c), at
-// n x n interior parameter points; also the deviations at the midpoints of its u and v edges.
-struct CellError {
-    double interior = 0, uEdges = 0, vEdges = 0;
-    double worst() const { return std::max({interior, uEdges, vEdges}); }
-};
-
-CellError cellError(const BSplineSurface& s, EvaluatorKind kind, double u0, double u1, double v0,
-                    double v1, const glm::dvec3& p00, const glm::dvec3& p10, const glm::dvec3& p01,
-                    const glm::dvec3& p11, int n) {
-    CellError e;
+// Sampled deviation of one cell: surface against its two triangles (a, b, d) and (a, d, c), at
+// n x n interior parameter points and at the midpoints of its edges.
+double sampledCellError(const BSplineSurface& s, EvaluatorKind kind, double u0, double u1, double v0,
+                        double v1, const glm::dvec3& p00, const glm::dvec3& p10, const glm::dvec3& p01,
+                        const glm::dvec3& p11, int n) {
+    double worst = 0;
     auto at = [&](double u, double v) { return evaluate(kind, s, u, v).position; };
     for (int a = 0; a < n; ++a)
         for (int b = 0; b < n; ++b) {
@@ -71,15 +66,14 @@ CellError cellError(const BSplineSurface& s, EvaluatorKind kind, double u0, doub
             // The triangle under (x, y): below the diagonal (a, b, d), above it (a, d, c).
             const glm::dvec3 flat = y <= x ? p00 + x * (p10 - p00) + y * (p11 - p10)
                                            : p00 + y * (p01 - p00) + x * (p11 - p01);
-            e.interior = std::max(e.interior,
-                                  glm::length(at(u0 + x * (u1 - u0), v0 + y * (v1 - v0)) - flat));
+            worst = std::max(worst,
+                             glm::length(at(u0 + x * (u1 - u0), v0 + y * (v1 - v0)) - flat));
         }
     const double um = 0.5 * (u0 + u1), vm = 0.5 * (v0 + v1);
-    e.uEdges = std::max(glm::length(at(um, v0) - 0.5 * (p00 + p10)),
-                        glm::length(at(um, v1) - 0.5 * (p01 + p11)));
-    e.vEdges = std::max(glm::length(at(u0, vm) - 0.5 * (p00 + p01)),
-                        glm::length(at(u1, vm) - 0.5 * (p10 + p11)));
-    return e;
+    return std::max({worst, glm::length(at(um, v0) - 0.5 * (p00 + p10)),
+                     glm::length(at(um, v1) - 0.5 * (p01 + p11)),
+                     glm::length(at(u0, vm) - 0.5 * (p00 + p01)),
+                     glm::length(at(u1, vm) - 0.5 * (p10 + p11))});
 }
 
 glm::dvec3 bilinear(const glm::dvec3& c00, const glm::dvec3& c10, const glm::dvec3& c01,
@@ -146,10 +140,10 @@ double measuredDeviation(const BSplineSurface& s, const std::vector<double>& us,
         for (size_t i = 0; i + 1 < cols; ++i) {
             const auto& p = grid.positions;
             worst = std::max(worst,
-                             cellError(s, kind, us[i], us[i + 1], vs[j], vs[j + 1], p[i + j * cols],
-                                       p[i + 1 + j * cols], p[i + (j + 1) * cols],
-                                       p[i + 1 + (j + 1) * cols], samplesPerCell)
-                                 .worst());
+                             sampledCellError(s, kind, us[i], us[i + 1], vs[j], vs[j + 1],
+                                              p[i + j * cols], p[i + 1 + j * cols],
+                                              p[i + (j + 1) * cols], p[i + 1 + (j + 1) * cols],
+                                              samplesPerCell));
         }
     return worst;
 }

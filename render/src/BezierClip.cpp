@@ -1,5 +1,7 @@
 #include "patchwork/render/BezierClip.h"
 
+#include "patchwork/render/PlaneRay.h"
+
 #include "patchwork/core/Evaluator.h"
 #include "patchwork/core/SurfaceEdits.h"
 
@@ -14,16 +16,6 @@ namespace render {
 namespace {
 
 constexpr int kMaxSplits = 160; // per box lineage: far below double's resolution of [0, 1]
-
-// The ray's frame: two unit normals orthogonal to it and to each other.
-struct Frame {
-    glm::dvec3 origin, d, n1, n2;
-    explicit Frame(const core::Ray& ray) : origin(ray.origin), d(ray.direction) {
-        n1 = std::abs(d.x) > std::abs(d.y) ? glm::normalize(glm::dvec3(d.z, 0, -d.x))
-                                           : glm::normalize(glm::dvec3(0, d.z, -d.y));
-        n2 = glm::normalize(glm::cross(d, n1));
-    }
-};
 
 // One box of the search: a Bezier net in the ray's frame, homogeneous (f1 w, f2 w, t w, w).
 struct Box {
@@ -112,7 +104,7 @@ bool splitAlongU(const std::vector<glm::dvec4>& net, int nu, int nv) {
 // stays inside the box (grown by its own size): the box bounds the root in 3D to the
 // tolerance, Newton then gives its distance along the ray exactly even at grazing angles,
 // where points within the tolerance of the ray spread far along it.
-std::optional<glm::dvec3> polish(const core::BSplineSurface& surface, const Frame& frame,
+std::optional<glm::dvec3> polish(const core::BSplineSurface& surface, const PlaneRay& frame,
                                  double u, double v, double uLo, double uHi, double vLo,
                                  double vHi, double tolerance) {
     const double gu = uHi - uLo, gv = vHi - vLo;
@@ -121,7 +113,7 @@ std::optional<glm::dvec3> polish(const core::BSplineSurface& surface, const Fram
         const glm::dvec3 x = p.position - frame.origin;
         const double f1 = glm::dot(frame.n1, x), f2 = glm::dot(frame.n2, x);
         if (std::hypot(f1, f2) < 1e-3 * tolerance)
-            return glm::dvec3(u, v, glm::dot(frame.d, x));
+            return glm::dvec3(u, v, glm::dot(frame.direction, x));
         const double j11 = glm::dot(frame.n1, p.du), j12 = glm::dot(frame.n1, p.dv);
         const double j21 = glm::dot(frame.n2, p.du), j22 = glm::dot(frame.n2, p.dv);
         const double det = j11 * j22 - j12 * j21;
@@ -175,7 +167,7 @@ std::vector<BezierNet> bezierNets(const core::BSplineSurface& surface, double u0
 
 std::optional<ClipHit> nearestRoot(const std::vector<const BezierNet*>& nets, const core::Ray& ray,
                                    double tMin, double tMax, double tolerance, size_t* boxes) {
-    const Frame frame(ray);
+    const PlaneRay frame(ray);
     std::priority_queue<Box, std::vector<Box>, Later> queue;
     auto push = [&](Box box) {
         const Extent e = extentOf(box.net);
@@ -191,7 +183,7 @@ std::optional<ClipHit> nearestRoot(const std::vector<const BezierNet*>& nets, co
         for (const glm::dvec4& h : nets[n]->points) {
             const glm::dvec3 x = glm::dvec3(h) / h.w - frame.origin;
             box.net.push_back(glm::dvec4(glm::dot(frame.n1, x), glm::dot(frame.n2, x),
-                                         glm::dot(frame.d, x), 1.0) *
+                                         glm::dot(frame.direction, x), 1.0) *
                               h.w);
         }
         push(std::move(box));

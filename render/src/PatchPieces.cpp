@@ -114,7 +114,13 @@ void computeNormalCone(PatchPiece& piece, const core::BSplineSurface& net) {
 
 PatchPiece makePiece(const core::BSplineSurface& net, double u0, double u1, double v0, double v1,
                      int depth, int refinementLevels) {
-    PatchPiece p{u0, u1, v0, v1, {}, depth, net.points(), {}};
+    PatchPiece p;
+    p.u0 = u0;
+    p.u1 = u1;
+    p.v0 = v0;
+    p.v1 = v1;
+    p.depth = depth;
+    p.hull = net.points();
     computeNormalCone(p, net);
     const int du = net.degree(core::ParamDir::U), dv = net.degree(core::ParamDir::V);
     if (net.count(core::ParamDir::U) == du + 1 && net.count(core::ParamDir::V) == dv + 1) {

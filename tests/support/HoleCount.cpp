@@ -19,7 +19,11 @@ bool trulyHits(const core::BSplineSurface& s, const core::Ray& ray, double toler
     const PlaneRay planes(ray);
     const auto [u0, u1] = s.domain(core::ParamDir::U);
     const auto [v0, v1] = s.domain(core::ParamDir::V);
-    const PatchPiece whole{u0, u1, v0, v1, {}, 0, {}, {}};
+    PatchPiece whole; // the domain only: Newton runs from every start
+    whole.u0 = u0;
+    whole.u1 = u1;
+    whole.v0 = v0;
+    whole.v1 = v1;
     NewtonSettings settings;
     settings.tolerance = tolerance;
     settings.maxIterations = 30;

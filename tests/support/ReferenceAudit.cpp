@@ -11,6 +11,33 @@
 
 namespace test_support {
 
+namespace {
+
+// One ray's verdict: where the scene under test and the reference disagree.
+void classify(PixelAudit& audit, const core::Ray& ray,
+              const std::optional<render::ReferenceHit>& truth,
+              const std::optional<render::Hit>& found, double depthTolerance) {
+    ++audit.pixels;
+    audit.hits += truth.has_value();
+    if (truth && !found) {
+        ++audit.misses;
+    } else if (!truth && found) {
+        ++audit.extras;
+    } else if (truth && found && std::abs(found->t - truth->t) > depthTolerance) {
+        ++audit.wrongDepth;
+        if (std::getenv("PATCHWORK_AUDIT_VERBOSE"))
+            std::fprintf(stderr,
+                         "ray (%.9g %.9g %.9g) -> (%.9g %.9g %.9g): t %.9g (patch %d, u %.6g "
+                         "v %.6g), reference %.9g (patch %d, u %.6g v %.6g%s)\n",
+                         ray.origin.x, ray.origin.y, ray.origin.z, ray.direction.x,
+                         ray.direction.y, ray.direction.z, found->t, found->patchIndex, found->u,
+                         found->v, truth->t, truth->patchIndex, truth->u, truth->v,
+                         truth->certain ? "" : ", uncertain");
+    }
+}
+
+} // namespace
+
 PixelAudit auditAgainstReference(const render::RenderScene& scene,
                                  const render::ReferenceIntersector& reference,
                                  const core::Camera& camera, int width, int height,
@@ -25,20 +52,7 @@ PixelAudit auditAgainstReference(const render::RenderScene& scene,
             const core::Ray ray = camera.ray(x + 0.5, y + 0.5, width, height);
             const auto truth = reference.nearest(ray, 0, inf);
             const auto found = scene.intersect(ray, 0, inf, stats);
-            ++audit.pixels;
-            audit.hits += truth.has_value();
-            if (truth && !found)
-                ++audit.misses;
-            else if (!truth && found)
-                ++audit.extras;
-            else if (truth && found && std::abs(found->t - truth->t) > depthTolerance) {
-                ++audit.wrongDepth;
-                if (std::getenv("PATCHWORK_AUDIT_VERBOSE"))
-                    std::fprintf(stderr, "pixel %d %d: t %.9g (patch %d, u %.6g v %.6g), reference %.9g "
-                                 "(patch %d, u %.6g v %.6g%s)\n", x, y, found->t, found->patchIndex,
-                                 found->u, found->v, truth->t, truth->patchIndex, truth->u, truth->v,
-                                 truth->certain ? "" : ", uncertain");
-            }
+            classify(audit, ray, truth, found, depthTolerance);
         }
     return audit;
 }
@@ -49,7 +63,7 @@ PixelAudit auditReflections(const render::RenderScene& scene,
                             double depthTolerance) {
     if (depthTolerance <= 0)
         depthTolerance = 1e-6 * scene.sceneSize();
-    const double offset = 1e-6 * scene.sceneSize();
+    const double offset = render::kSecondaryOffsetFraction * scene.sceneSize();
     PixelAudit audit;
     render::RayStats stats;
     const double inf = std::numeric_limits<double>::infinity();
@@ -69,14 +83,7 @@ PixelAudit auditReflections(const render::RenderScene& scene,
             const core::Ray ray{p.position + offset * n, d};
             const auto truth = reference.nearest(ray, offset, inf);
             const auto found = scene.intersect(ray, offset, inf, stats);
-            ++audit.pixels;
-            audit.hits += truth.has_value();
-            if (truth && !found)
-                ++audit.misses;
-            else if (!truth && found)
-                ++audit.extras;
-            else if (truth && found && std::abs(found->t - truth->t) > depthTolerance)
-                ++audit.wrongDepth;
+            classify(audit, ray, truth, found, depthTolerance);
         }
     return audit;
 }

@@ -3,6 +3,7 @@
 // F(u,v) = (N1.S(u,v) + d1, N2.S(u,v) + d2) = 0, stepping by the inverse 2x2 Jacobian from the
 // piece's (u,v) centre.
 #include "patchwork/render/PatchPieces.h"
+#include "patchwork/render/PlaneRay.h"
 
 #include "patchwork/core/Camera.h"
 #include "patchwork/core/Evaluator.h"
@@ -10,14 +11,6 @@
 #include <cmath>
 
 namespace render {
-
-// A ray with the two planes that contain it, computed once per ray.
-struct PlaneRay {
-    glm::dvec3 origin, direction; // direction unit length
-    glm::dvec3 n1, n2;            // unit, orthogonal to each other and to direction
-    double d1, d2;                // plane offsets: N.x + d = 0 on the ray
-    explicit PlaneRay(const core::Ray& ray);
-};
 
 struct NewtonSettings {
     double tolerance = 1e-9; // |F| in world units

@@ -12,9 +12,9 @@
 namespace render {
 
 struct PatchPiece {
-    double u0, u1, v0, v1;
+    double u0 = 0, u1 = 1, v0 = 0, v1 = 1;
     core::Bounds bounds;
-    int depth;                        // 1 = first split
+    int depth = 0;                    // 1 = first split
     std::vector<glm::dvec3> hull;     // the piece's control points: their convex hull holds it
     std::vector<PatchPiece> children; // its four quarters (refinement), or none
     // A cone holding every normal the piece can have (from its tangent generators): a ray
