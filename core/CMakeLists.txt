@@ -4,6 +4,7 @@ patchwork_add_library(core
   SOURCES
     src/BSplineSurface.cpp
     src/BasisEvaluator.cpp
+    src/BezierPatch.cpp
     src/Camera.cpp
     src/DeBoorEvaluator.cpp
     src/Error.cpp

@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <tuple>
 #include <cmath>
 
 namespace render {
@@ -19,13 +20,54 @@ PlaneRay::PlaneRay(const core::Ray& ray) : origin(ray.origin), direction(ray.dir
     d2 = -glm::dot(n2, origin);
 }
 
+namespace {
+
+// The piece's own Bezier net serves Newton when the fast evaluator is chosen: no knot search,
+// local parameters; the basis-function evaluator runs on the whole surface, as the reference.
+bool usesNet(const PatchPiece& piece, core::EvaluatorKind evaluator) {
+    return piece.hasNet() && evaluator == core::EvaluatorKind::DeBoor;
+}
+
+// Point and partials (in the surface's parameters) at (u, v).
+struct PieceEvaluator {
+    const core::BSplineSurface& surface;
+    core::EvaluatorKind kind;
+    const PatchPiece& piece;
+    bool net;
+    double pu, pv;
+    PieceEvaluator(const core::BSplineSurface& s, core::EvaluatorKind k, const PatchPiece& p)
+        : surface(s), kind(k), piece(p), net(usesNet(p, k)), pu(p.u1 - p.u0), pv(p.v1 - p.v0) {}
+    core::SurfacePoint operator()(double u, double v) const {
+        if (!net)
+            return core::evaluate(kind, surface, u, v);
+        core::SurfacePoint sp =
+            core::evaluateBezier(piece.net, (u - piece.u0) / pu, (v - piece.v0) / pv);
+        sp.du /= pu;
+        sp.dv /= pv;
+        return sp;
+    }
+};
+
+} // namespace
+
 NewtonResult newtonFrom(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
                         const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
                         const NewtonSettings& settings, double u, double v) {
     NewtonResult result;
-    const auto [du0, du1] = surface.domain(core::ParamDir::U);
-    const auto [dv0, dv1] = surface.domain(core::ParamDir::V);
-    const double pu = piece.u1 - piece.u0, pv = piece.v1 - piece.v0;
+    const PieceEvaluator evaluate(surface, evaluator, piece);
+    // Where iterates may go: a Bezier net is the surface only over its piece; the whole
+    // surface may be followed over its domain.
+    double du0, du1, dv0, dv1;
+    if (evaluate.net) {
+        du0 = piece.u0;
+        du1 = piece.u1;
+        dv0 = piece.v0;
+        dv1 = piece.v1;
+    } else {
+        std::tie(du0, du1) = surface.domain(core::ParamDir::U);
+        std::tie(dv0, dv1) = surface.domain(core::ParamDir::V);
+    }
+    const double pu = evaluate.pu, pv = evaluate.pv;
     double previousError = INFINITY;
     bool perturbed = false;
     bool wasOutside = false;
@@ -35,7 +77,7 @@ NewtonResult newtonFrom(const core::BSplineSurface& surface, core::EvaluatorKind
             return result;
         }
         ++result.iterations;
-        const core::SurfacePoint sp = core::evaluate(evaluator, surface, u, v);
+        const core::SurfacePoint sp = evaluate(u, v);
         const double f1 = glm::dot(ray.n1, sp.position) + ray.d1;
         const double f2 = glm::dot(ray.n2, sp.position) + ray.d2;
         const double error = std::sqrt(f1 * f1 + f2 * f2);
@@ -103,7 +145,8 @@ namespace {
 // so does the surface piece (convex hull property), and the ray cannot meet it.
 bool missesHull(const PatchPiece& piece, const PlaneRay& ray) {
     bool above1 = false, below1 = false, above2 = false, below2 = false;
-    for (const glm::dvec3& p : piece.hull) {
+    for (int k = 0; k < piece.hullSize; ++k) {
+        const glm::dvec3& p = piece.hull[k];
         const double f1 = glm::dot(ray.n1, p) + ray.d1, f2 = glm::dot(ray.n2, p) + ray.d2;
         above1 |= f1 >= 0;
         below1 |= f1 <= 0;
@@ -123,8 +166,8 @@ constexpr double kNear = 0.25;
 // does, the piece cannot hold a root in (tMin, tMax).
 bool hullReachesBefore(const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax) {
     double lo = INFINITY, hi = -INFINITY;
-    for (const glm::dvec3& p : piece.hull) {
-        const double t = glm::dot(p - ray.origin, ray.direction);
+    for (int k = 0; k < piece.hullSize; ++k) {
+        const double t = glm::dot(piece.hull[k] - ray.origin, ray.direction);
         lo = std::min(lo, t);
         hi = std::max(hi, t);
     }
@@ -136,13 +179,13 @@ NewtonResult clipSearch(const core::BSplineSurface& surface, core::EvaluatorKind
                         const NewtonSettings& settings) {
     NewtonResult result;
     std::vector<BezierNet> nets;
-    if (piece.bezierDegree[0] > 0) { // the piece's own net is already Bezier
-        BezierNet net{piece.bezierDegree[0], piece.bezierDegree[1], piece.u0, piece.u1,
-                      piece.v0, piece.v1, {}, &surface};
-        net.points.reserve(piece.hull.size());
-        for (size_t k = 0; k < piece.hull.size(); ++k) {
-            const double w = piece.weights.empty() ? 1.0 : piece.weights[k];
-            net.points.push_back(glm::dvec4(piece.hull[k] * w, w));
+    if (piece.hasNet()) { // the piece's own net is already Bezier
+        BezierNet net{piece.net.du, piece.net.dv, piece.u0, piece.u1, piece.v0, piece.v1, {},
+                      &surface};
+        net.points.reserve(size_t(piece.net.count()));
+        for (int k = 0; k < piece.net.count(); ++k) {
+            const double w = piece.net.weights ? piece.net.weights[k] : 1.0;
+            net.points.push_back(glm::dvec4(piece.net.points[k] * w, w));
         }
         nets.push_back(std::move(net));
     } else {
@@ -172,7 +215,7 @@ NewtonResult clipSearch(const core::BSplineSurface& surface, core::EvaluatorKind
 NewtonResult intersectPiece(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
                             const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
                             const NewtonSettings& settings) {
-    if (!piece.hull.empty() && missesHull(piece, ray)) {
+    if (piece.hullSize > 0 && missesHull(piece, ray)) {
         NewtonResult culled;
         culled.culled = true;
         return culled;
@@ -196,10 +239,10 @@ NewtonResult intersectPiece(const core::BSplineSurface& surface, core::Evaluator
             tMax = r.t;
         }
     };
-    if (!piece.children.empty()) {
+    if (const PatchPiece* quarters = piece.quarters()) {
         // Where the flatness test was not enough: the quarters, each culled by its own hull.
-        for (const PatchPiece& child : piece.children) {
-            keepNearest(intersectPiece(surface, evaluator, child, ray, tMin, tMax, settings));
+        for (int q = 0; q < 4; ++q) {
+            keepNearest(intersectPiece(surface, evaluator, quarters[q], ray, tMin, tMax, settings));
             if (result.hit && settings.anyHit)
                 break;
         }

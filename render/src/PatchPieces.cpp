@@ -4,43 +4,68 @@
 
 #include <glm/geometric.hpp>
 
+#include <array>
 #include <cmath>
+#include <tuple>
 
 namespace render {
 
+// Four quarters and the nets they point into, allocated together.
+struct PieceQuarters {
+    PatchPiece piece[4];
+    std::vector<glm::dvec3> points;
+    std::vector<double> weights;
+};
+
 namespace {
 
-glm::dvec3 normalAt(const core::BSplineSurface& s, core::EvaluatorKind kind, double u, double v) {
-    return core::unitNormal(kind, s, u, v, core::evaluate(kind, s, u, v));
-}
+// A net of its own (points and weights), before it is moved into its owner.
+struct OwnedNet {
+    int du = 0, dv = 0;
+    std::vector<glm::dvec3> points;
+    std::vector<double> weights; // empty: polynomial
+    core::BezierNetView view() const {
+        return {du, dv, points.data(), weights.empty() ? nullptr : weights.data()};
+    }
+};
 
-// Where to split a region along `dir`: at a crease inside it (an interior knot of multiplicity
-// >= degree, where the surface is only C0 and Newton cannot cross), the one nearest the middle;
-// otherwise in the middle. Pieces then never straddle a crease.
-double splitValue(const core::BSplineSurface& net, core::ParamDir dir, double lo, double hi,
-                  bool* crease = nullptr) {
-    const double middle = 0.5 * (lo + hi);
-    double best = middle, distance = INFINITY;
-    for (const auto& run : core::knotRuns(net.knots(dir)))
-        if (run.value > lo && run.value < hi && run.multiplicity >= net.degree(dir) &&
-            std::abs(run.value - middle) < distance) {
-            best = run.value;
-            distance = std::abs(run.value - middle);
+// The net's four quarters by de Casteljau at the middle, u fastest.
+std::array<OwnedNet, 4> quarterNets(const core::BezierNetView& net) {
+    const int n = net.count();
+    std::vector<glm::dvec4> h(n), lowU(n), highU(n), parts[4];
+    for (int k = 0; k < n; ++k) {
+        const double w = net.weights ? net.weights[k] : 1.0;
+        h[k] = glm::dvec4(net.points[k] * w, w);
+    }
+    for (auto& p : parts)
+        p.resize(n);
+    core::splitBezier(h.data(), net.du, net.dv, true, 0.5, lowU.data(), highU.data());
+    core::splitBezier(lowU.data(), net.du, net.dv, false, 0.5, parts[0].data(), parts[2].data());
+    core::splitBezier(highU.data(), net.du, net.dv, false, 0.5, parts[1].data(), parts[3].data());
+    std::array<OwnedNet, 4> out;
+    for (int q = 0; q < 4; ++q) {
+        out[q].du = net.du;
+        out[q].dv = net.dv;
+        out[q].points.resize(n);
+        for (int k = 0; k < n; ++k)
+            out[q].points[k] = glm::dvec3(parts[q][k]) / parts[q][k].w;
+        if (net.weights) {
+            out[q].weights.resize(n);
+            for (int k = 0; k < n; ++k)
+                out[q].weights[k] = parts[q][k].w;
         }
-    if (crease)
-        *crease = distance < INFINITY;
-    return best;
+    }
+    return out;
 }
 
 // Weights w(i, j) = a(i) b(j), as surfaces of revolution and extrusions have: then each row
 // of the net is one rational curve with the same weights in every row.
-bool separableWeights(const core::BSplineSurface& net) {
-    const int nu = net.count(core::ParamDir::U), nv = net.count(core::ParamDir::V);
-    const double w00 = net.weight(0, 0);
+bool separableWeights(int nu, int nv, const double* weights) {
+    const double w00 = weights[0];
     for (int j = 0; j < nv; ++j)
         for (int i = 0; i < nu; ++i) {
-            const double product = net.weight(i, 0) * net.weight(0, j);
-            if (std::abs(net.weight(i, j) * w00 - product) > 1e-12 * product)
+            const double product = weights[i] * weights[j * nu];
+            if (std::abs(weights[i + j * nu] * w00 - product) > 1e-12 * product)
                 return false;
         }
     return true;
@@ -52,28 +77,30 @@ bool separableWeights(const core::BSplineSurface& net) {
 // curve's derivative is a non-negative combination of its control points' forward
 // differences, Floater 1992), likewise S_v; so every normal S_u x S_v is a non-negative
 // combination of the generators' cross products. Their cone bounds the normals.
-void computeNormalCone(PatchPiece& piece, const core::BSplineSurface& net) {
-    const int nu = net.count(core::ParamDir::U), nv = net.count(core::ParamDir::V);
+void computeNormalCone(PatchPiece& piece, int nu, int nv, const glm::dvec3* points,
+                       const double* weights) {
+    auto point = [&](int i, int j) { return points[i + j * nu]; };
     std::vector<glm::dvec3> alongU, alongV;
     auto add = [](std::vector<glm::dvec3>& out, const glm::dvec3& d) {
-        if (glm::length(d) > 0) // coincident points (collapsed edges) add nothing
-            out.push_back(glm::normalize(d));
+        const double length = glm::length(d);
+        if (length > 0) // coincident points (collapsed edges) add nothing
+            out.push_back(d / length);
     };
-    if (!net.isRational()) {
+    if (!weights) {
         for (int j = 0; j < nv; ++j)
             for (int i = 0; i < nu; ++i) {
                 if (i + 1 < nu)
-                    add(alongU, net.point(i + 1, j) - net.point(i, j));
+                    add(alongU, point(i + 1, j) - point(i, j));
                 if (j + 1 < nv)
-                    add(alongV, net.point(i, j + 1) - net.point(i, j));
+                    add(alongV, point(i, j + 1) - point(i, j));
             }
-    } else if (separableWeights(net)) {
+    } else if (separableWeights(nu, nv, weights)) {
         for (int j = 0; j < nv; ++j)
             for (int i = 0; i < nu; ++i) {
                 for (int k = i + 1; k < nu; ++k)
-                    add(alongU, net.point(k, j) - net.point(i, j));
+                    add(alongU, point(k, j) - point(i, j));
                 for (int l = j + 1; l < nv; ++l)
-                    add(alongV, net.point(i, l) - net.point(i, j));
+                    add(alongV, point(i, l) - point(i, j));
             }
     } else {
         for (int j = 0; j < nv; ++j)
@@ -81,13 +108,12 @@ void computeNormalCone(PatchPiece& piece, const core::BSplineSurface& net) {
                 for (int l = 0; l < nv; ++l)
                     for (int k = 0; k < nu; ++k) {
                         if (k > i)
-                            add(alongU, net.point(k, l) - net.point(i, j));
+                            add(alongU, point(k, l) - point(i, j));
                         if (l > j)
-                            add(alongV, net.point(k, l) - net.point(i, j));
+                            add(alongV, point(k, l) - point(i, j));
                     }
     }
-    std::vector<glm::dvec3> normals;
-    normals.reserve(alongU.size() * alongV.size());
+    // The cone's axis: the mean of the generators' normals; its width: the widest of them.
     glm::dvec3 sum(0.0);
     for (const auto& a : alongU)
         for (const auto& b : alongV) {
@@ -95,15 +121,15 @@ void computeNormalCone(PatchPiece& piece, const core::BSplineSurface& net) {
             const double length = glm::length(c);
             if (!(length > 0))
                 return; // parallel generators: no cone
-            normals.push_back(c / length);
             sum += c / length;
         }
-    if (normals.empty() || !(glm::length(sum) > 0))
+    if (alongU.empty() || alongV.empty() || !(glm::length(sum) > 0))
         return;
     const glm::dvec3 axis = glm::normalize(sum);
     double minCos = 1.0;
-    for (const auto& n : normals)
-        minCos = std::min(minCos, glm::dot(n, axis));
+    for (const auto& a : alongU)
+        for (const auto& b : alongV)
+            minCos = std::min(minCos, glm::dot(glm::normalize(glm::cross(a, b)), axis));
     if (!(minCos > 0))
         return; // a cone of 90 degrees or more certifies nothing
     piece.normalAxis = axis;
@@ -112,96 +138,188 @@ void computeNormalCone(PatchPiece& piece, const core::BSplineSurface& net) {
     piece.normalSine = std::sqrt(std::max(0.0, 1.0 - minCos * minCos)) + 1e-9;
 }
 
-PatchPiece makePiece(const core::BSplineSurface& net, double u0, double u1, double v0, double v1,
-                     int depth, int refinementLevels) {
-    PatchPiece p;
-    p.u0 = u0;
-    p.u1 = u1;
-    p.v0 = v0;
-    p.v1 = v1;
-    p.depth = depth;
-    p.hull = net.points();
-    computeNormalCone(p, net);
-    const int du = net.degree(core::ParamDir::U), dv = net.degree(core::ParamDir::V);
-    if (net.count(core::ParamDir::U) == du + 1 && net.count(core::ParamDir::V) == dv + 1) {
-        p.bezierDegree[0] = du;
-        p.bezierDegree[1] = dv;
-        p.weights = net.weights();
-    }
-    for (const auto& q : net.points())
-        p.bounds.add(q);
-    if (refinementLevels > 0) {
-        const double um = splitValue(net, core::ParamDir::U, u0, u1);
-        const double vm = splitValue(net, core::ParamDir::V, v0, v1);
-        const double us[3] = {u0, um, u1}, vs[3] = {v0, vm, v1};
-        for (int j = 0; j < 2; ++j)
-            for (int i = 0; i < 2; ++i)
-                p.children.push_back(
-                    makePiece(core::extractRegion(net, us[i], us[i + 1], vs[j], vs[j + 1]), us[i],
-                              us[i + 1], vs[j], vs[j + 1], depth + 1, refinementLevels - 1));
-    }
-    return p;
+// Box and normal cone from a net of nu x nv points.
+void describe(PatchPiece& piece, int nu, int nv, const glm::dvec3* points, const double* weights) {
+    for (int k = 0; k < nu * nv; ++k)
+        piece.bounds.add(points[k]);
+    computeNormalCone(piece, nu, nv, points, weights);
 }
 
-void split(const core::BSplineSurface& piece, core::EvaluatorKind kind,
-           const SubdivisionSettings& settings, int depth, std::vector<PatchPiece>& out) {
-    const auto [u0, u1] = piece.domain(core::ParamDir::U);
-    const auto [v0, v1] = piece.domain(core::ParamDir::V);
-    const double um = splitValue(piece, core::ParamDir::U, u0, u1);
-    const double vm = splitValue(piece, core::ParamDir::V, v0, v1);
-    const double us[3] = {u0, um, u1}, vs[3] = {v0, vm, v1};
-    for (int j = 0; j < 2; ++j)
-        for (int i = 0; i < 2; ++i) {
-            // Each child is extracted from its parent, so nets shrink with the regions.
-            const core::BSplineSurface child =
-                core::extractRegion(piece, us[i], us[i + 1], vs[j], vs[j + 1]);
-            bool creaseU = false, creaseV = false;
-            splitValue(child, core::ParamDir::U, us[i], us[i + 1], &creaseU);
-            splitValue(child, core::ParamDir::V, vs[j], vs[j + 1], &creaseV);
-            const bool crease = creaseU || creaseV; // a crease inside: never flat
-            if (depth < settings.maxDepth &&
-                (crease ||
-                 !isFlat(child, kind, us[i], us[i + 1], vs[j], vs[j + 1], settings.flatness))) {
-                split(child, kind, settings, depth + 1, out);
-                continue;
-            }
-            out.push_back(makePiece(child, us[i], us[i + 1], vs[j], vs[j + 1], depth,
-                                    settings.refinementLevels));
-        }
+glm::dvec3 cornerNormal(const core::BezierNetView& net, double s, double t) {
+    for (double inset : {0.0, 1e-3, 1e-2}) { // off a collapsed corner, into the piece
+        const core::SurfacePoint p = core::evaluateBezier(net, s + (s < 0.5 ? inset : -inset),
+                                                          t + (t < 0.5 ? inset : -inset));
+        const glm::dvec3 n = glm::cross(p.du, p.dv);
+        const double length = glm::length(n);
+        if (length > 1e-12 * glm::length(p.du) * glm::length(p.dv) && length > 0)
+            return n / length;
+    }
+    return glm::dvec3(0.0);
+}
+
+struct Rect {
+    double u0, u1, v0, v1;
+};
+
+// Leaves of the flatness subdivision, their nets appended to out (pointers set at the end).
+void subdivide(const OwnedNet& net, const Rect& r, int depth, const SubdivisionSettings& settings,
+               PatchPieces& out, std::vector<size_t>& offsets) {
+    if (depth < settings.maxDepth && (depth == 0 || !isFlat(net.view(), settings.flatness))) {
+        const double um = 0.5 * (r.u0 + r.u1), vm = 0.5 * (r.v0 + r.v1);
+        const Rect parts[4] = {
+            {r.u0, um, r.v0, vm}, {um, r.u1, r.v0, vm}, {r.u0, um, vm, r.v1}, {um, r.u1, vm, r.v1}};
+        const std::array<OwnedNet, 4> quarters = quarterNets(net.view());
+        for (int q = 0; q < 4; ++q)
+            subdivide(quarters[q], parts[q], depth + 1, settings, out, offsets);
+        return;
+    }
+    PatchPiece piece;
+    piece.u0 = r.u0;
+    piece.u1 = r.u1;
+    piece.v0 = r.v0;
+    piece.v1 = r.v1;
+    piece.depth = depth;
+    piece.refinementLevels = settings.refinementLevels;
+    piece.net.du = net.du;
+    piece.net.dv = net.dv;
+    describe(piece, net.du + 1, net.dv + 1, net.points.data(),
+             net.weights.empty() ? nullptr : net.weights.data());
+    offsets.push_back(out.points.size());
+    out.points.insert(out.points.end(), net.points.begin(), net.points.end());
+    out.weights.insert(out.weights.end(), net.weights.begin(), net.weights.end());
+    out.pieces.push_back(std::move(piece));
 }
 
 } // namespace
+
+PatchPiece::PatchPiece(PatchPiece&& o) noexcept
+    : u0(o.u0), u1(o.u1), v0(o.v0), v1(o.v1), bounds(o.bounds), depth(o.depth), net(o.net),
+      hull(o.hull), hullSize(o.hullSize), normalAxis(o.normalAxis), normalSine(o.normalSine), refinementLevels(o.refinementLevels),
+      m_quarters(o.m_quarters.exchange(nullptr)) {}
+
+PatchPiece::~PatchPiece() { delete m_quarters.load(); }
 
 bool PatchPiece::singleRootFor(const glm::dvec3& d) const {
     return std::abs(glm::dot(d, normalAxis)) > normalSine;
 }
 
-bool isFlat(const core::BSplineSurface& s, core::EvaluatorKind kind, double u0, double u1,
-            double v0, double v1, double threshold) {
-    const glm::dvec3 n00 = normalAt(s, kind, u0, v0), n11 = normalAt(s, kind, u1, v1);
-    const glm::dvec3 n10 = normalAt(s, kind, u1, v0), n01 = normalAt(s, kind, u0, v1);
+const PatchPiece* PatchPiece::quarters() const {
+    if (PieceQuarters* made = m_quarters.load(std::memory_order_acquire))
+        return made->piece;
+    if (refinementLevels <= 0 || !hasNet())
+        return nullptr;
+    // Made outside any lock; when two threads race, one set is kept and the other dropped.
+    auto made = std::make_unique<PieceQuarters>();
+    const std::array<OwnedNet, 4> nets = quarterNets(net);
+    const int n = net.count();
+    made->points.reserve(4 * size_t(n));
+    for (const OwnedNet& q : nets) {
+        made->points.insert(made->points.end(), q.points.begin(), q.points.end());
+        made->weights.insert(made->weights.end(), q.weights.begin(), q.weights.end());
+    }
+    const double um = 0.5 * (u0 + u1), vm = 0.5 * (v0 + v1);
+    const Rect parts[4] = {{u0, um, v0, vm}, {um, u1, v0, vm}, {u0, um, vm, v1}, {um, u1, vm, v1}};
+    for (int q = 0; q < 4; ++q) {
+        PatchPiece& p = made->piece[q];
+        p.u0 = parts[q].u0;
+        p.u1 = parts[q].u1;
+        p.v0 = parts[q].v0;
+        p.v1 = parts[q].v1;
+        p.depth = depth + 1;
+        p.refinementLevels = refinementLevels - 1;
+        p.net = {net.du, net.dv, made->points.data() + q * n,
+                 made->weights.empty() ? nullptr : made->weights.data() + q * n};
+        p.hull = p.net.points;
+        p.hullSize = n;
+        describe(p, net.du + 1, net.dv + 1, p.net.points, p.net.weights);
+    }
+    PieceQuarters* expected = nullptr;
+    if (m_quarters.compare_exchange_strong(expected, made.get(), std::memory_order_acq_rel))
+        return made.release()->piece;
+    return expected->piece;
+}
+
+size_t PatchPieces::memoryBytes() const {
+    struct Walk {
+        static size_t below(const PatchPiece& p) {
+            if (!p.quartersMade())
+                return 0;
+            const PatchPiece* q = p.quarters();
+            size_t n = sizeof(PieceQuarters) + size_t(4 * p.net.count()) *
+                                                   (sizeof(glm::dvec3) + (p.net.weights ? 8 : 0));
+            for (int k = 0; k < 4; ++k)
+                n += below(q[k]);
+            return n;
+        }
+    };
+    size_t n = pieces.capacity() * sizeof(PatchPiece) + points.capacity() * sizeof(glm::dvec3) +
+               weights.capacity() * sizeof(double);
+    for (const PatchPiece& p : pieces)
+        n += Walk::below(p);
+    return n;
+}
+
+bool isFlat(const core::BezierNetView& net, double threshold) {
+    const glm::dvec3 n00 = cornerNormal(net, 0, 0), n11 = cornerNormal(net, 1, 1);
+    const glm::dvec3 n10 = cornerNormal(net, 1, 0), n01 = cornerNormal(net, 0, 1);
     return glm::dot(n00, n11) > threshold && glm::dot(n10, n01) > threshold;
 }
 
-std::vector<PatchPiece> subdividePatch(const core::BSplineSurface& surface,
-                                       core::EvaluatorKind evaluator,
-                                       const SubdivisionSettings& settings) {
-    std::vector<PatchPiece> pieces;
-    split(core::clamped(surface), evaluator, settings, 1, pieces);
-    return pieces;
+PatchPieces subdividePatch(const core::BSplineSurface& surface,
+                           const SubdivisionSettings& settings) {
+    PatchPieces out;
+    std::vector<size_t> offsets;
+    const std::vector<core::BezierPatch> spans = core::bezierPatches(surface);
+    // The pieces of a one-span patch start at depth 0 and are split at least once; the spans
+    // of a larger patch are already a first split.
+    const int startDepth = spans.size() == 1 ? 0 : 1;
+    for (const core::BezierPatch& span : spans) {
+        const OwnedNet net{span.du, span.dv, span.points, span.weights};
+        subdivide(net, {span.u0, span.u1, span.v0, span.v1}, startDepth, settings, out, offsets);
+    }
+    const bool rational = !out.weights.empty();
+    for (size_t k = 0; k < out.pieces.size(); ++k) {
+        out.pieces[k].net.points = out.points.data() + offsets[k];
+        out.pieces[k].net.weights = rational ? out.weights.data() + offsets[k] : nullptr;
+        out.pieces[k].hull = out.pieces[k].net.points;
+        out.pieces[k].hullSize = out.pieces[k].net.count();
+    }
+    return out;
 }
 
-PatchPiece wholePatchPiece(const core::BSplineSurface& surface) {
+PatchPieces wholePatchPiece(const core::BSplineSurface& surface) {
     const core::BSplineSurface net = core::clamped(surface);
-    const auto [u0, u1] = net.domain(core::ParamDir::U);
-    const auto [v0, v1] = net.domain(core::ParamDir::V);
-    return makePiece(net, u0, u1, v0, v1, 0, 0);
+    PatchPieces out;
+    PatchPiece piece;
+    std::tie(piece.u0, piece.u1) = net.domain(core::ParamDir::U);
+    std::tie(piece.v0, piece.v1) = net.domain(core::ParamDir::V);
+    const int nu = net.count(core::ParamDir::U), nv = net.count(core::ParamDir::V);
+    out.points = net.points();
+    out.weights = net.weights();
+    describe(piece, nu, nv, out.points.data(), out.weights.empty() ? nullptr : out.weights.data());
+    piece.hull = out.points.data();
+    piece.hullSize = nu * nv;
+    const int du = net.degree(core::ParamDir::U), dv = net.degree(core::ParamDir::V);
+    if (nu == du + 1 && nv == dv + 1) // one Bezier patch: Newton may use its net
+        piece.net = {du, dv, out.points.data(), out.weights.empty() ? nullptr : out.weights.data()};
+    out.pieces.push_back(std::move(piece));
+    return out;
 }
 
-size_t refinementCount(const std::vector<PatchPiece>& pieces) {
+size_t refinementCount(const PatchPieces& pieces) {
+    struct Walk {
+        static size_t below(const PatchPiece& p) {
+            if (!p.quartersMade())
+                return 0;
+            size_t n = 4;
+            for (int k = 0; k < 4; ++k)
+                n += below(p.quarters()[k]);
+            return n;
+        }
+    };
     size_t n = 0;
-    for (const auto& p : pieces)
-        n += p.children.size() + refinementCount(p.children);
+    for (const PatchPiece& p : pieces.pieces)
+        n += Walk::below(p);
     return n;
 }
 

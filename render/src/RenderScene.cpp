@@ -36,7 +36,7 @@ struct GeometryRecord {
     std::vector<glm::dvec3> positions; // double copies for exact flat normals
     // Patch pieces.
     const core::BSplineSurface* surface = nullptr;
-    const std::vector<PatchPiece>* pieces = nullptr;
+    const PatchPieces* pieces = nullptr;
     core::EvaluatorKind evaluator = core::EvaluatorKind::DeBoor;
     const NewtonSettings* newton = nullptr;
     float boxPadding = 0;
@@ -60,7 +60,7 @@ struct TraceContext {
 
 void pieceBounds(const RTCBoundsFunctionArguments* args) {
     const auto* g = static_cast<const GeometryRecord*>(args->geometryUserPtr);
-    const core::Bounds& b = (*g->pieces)[args->primID].bounds;
+    const core::Bounds& b = g->pieces->pieces[args->primID].bounds;
     const float pad = g->boxPadding;
     // Round outwards so the float box still contains the double one.
     auto lo = [&](double x) {
@@ -82,7 +82,7 @@ NewtonResult newtonOn(const GeometryRecord& g, unsigned primID, TraceContext& ct
                       double tMax, bool anyHit = false) {
     NewtonSettings settings = *g.newton;
     settings.anyHit = anyHit;
-    const NewtonResult r = intersectPiece(*g.surface, g.evaluator, (*g.pieces)[primID], *ctx.ray,
+    const NewtonResult r = intersectPiece(*g.surface, g.evaluator, g.pieces->pieces[primID], *ctx.ray,
                                           tMin, tMax, settings);
     ++ctx.stats->newtonCalls;
     ctx.stats->newtonIterations += static_cast<uint64_t>(r.iterations);
@@ -195,9 +195,11 @@ namespace {
 
 std::shared_ptr<const PatchGeometry> buildPatchGeometry(const core::BSplineSurface& surface,
                                                         const GeometrySettings& settings) {
-    auto g = std::make_shared<PatchGeometry>(PatchGeometry{surface, settings, {}, {}});
+    auto g = std::make_shared<PatchGeometry>();
+    g->surface = surface;
+    g->settings = settings;
     if (settings.method == Method::Direct)
-        g->pieces = subdividePatch(surface, settings.evaluator, settings.subdivision);
+        g->pieces = subdividePatch(surface, settings.subdivision);
     else
         g->triangles =
             core::tessellateUniform(surface, settings.tessellationLevel, settings.evaluator);

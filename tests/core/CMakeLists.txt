@@ -1,4 +1,5 @@
 add_executable(core_tests
+  BezierPatchTests.cpp
   EvaluatorTests.cpp
   EditTests.cpp
   ValidationTests.cpp

@@ -2,6 +2,7 @@
 // tessellated method.
 #include "RenderTestSupport.h"
 
+#include "patchwork/core/BezierPatch.h"
 #include "patchwork/render/NewtonIntersector.h"
 #include "patchwork/render/PatchPieces.h"
 
@@ -80,10 +81,10 @@ TEST(PatchPieces, BoxesContainTheirPieceOfSurface) {
     const auto scene = loadScene("two-patches.s3d");
     std::mt19937 rng(3);
     for (const auto& patch : scene->patches) {
-        const auto pieces = subdividePatch(patch.surface, core::EvaluatorKind::DeBoor, {});
+        const auto pieces = subdividePatch(patch.surface, {});
         EXPECT_GE(pieces.size(), 4u);
         EXPECT_LE(pieces.size(), 256u);
-        for (const PatchPiece& p : pieces) {
+        for (const PatchPiece& p : pieces.pieces) {
             std::uniform_real_distribution<double> fu(p.u0, p.u1), fv(p.v0, p.v1);
             for (int k = 0; k < 50; ++k) {
                 const glm::dvec3 q = core::evaluateDeBoor(patch.surface, fu(rng), fv(rng)).position;
@@ -98,23 +99,27 @@ TEST(PatchPieces, BoxesContainTheirPieceOfSurface) {
 
 TEST(PatchPieces, FlatPatchStopsAtTheFirstSplitAndDepthIsBounded) {
     const core::BSplineSurface flat; // a plane
-    const auto pieces = subdividePatch(flat, core::EvaluatorKind::DeBoor, {});
+    const auto pieces = subdividePatch(flat, {});
     EXPECT_EQ(pieces.size(), 4u);
     const auto sphere = loadScene("rational-sphere.s3d")->patches[0].surface;
     for (int depth = 1; depth <= 5; ++depth) {
-        const auto p = subdividePatch(sphere, core::EvaluatorKind::DeBoor, {0.99, depth});
-        size_t expected = 1;
-        for (int d = 0; d < depth; ++d)
+        const auto p = subdividePatch(sphere, {0.99, depth});
+        // The sphere's Bezier pieces (one per knot span pair) are the first split.
+        const size_t spans = core::bezierPatches(sphere).size();
+        ASSERT_GT(spans, 1u);
+        size_t expected = spans;
+        for (int d = 1; d < depth; ++d)
             expected *= 4;
         EXPECT_EQ(p.size(), expected) << "a sphere is never flat at 0.99 until the bound";
-        for (const auto& piece : p)
+        for (const auto& piece : p.pieces)
             EXPECT_LE(piece.depth, depth);
     }
 }
 
 TEST(Newton, ConvergesOnAPlaneAndReportsMisses) {
     const core::BSplineSurface flat; // z = 0 over [0,1]^2
-    const PatchPiece whole = wholePatchPiece(flat);
+    const PatchPieces wholePatch = wholePatchPiece(flat);
+    const PatchPiece& whole = wholePatch.pieces[0];
     EXPECT_TRUE(whole.singleRootFor({0, 0, -1})); // a plane: one root for every ray not in it
     const PlaneRay down(core::Ray{{0.3, 0.7, 2.0}, {0, 0, -1}});
     const NewtonResult r =

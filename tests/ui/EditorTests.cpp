@@ -1,5 +1,6 @@
 // The editor driven for real: QTest mouse events on the GL viewport, pixel read-backs, the
 // docks' models, undo/redo, files. Runs under Xvfb (xcb), not offscreen (see ecosystem.md).
+#include "patchwork/core/BezierPatch.h"
 #include "patchwork/editor/CameraControl.h"
 #include "patchwork/ui/CompareDialog.h"
 #include "patchwork/ui/ControlPointModel.h"
@@ -14,6 +15,7 @@
 #include "patchwork/ui/Viewport.h"
 #include "patchwork/editor/Editor.h"
 
+#include "patchwork/core/BezierPatch.h"
 #include "patchwork/core/S3dReader.h"
 #include "patchwork/core/Lighting.h"
 #include "patchwork/io/ImageFile.h"
@@ -398,7 +400,12 @@ private slots:
         view()->setSubdivision({0.95, 6});
         QVERIFY(view()->boxCount() > before);
         view()->setSubdivision({0.8, 1});
-        QCOMPARE(view()->boxCount(), size_t(8)); // two patches, four boxes each at depth 1
+        // At depth 1 the boxes are the patches' Bezier pieces, one per knot span pair.
+        size_t spans = 0;
+        for (const auto& patch : doc()->snapshot()->patches)
+            spans += core::bezierPatches(patch.surface).size();
+        QVERIFY(spans > 2);
+        QCOMPARE(view()->boxCount(), spans);
         // The render window's controls drive the same settings.
         RenderWindow* rw = m_window->renderWindow();
         rw->findChild<QDoubleSpinBox*>("flatness")->setValue(0.9);

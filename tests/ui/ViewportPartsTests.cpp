@@ -54,12 +54,12 @@ TEST(Overlays, ControlNetJoinsNeighboursAndMarksEveryPoint) {
 
 TEST(Overlays, BoxesAreTwelveEdgesOnEachPiecesBounds) {
     const core::BSplineSurface s = net(4, 4);
-    const auto pieces = render::subdividePatch(s, core::EvaluatorKind::DeBoor, {0.8, 2, 0});
+    const auto pieces = render::subdividePatch(s, {0.8, 2, 0});
     LineList lines;
     addBoxes(lines, pieces);
     ASSERT_EQ(lines.size(), pieces.size() * 24);
     for (size_t b = 0; b < pieces.size(); ++b) {
-        const core::Bounds& box = pieces[b].bounds;
+        const core::Bounds& box = pieces.pieces[b].bounds;
         for (size_t k = b * 24; k < (b + 1) * 24; k += 2) {
             const glm::dvec3 p = at(lines[k]), q = at(lines[k + 1]);
             int changed = 0;

@@ -64,15 +64,14 @@ DisplayMeshCache::meshes(const editor::Document& document) {
     return m_meshes;
 }
 
-const std::vector<render::PatchPiece>& DisplayMeshCache::boxes(const core::PatchObject& patch) {
+const render::PatchPieces& DisplayMeshCache::boxes(const core::PatchObject& patch) {
     auto it = m_boxes.find(patch.id);
     if (it == m_boxes.end()) {
         // The boxes are the same whatever the refinement below them: do not build it here.
         render::SubdivisionSettings boxesOnly = m_subdivision;
         boxesOnly.refinementLevels = 0;
         it = m_boxes
-                 .emplace(patch.id, render::subdividePatch(patch.surface,
-                                                           core::EvaluatorKind::DeBoor, boxesOnly))
+                 .emplace(patch.id, render::subdividePatch(patch.surface, boxesOnly))
                  .first;
     }
     return it->second;

@@ -88,8 +88,8 @@ glm::vec3 depthColour(int depth) {
     return kDepthColours[std::clamp(depth, 1, kMaxDepthColours) - 1];
 }
 
-void addBoxes(LineList& lines, const std::vector<render::PatchPiece>& pieces) {
-    for (const render::PatchPiece& piece : pieces) {
+void addBoxes(LineList& lines, const render::PatchPieces& pieces) {
+    for (const render::PatchPiece& piece : pieces.pieces) {
         const glm::vec3 colour = depthColour(piece.depth);
         const glm::dvec3 lo = piece.bounds.lo, hi = piece.bounds.hi;
         auto corner = [&](int k) {

@@ -1,50 +1,83 @@
 #pragma once
-// The direct method's procedural bounding boxes: each patch's domain split into four, and again
-// while a region is not flat, up to a depth bound. Each box comes from the control net of its
-// sub-rectangle (convex hull property), so it contains its piece of surface for certain.
+// The direct method's procedural bounding boxes. A patch is cut into its Bezier pieces (one per
+// knot span pair), and each is split into four by de Casteljau while it is not flat, up to a
+// depth bound. Every piece keeps its own Bezier net: its box, convex hull and normal cone come
+// from it (so they hold the piece for certain), and Newton evaluates it without a knot search.
+// Below each box, quarters are made on first use only where a ray needs them, and kept.
 #include "patchwork/render/RenderSettings.h"
 
 #include "patchwork/core/BSplineSurface.h"
+#include "patchwork/core/BezierPatch.h"
 #include "patchwork/core/Bounds.h"
 
+#include <atomic>
+#include <memory>
 #include <vector>
 
 namespace render {
 
+struct PieceQuarters;
+
 struct PatchPiece {
     double u0 = 0, u1 = 1, v0 = 0, v1 = 1;
     core::Bounds bounds;
-    int depth = 0;                    // 1 = first split
-    std::vector<glm::dvec3> hull;     // the piece's control points: their convex hull holds it
-    std::vector<PatchPiece> children; // its four quarters (refinement), or none
+    int depth = 0; // splits from the whole patch
+    // Its Bezier net, owned by the PatchPieces (or the parent's quarters) that hold the piece;
+    // points == nullptr: no net (a region spanning several knot spans).
+    core::BezierNetView net;
+    // The control points whose convex hull holds the piece (its net's, or the clamped
+    // B-spline net's for a multi-span region).
+    const glm::dvec3* hull = nullptr;
+    int hullSize = 0;
     // A cone holding every normal the piece can have (from its tangent generators): a ray
     // whose direction d has |d . axis| > sine is nowhere tangent to the piece, so it meets
     // the piece at most once (the ray's projection of the piece is one to one). sine > 1: no
     // such cone (the piece folds too much to tell).
     glm::dvec3 normalAxis{0.0};
     double normalSine = 2.0;
-    // When the piece lies in one knot span its net is a Bezier net: its degrees and (rational
-    // nets) weights, so the subdivision fallback can use it without extracting it again.
-    int bezierDegree[2] = {0, 0}; // 0: the net spans several knot spans
-    std::vector<double> weights;  // empty: polynomial
+    int refinementLevels = 0; // how many levels of quarters may still be made below
+
     bool singleRootFor(const glm::dvec3& d) const;
+    bool hasNet() const { return net.points != nullptr; }
+    // The four quarters (u fastest), made on first use by any thread and kept; null when
+    // refinementLevels is 0 or the piece has no net.
+    const PatchPiece* quarters() const;
+    bool quartersMade() const { return m_quarters.load(std::memory_order_acquire) != nullptr; }
+
+    PatchPiece() = default;
+    PatchPiece(PatchPiece&& other) noexcept;
+    PatchPiece& operator=(PatchPiece&&) = delete;
+    PatchPiece(const PatchPiece&) = delete;
+    ~PatchPiece();
+
+private:
+    mutable std::atomic<PieceQuarters*> m_quarters{nullptr};
+};
+
+// One patch's boxes and the nets they point into.
+struct PatchPieces {
+    std::vector<PatchPiece> pieces;
+    std::vector<glm::dvec3> points; // all leaf nets, back to back
+    std::vector<double> weights;    // the same layout; empty: polynomial
+    size_t size() const { return pieces.size(); }
+    // Bytes held, quarters made so far included.
+    size_t memoryBytes() const;
 };
 
 // Flat: the unit normals at both pairs of diagonally opposite corners have a dot product above
 // the threshold.
-bool isFlat(const core::BSplineSurface& surface, core::EvaluatorKind evaluator, double u0,
-            double u1, double v0, double v1, double threshold);
+bool isFlat(const core::BezierNetView& net, double threshold);
 
-// The boxes (leaves of the flatness subdivision), each with settings.refinementLevels levels
-// of quarters below it.
-std::vector<PatchPiece> subdividePatch(const core::BSplineSurface& surface,
-                                       core::EvaluatorKind evaluator,
-                                       const SubdivisionSettings& settings);
+// The boxes (leaves of the flatness subdivision); settings.refinementLevels levels of quarters
+// may be made below each.
+PatchPieces subdividePatch(const core::BSplineSurface& surface,
+                           const SubdivisionSettings& settings);
 
-// The whole patch as one piece (its net, bounds and normal cone), without refinement.
-PatchPiece wholePatchPiece(const core::BSplineSurface& surface);
+// The whole patch as one piece (its bounds and normal cone; its net when it is one Bezier
+// patch), without refinement.
+PatchPieces wholePatchPiece(const core::BSplineSurface& surface);
 
-// Pieces below the boxes, all levels.
-size_t refinementCount(const std::vector<PatchPiece>& pieces);
+// Quarters made so far below the boxes, all levels.
+size_t refinementCount(const PatchPieces& pieces);
 
 } // namespace render

@@ -44,7 +44,7 @@ struct Hit {
 struct PatchGeometry {
     core::BSplineSurface surface; // the copy it was built from, to detect changes
     GeometrySettings settings;
-    std::vector<PatchPiece> pieces; // direct method
+    PatchPieces pieces;             // direct method
     core::TriangleMesh triangles;   // tessellated method
 };
 

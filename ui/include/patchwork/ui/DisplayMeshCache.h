@@ -33,7 +33,7 @@ public:
     // Changes whenever the patch's mesh is rebuilt (0: none).
     uint64_t version(core::ObjectId id) const;
     // The direct method's boxes of one patch under the current subdivision (no refinement).
-    const std::vector<render::PatchPiece>& boxes(const core::PatchObject& patch);
+    const render::PatchPieces& boxes(const core::PatchObject& patch);
 
 private:
     std::map<core::ObjectId, core::TriangleMesh> m_meshes;
@@ -43,7 +43,7 @@ private:
     uint64_t m_nextVersion = 1;
     int m_steps = kDefaultDisplaySteps;
     render::SubdivisionSettings m_subdivision;
-    std::map<core::ObjectId, std::vector<render::PatchPiece>> m_boxes;
+    std::map<core::ObjectId, render::PatchPieces> m_boxes;
 };
 
 } // namespace ui

@@ -48,7 +48,7 @@ void addControlNet(LineList& lines, std::vector<ColoredVertex>& points,
                    const core::BSplineSurface& surface, const glm::vec3& colour);
 void addWireframe(LineList& lines, const core::TriangleMesh& mesh);
 // The twelve edges of each piece's box, coloured by depth (green shallow, red deep).
-void addBoxes(LineList& lines, const std::vector<render::PatchPiece>& pieces);
+void addBoxes(LineList& lines, const render::PatchPieces& pieces);
 glm::vec3 depthColour(int depth);
 
 struct OverlayOptions {
