@@ -39,6 +39,7 @@ if(PATCHWORK_FUZZ)
 endif()
 
 find_package(embree 3 CONFIG REQUIRED)
+find_package(hwy CONFIG REQUIRED) # Google Highway: SIMD with run-time dispatch
 find_package(OpenImageIO CONFIG REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)
 # Debian's OpenImageIO target lists /usr/include/opencv4, absent without OpenCV: drop it.

@@ -3,6 +3,7 @@
 # (QThreadPool); no widgets, no GL.
 patchwork_add_library(render
   SOURCES
+    src/BezierBatch.cpp
     src/BezierClip.cpp
     src/BlockingRender.cpp
     src/Comparison.cpp
@@ -16,4 +17,6 @@ patchwork_add_library(render
     src/TileRenderer.cpp
     src/TileSchedule.cpp
   PUBLIC patchwork_core patchwork_io Qt6::Core
-  PRIVATE embree)
+  PRIVATE embree hwy::hwy)
+# Highway re-includes BezierBatch.cpp once per instruction set, by its name.
+target_include_directories(patchwork_render PRIVATE src)

@@ -133,6 +133,7 @@ int runRender(const QStringList& args) {
                       {"hit_fraction", s.hitFraction()},
                       {"mean_newton_iterations", s.meanNewtonIterations()},
                       {"newton_failures", static_cast<qint64>(s.rays.newtonFailures)},
+                      {"newton_calls", static_cast<qint64>(s.rays.newtonCalls)},
                       {"boxes", static_cast<qint64>(s.boxes)},
                       {"triangles", static_cast<qint64>(s.triangles)}};
         std::fputs(QJsonDocument(o).toJson(QJsonDocument::Compact).constData(), stdout);

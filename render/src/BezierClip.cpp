@@ -2,6 +2,9 @@
 
 #include "patchwork/render/PlaneRay.h"
 
+#include "HullTests.h"
+
+#include "patchwork/core/BezierPatch.h"
 #include "patchwork/core/Evaluator.h"
 #include "patchwork/core/SurfaceEdits.h"
 
@@ -9,7 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <queue>
+#include <algorithm>
 
 namespace render {
 
@@ -17,12 +20,13 @@ namespace {
 
 constexpr int kMaxSplits = 160; // per box lineage: far below double's resolution of [0, 1]
 
-// One box of the search: a Bezier net in the ray's frame, homogeneous (f1 w, f2 w, t w, w).
+// One box of the search: a Bezier net in the ray's frame, homogeneous (f1 w, f2 w, t w, w),
+// kept in the search's arena at `offset`.
 struct Box {
     size_t source; // which of the nets searched
     int depth;
     double s0, s1, r0, r1; // its part of the piece's [0, 1]^2
-    std::vector<glm::dvec4> net;
+    size_t offset;
     double tLow, tHigh;
 };
 
@@ -35,7 +39,7 @@ struct Extent {
     double tLo, tHi;
 };
 
-Extent extentOf(const std::vector<glm::dvec4>& net) {
+Extent extentOf(const glm::dvec4* net, size_t count) {
     Extent e;
     for (int k = 0; k < 4; ++k) {
         e.lo[k] = INFINITY;
@@ -43,8 +47,10 @@ Extent extentOf(const std::vector<glm::dvec4>& net) {
     }
     e.tLo = INFINITY;
     e.tHi = -INFINITY;
-    for (const glm::dvec4& h : net) {
-        const double f1 = h.x / h.w, f2 = h.y / h.w, t = h.z / h.w;
+    for (size_t k = 0; k < count; ++k) {
+        const glm::dvec4& h = net[k];
+        const double inverse = 1.0 / h.w;
+        const double f1 = h.x * inverse, f2 = h.y * inverse, t = h.z * inverse;
         const double values[4] = {f1, f2, f1 + f2, f1 - f2};
         for (int k = 0; k < 4; ++k) {
             e.lo[k] = std::min(e.lo[k], values[k]);
@@ -65,37 +71,19 @@ bool mayContainRoot(const Extent& e) {
     return true;
 }
 
-// de Casteljau at the middle along u (alongU) or v of an (nu x nv) net.
-void splitNet(const std::vector<glm::dvec4>& net, int nu, int nv, bool alongU,
-              std::vector<glm::dvec4>& lower, std::vector<glm::dvec4>& upper) {
-    lower.assign(net.size(), glm::dvec4(0.0));
-    upper.assign(net.size(), glm::dvec4(0.0));
-    const int n = alongU ? nu : nv, lines = alongU ? nv : nu;
-    std::vector<glm::dvec4> work(n);
-    for (int line = 0; line < lines; ++line) {
-        auto index = [&](int k) { return alongU ? k + line * nu : line + k * nu; };
-        for (int k = 0; k < n; ++k)
-            work[k] = net[index(k)];
-        for (int level = 0; level < n; ++level) {
-            lower[index(level)] = work[0];
-            upper[index(n - 1 - level)] = work[n - 1 - level];
-            for (int k = 0; k + 1 < n - level; ++k)
-                work[k] = 0.5 * (work[k] + work[k + 1]);
-        }
-    }
-}
-
 // How much the net varies along u and along v (in the ray's frame): split the larger.
-bool splitAlongU(const std::vector<glm::dvec4>& net, int nu, int nv) {
+double lengthSquared(const glm::dvec3& d) { return glm::dot(d, d); }
+
+bool splitAlongU(const glm::dvec4* net, int nu, int nv) {
     double alongU = 0, alongV = 0;
     auto projected = [](const glm::dvec4& h) { return glm::dvec3(h) / h.w; };
     for (int j = 0; j < nv; ++j)
         for (int i = 0; i < nu; ++i) {
             const glm::dvec3 p = projected(net[i + j * nu]);
             if (i + 1 < nu)
-                alongU = std::max(alongU, glm::length(projected(net[i + 1 + j * nu]) - p));
+                alongU = std::max(alongU, lengthSquared(projected(net[i + 1 + j * nu]) - p));
             if (j + 1 < nv)
-                alongV = std::max(alongV, glm::length(projected(net[i + (j + 1) * nu]) - p));
+                alongV = std::max(alongV, lengthSquared(projected(net[i + (j + 1) * nu]) - p));
         }
     return alongU >= alongV;
 }
@@ -166,37 +154,59 @@ std::vector<BezierNet> bezierNets(const core::BSplineSurface& surface, double u0
 }
 
 std::optional<ClipHit> nearestRoot(const std::vector<const BezierNet*>& nets, const core::Ray& ray,
-                                   double tMin, double tMax, double tolerance, size_t* boxes) {
+                                   double tMin, double tMax, double tolerance, size_t* boxes,
+                                   HullTest test) {
     const PlaneRay frame(ray);
-    std::priority_queue<Box, std::vector<Box>, Later> queue;
-    auto push = [&](Box box) {
-        const Extent e = extentOf(box.net);
+    // Nets live in one arena per thread, boxes in a heap by their nearest possible distance:
+    // no allocation per box.
+    thread_local std::vector<glm::dvec4> arena;
+    thread_local std::vector<Box> heap;
+    arena.clear();
+    heap.clear();
+    size_t largest = 0;
+    for (const BezierNet* net : nets)
+        largest = std::max(largest, net->points.size());
+    std::vector<glm::dvec4> work(largest);
+    // Keeps the box when its net may hold a root in range (its net already at box.offset).
+    auto push = [&](Box box, size_t count) {
+        const Extent e = extentOf(arena.data() + box.offset, count);
         if (!mayContainRoot(e) || e.tHi <= tMin || e.tLo >= tMax)
-            return;
+            return false;
+        const glm::dvec4* net = arena.data() + box.offset;
+        if (test == HullTest::ConvexHull &&
+            hullMissesRay(int(count), [&](int k, double& x, double& y, double& near) {
+                x = net[k].x; // (f1 w, f2 w): the same angles as (f1, f2), w > 0
+                y = net[k].y;
+                near = tolerance * net[k].w;
+            }))
+            return false;
         box.tLow = e.tLo;
         box.tHigh = e.tHi;
-        queue.push(std::move(box));
+        heap.push_back(box);
+        std::push_heap(heap.begin(), heap.end(), Later{});
+        return true;
     };
     for (size_t n = 0; n < nets.size(); ++n) {
-        Box box{n, 0, 0, 1, 0, 1, {}, 0, 0};
-        box.net.reserve(nets[n]->points.size());
+        const size_t offset = arena.size();
         for (const glm::dvec4& h : nets[n]->points) {
             const glm::dvec3 x = glm::dvec3(h) / h.w - frame.origin;
-            box.net.push_back(glm::dvec4(glm::dot(frame.n1, x), glm::dot(frame.n2, x),
-                                         glm::dot(frame.direction, x), 1.0) *
-                              h.w);
+            arena.push_back(glm::dvec4(glm::dot(frame.n1, x), glm::dot(frame.n2, x),
+                                       glm::dot(frame.direction, x), 1.0) *
+                            h.w);
         }
-        push(std::move(box));
+        if (!push(Box{n, 0, 0, 1, 0, 1, offset, 0, 0}, nets[n]->points.size()))
+            arena.resize(offset);
     }
-    std::vector<glm::dvec4> lower, upper;
-    while (!queue.empty()) {
-        Box box = queue.top();
-        queue.pop();
+    while (!heap.empty()) {
+        std::pop_heap(heap.begin(), heap.end(), Later{});
+        const Box box = heap.back();
+        heap.pop_back();
         if (boxes)
             ++*boxes;
         const BezierNet& net = *nets[box.source];
         const int nu = net.du + 1, nv = net.dv + 1;
-        const Extent e = extentOf(box.net);
+        const size_t count = size_t(nu) * nv;
+        const Extent e = extentOf(arena.data() + box.offset, count);
         const bool small = e.hi[0] - e.lo[0] < tolerance && e.hi[1] - e.lo[1] < tolerance &&
                            e.tHi - e.tLo < tolerance;
         if (small || box.depth >= kMaxSplits) {
@@ -215,18 +225,23 @@ std::optional<ClipHit> nearestRoot(const std::vector<const BezierNet*>& nets, co
                 }
             return hit;
         }
-        const bool alongU = splitAlongU(box.net, nu, nv);
-        splitNet(box.net, nu, nv, alongU, lower, upper);
+        const bool alongU = splitAlongU(arena.data() + box.offset, nu, nv);
+        // The halves go to the end of the arena (the parent's net stays until the search ends).
+        const size_t lowerOffset = arena.size(), upperOffset = lowerOffset + count;
+        std::copy_n(arena.begin() + std::ptrdiff_t(box.offset), count, work.begin());
+        arena.resize(arena.size() + 2 * count);
+        core::splitBezier(work.data(), net.du, net.dv, alongU, 0.5, arena.data() + lowerOffset,
+                          arena.data() + upperOffset);
         Box a = box, b = box;
         a.depth = b.depth = box.depth + 1;
         if (alongU)
             a.s1 = b.s0 = 0.5 * (box.s0 + box.s1);
         else
             a.r1 = b.r0 = 0.5 * (box.r0 + box.r1);
-        a.net = lower;
-        b.net = upper;
-        push(std::move(a));
-        push(std::move(b));
+        a.offset = lowerOffset;
+        b.offset = upperOffset;
+        push(a, count);
+        push(b, count);
     }
     return std::nullopt;
 }

@@ -2,6 +2,8 @@
 
 #include "patchwork/render/BezierClip.h"
 
+#include "HullTests.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -141,21 +143,37 @@ NewtonResult newtonFrom(const core::BSplineSurface& surface, core::EvaluatorKind
 
 namespace {
 
-// True when the whole control net lies strictly on one side of one of the ray's planes: then
-// so does the surface piece (convex hull property), and the ray cannot meet it.
-bool missesHull(const PatchPiece& piece, const PlaneRay& ray) {
-    bool above1 = false, below1 = false, above2 = false, below2 = false;
-    for (int k = 0; k < piece.hullSize; ++k) {
-        const glm::dvec3& p = piece.hull[k];
-        const double f1 = glm::dot(ray.n1, p) + ray.d1, f2 = glm::dot(ray.n2, p) + ray.d2;
-        above1 |= f1 >= 0;
-        below1 |= f1 <= 0;
-        above2 |= f2 >= 0;
-        below2 |= f2 <= 0;
-        if (above1 && below1 && above2 && below2)
-            return false;
-    }
-    return true;
+// True when the ray's part in (tMin, tMax) misses the piece's box or its slab (both grown by
+// the tolerance, so rounding cannot drop a root).
+bool missesBoxOrSlab(const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
+                     double tolerance) {
+    double lo = tMin, hi = tMax;
+    auto clip = [&](double origin, double direction, double a, double b) {
+        if (direction == 0)
+            return origin >= a && origin <= b;
+        double t0 = (a - origin) / direction, t1 = (b - origin) / direction;
+        if (t0 > t1)
+            std::swap(t0, t1);
+        lo = std::max(lo, t0);
+        hi = std::min(hi, t1);
+        return lo <= hi;
+    };
+    for (int c = 0; c < 3; ++c)
+        if (!clip(ray.origin[c], ray.direction[c], piece.bounds.lo[c] - tolerance,
+                  piece.bounds.hi[c] + tolerance))
+            return true;
+    return !clip(glm::dot(piece.slabAxis, ray.origin), glm::dot(piece.slabAxis, ray.direction),
+                 piece.slabLo - tolerance, piece.slabHi + tolerance);
+}
+
+// True when the convex hull of the control net, seen along the ray, leaves the ray out: then
+// so does the surface piece.
+bool missesHull(const PatchPiece& piece, const PlaneRay& ray, double tolerance) {
+    return hullMissesRay(piece.hullSize, [&](int k, double& x, double& y, double& near) {
+        x = glm::dot(ray.n1, piece.hull[k]) + ray.d1;
+        y = glm::dot(ray.n2, piece.hull[k]) + ray.d2;
+        near = tolerance;
+    });
 }
 
 // How close (relative to the piece's size) a failed run must have come to the ray to be worth
@@ -196,7 +214,7 @@ NewtonResult clipSearch(const core::BSplineSurface& surface, core::EvaluatorKind
         pointers.push_back(&net);
     size_t boxes = 0;
     const auto hit = nearestRoot(pointers, {ray.origin, ray.direction}, tMin, tMax,
-                                 settings.tolerance, &boxes);
+                                 settings.tolerance, &boxes, HullTest::ConvexHull);
     result.iterations = int(std::min<size_t>(boxes, 1u << 20));
     if (!hit)
         return result;
@@ -215,7 +233,9 @@ NewtonResult clipSearch(const core::BSplineSurface& surface, core::EvaluatorKind
 NewtonResult intersectPiece(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
                             const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
                             const NewtonSettings& settings) {
-    if (piece.hullSize > 0 && missesHull(piece, ray)) {
+    if (piece.hullSize > 0 &&
+        (missesBoxOrSlab(piece, ray, tMin, tMax, settings.tolerance) ||
+         missesHull(piece, ray, settings.tolerance))) {
         NewtonResult culled;
         culled.culled = true;
         return culled;

@@ -143,6 +143,20 @@ void describe(PatchPiece& piece, int nu, int nv, const glm::dvec3* points, const
     for (int k = 0; k < nu * nv; ++k)
         piece.bounds.add(points[k]);
     computeNormalCone(piece, nu, nv, points, weights);
+    glm::dvec3 axis = piece.normalAxis;
+    if (!(glm::length(axis) > 0)) {
+        const glm::dvec3 n = glm::cross(points[nu * nv - 1] - points[0],
+                                        points[nu * (nv - 1)] - points[nu - 1]);
+        axis = glm::length(n) > 0 ? glm::normalize(n) : glm::dvec3(0, 0, 1);
+    }
+    piece.slabAxis = axis;
+    piece.slabLo = INFINITY;
+    piece.slabHi = -INFINITY;
+    for (int k = 0; k < nu * nv; ++k) {
+        const double d = glm::dot(axis, points[k]);
+        piece.slabLo = std::min(piece.slabLo, d);
+        piece.slabHi = std::max(piece.slabHi, d);
+    }
 }
 
 glm::dvec3 cornerNormal(const core::BezierNetView& net, double s, double t) {
@@ -194,7 +208,9 @@ void subdivide(const OwnedNet& net, const Rect& r, int depth, const SubdivisionS
 
 PatchPiece::PatchPiece(PatchPiece&& o) noexcept
     : u0(o.u0), u1(o.u1), v0(o.v0), v1(o.v1), bounds(o.bounds), depth(o.depth), net(o.net),
-      hull(o.hull), hullSize(o.hullSize), normalAxis(o.normalAxis), normalSine(o.normalSine), refinementLevels(o.refinementLevels),
+      hull(o.hull), hullSize(o.hullSize), normalAxis(o.normalAxis), normalSine(o.normalSine),
+      refinementLevels(o.refinementLevels), slabAxis(o.slabAxis), slabLo(o.slabLo),
+      slabHi(o.slabHi),
       m_quarters(o.m_quarters.exchange(nullptr)) {}
 
 PatchPiece::~PatchPiece() { delete m_quarters.load(); }

@@ -35,9 +35,13 @@ struct ClipHit {
     bool certain; // false: the subdivision bound was reached before the tolerance
 };
 
+// How a box's net is tested against the ray: the projected net's bounding octagon (simple:
+// the reference intersector's), or also its exact convex hull (tighter: fewer boxes).
+enum class HullTest { Octagon, ConvexHull };
+
 // The nearest root in (tMin, tMax) over the nets (all of them, without bounding-box culling).
 std::optional<ClipHit> nearestRoot(const std::vector<const BezierNet*>& nets, const core::Ray& ray,
                                    double tMin, double tMax, double tolerance,
-                                   size_t* boxes = nullptr);
+                                   size_t* boxes = nullptr, HullTest test = HullTest::Octagon);
 
 } // namespace render

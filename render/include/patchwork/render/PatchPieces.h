@@ -36,6 +36,11 @@ struct PatchPiece {
     glm::dvec3 normalAxis{0.0};
     double normalSine = 2.0;
     int refinementLevels = 0; // how many levels of quarters may still be made below
+    // A slab holding the net: slabLo <= slabAxis . P <= slabHi for every control point (the
+    // normal cone's axis, or the corners' diagonals' normal): much thinner than the box for a
+    // flat piece, so rays through the box that miss the piece are dropped at two dot products.
+    glm::dvec3 slabAxis{0.0};
+    double slabLo = 0, slabHi = 0;
 
     bool singleRootFor(const glm::dvec3& d) const;
     bool hasNet() const { return net.points != nullptr; }
