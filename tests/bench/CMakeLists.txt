@@ -2,7 +2,7 @@
 
 
 add_executable(evaluator_bench EvaluatorBench.cpp)
-target_link_libraries(evaluator_bench PRIVATE patchwork_core benchmark::benchmark_main
+target_link_libraries(evaluator_bench PRIVATE patchwork_render benchmark::benchmark_main
                       patchwork_warnings)
 
 # Open CASCADE is an optional peer: when installed, the same binary times Geom_BSplineSurface::D1.

@@ -1,7 +1,10 @@
 // ns per evaluation of point + both partials: de Boor vs basis functions (vs Open CASCADE's
 // Geom_BSplineSurface::D1 when installed), bicubic and degree 5 on an 8 x 8 net with
-// non-uniform knots, for random and for coherent (scan-line) parameters.
+// non-uniform knots, for random and for coherent (scan-line) parameters; and on one Bezier
+// piece of that surface, the scalar Bezier evaluator and the SIMD batch (items = points).
+#include "patchwork/core/BezierPatch.h"
 #include "patchwork/core/Evaluator.h"
+#include "patchwork/render/BezierBatch.h"
 
 #include <benchmark/benchmark.h>
 
@@ -14,6 +17,8 @@
 
 #include <cmath>
 #include <random>
+#include <string>
+#include <tuple>
 #include <vector>
 
 namespace {
@@ -65,7 +70,55 @@ template <core::EvaluatorKind Kind> void BM_Patchwork(benchmark::State& state) {
     state.SetLabel(state.range(1) ? "coherent" : "random");
 }
 
+// A piece from the middle of the surface, as the direct method's Newton iteration sees it.
+core::BezierPatch middlePiece(int degree) {
+    const auto pieces = core::bezierPatches(makeSurface(degree));
+    return pieces[pieces.size() / 2];
+}
+
+void BM_BezierScalar(benchmark::State& state) {
+    const core::BezierPatch piece = middlePiece(static_cast<int>(state.range(0)));
+    const auto st = parameters(state.range(1) != 0);
+    size_t k = 0;
+    for (auto _ : state) {
+        const auto [s, t] = st[k++ % st.size()];
+        benchmark::DoNotOptimize(core::evaluateBezier(piece.view(), s, t));
+    }
+    state.SetItemsProcessed(state.iterations());
+    state.SetLabel(state.range(1) ? "coherent" : "random");
+}
+
+// Batches of `range(2)` points, as a packet of rays' Newton steps would ask for them.
+void BM_BezierBatch(benchmark::State& state) {
+    const core::BezierPatch piece = middlePiece(static_cast<int>(state.range(0)));
+    const auto st = parameters(state.range(1) != 0);
+    const size_t batch = static_cast<size_t>(state.range(2));
+    std::vector<double> s(st.size()), t(st.size());
+    for (size_t k = 0; k < st.size(); ++k)
+        std::tie(s[k], t[k]) = st[k];
+    std::vector<double> out[9];
+    for (auto& o : out)
+        o.resize(batch);
+    const render::PointBatch into{out[0].data(), out[1].data(), out[2].data(),
+                                  out[3].data(), out[4].data(), out[5].data(),
+                                  out[6].data(), out[7].data(), out[8].data()};
+    size_t k = 0;
+    for (auto _ : state) {
+        render::evaluateBezierBatch(piece.view(), s.data() + k, t.data() + k, batch, into);
+        benchmark::DoNotOptimize(out[0].data());
+        k = (k + batch) % (st.size() - batch);
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(batch));
+    state.SetLabel(std::string(state.range(1) ? "coherent " : "random ") +
+                   render::bezierBatchTarget());
+}
+
 } // namespace
+
+BENCHMARK(BM_BezierScalar)->ArgNames({"degree", "coherent"})->ArgsProduct({{3, 5}, {0, 1}});
+BENCHMARK(BM_BezierBatch)
+    ->ArgNames({"degree", "coherent", "batch"})
+    ->ArgsProduct({{3, 5}, {0}, {4, 8, 16, 64}});
 
 BENCHMARK(BM_Patchwork<core::EvaluatorKind::DeBoor>)
     ->ArgNames({"degree", "coherent"})
