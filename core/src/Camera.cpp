@@ -20,14 +20,19 @@ glm::dvec3 Camera::trueUp() const {
 }
 
 Ray Camera::ray(double x, double y, int width, int height) const {
-    const glm::dvec3 f = forward();
-    const glm::dvec3 r = glm::normalize(glm::cross(f, up));
-    const glm::dvec3 u = glm::cross(r, f);
-    const double h = std::tan(glm::radians(fovyDegrees) * 0.5);
-    const double a = static_cast<double>(width) / height;
-    const double sx = (2.0 * x / width - 1.0) * a * h;
-    const double sy = (1.0 - 2.0 * y / height) * h;
-    return {eye, glm::normalize(f + sx * r + sy * u)};
+    return CameraRays(*this, width, height).ray(x, y);
+}
+
+CameraRays::CameraRays(const Camera& camera, int width, int height)
+    : m_eye(camera.eye), m_forward(camera.forward()),
+      m_right(glm::normalize(glm::cross(m_forward, camera.up))),
+      m_up(glm::cross(m_right, m_forward)), m_width(width), m_height(height),
+      m_aspect(static_cast<double>(width) / height), m_h(std::tan(glm::radians(camera.fovyDegrees) * 0.5)) {}
+
+Ray CameraRays::ray(double x, double y) const {
+    const double sx = (2.0 * x / m_width - 1.0) * m_aspect * m_h;
+    const double sy = (1.0 - 2.0 * y / m_height) * m_h;
+    return {m_eye, glm::normalize(m_forward + sx * m_right + sy * m_up)};
 }
 
 glm::dmat4 Camera::viewMatrix() const {

@@ -153,10 +153,9 @@ std::vector<BezierNet> bezierNets(const core::BSplineSurface& surface, double u0
     return nets;
 }
 
-std::optional<ClipHit> nearestRoot(const std::vector<const BezierNet*>& nets, const core::Ray& ray,
+std::optional<ClipHit> nearestRoot(const std::vector<const BezierNet*>& nets, const PlaneRay& frame,
                                    double tMin, double tMax, double tolerance, size_t* boxes,
                                    HullTest test) {
-    const PlaneRay frame(ray);
     // Nets live in one arena per thread, boxes in a heap by their nearest possible distance:
     // no allocation per box.
     thread_local std::vector<glm::dvec4> arena;

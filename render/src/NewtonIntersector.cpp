@@ -176,6 +176,36 @@ bool missesHull(const PatchPiece& piece, const PlaneRay& ray, double tolerance) 
     });
 }
 
+// Where Newton starts on the piece, in its local [0, 1]^2: where the ray meets the slab's
+// middle plane, mapped through the parallelogram of the net's corners (the corners are on the
+// surface). The centre when the ray runs along the plane or the corners are degenerate.
+glm::dvec2 startingPoint(const PatchPiece& piece, const PlaneRay& ray) {
+    constexpr glm::dvec2 kCentre{0.5, 0.5};
+    if (!piece.hasNet())
+        return kCentre;
+    const double along = glm::dot(piece.slabAxis, ray.direction);
+    if (!(std::abs(along) > 1e-3))
+        return kCentre;
+    const double t = (0.5 * (piece.slabLo + piece.slabHi) - glm::dot(piece.slabAxis, ray.origin)) /
+                     along;
+    const glm::dvec3 x = ray.origin + t * ray.direction;
+    const int nu = piece.net.du + 1, nv = piece.net.dv + 1;
+    const glm::dvec3& c00 = piece.net.points[0];
+    const glm::dvec3& c10 = piece.net.points[nu - 1];
+    const glm::dvec3& c01 = piece.net.points[nu * (nv - 1)];
+    const glm::dvec3& c11 = piece.net.points[nu * nv - 1];
+    const glm::dvec3 e1 = 0.5 * ((c10 - c00) + (c11 - c01));
+    const glm::dvec3 e2 = 0.5 * ((c01 - c00) + (c11 - c10));
+    const glm::dvec3 r = x - 0.25 * (c00 + c10 + c01 + c11);
+    const double a = glm::dot(e1, e1), b = glm::dot(e1, e2), c = glm::dot(e2, e2);
+    const double det = a * c - b * b;
+    if (!(det > 1e-12 * a * c))
+        return kCentre;
+    const double p = glm::dot(e1, r), q = glm::dot(e2, r);
+    const double s = 0.5 + (c * p - b * q) / det, w = 0.5 + (a * q - b * p) / det;
+    return {std::clamp(s, 0.02, 0.98), std::clamp(w, 0.02, 0.98)};
+}
+
 // How close (relative to the piece's size) a failed run must have come to the ray to be worth
 // restarting from the quarters.
 constexpr double kNear = 0.25;
@@ -213,7 +243,7 @@ NewtonResult clipSearch(const core::BSplineSurface& surface, core::EvaluatorKind
     for (const BezierNet& net : nets)
         pointers.push_back(&net);
     size_t boxes = 0;
-    const auto hit = nearestRoot(pointers, {ray.origin, ray.direction}, tMin, tMax,
+    const auto hit = nearestRoot(pointers, ray, tMin, tMax,
                                  settings.tolerance, &boxes, HullTest::ConvexHull);
     result.iterations = int(std::min<size_t>(boxes, 1u << 20));
     if (!hit)
@@ -241,8 +271,9 @@ NewtonResult intersectPiece(const core::BSplineSurface& surface, core::Evaluator
         return culled;
     }
     const double pu = piece.u1 - piece.u0, pv = piece.v1 - piece.v0;
+    const glm::dvec2 start = startingPoint(piece, ray);
     NewtonResult result = newtonFrom(surface, evaluator, piece, ray, tMin, tMax, settings,
-                                     piece.u0 + 0.5 * pu, piece.v0 + 0.5 * pv);
+                                     piece.u0 + start.x * pu, piece.v0 + start.y * pv);
     // A root settles the piece when the piece cannot hold a second one along this ray (its
     // normal cone keeps the ray off every tangent plane): then it is the nearest, and when it
     // lies outside (tMin, tMax) there is none inside. Otherwise search the quarters.

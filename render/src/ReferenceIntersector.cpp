@@ -115,7 +115,7 @@ std::optional<ReferenceHit> ReferenceIntersector::nearest(const core::Ray& ray, 
     const double tolerance = std::max(
         m_tolerance, 64 * std::numeric_limits<double>::epsilon() * std::max({a.x, a.y, a.z, m_magnitude}));
     size_t boxes = 0;
-    if (const auto hit = nearestRoot(nets, ray, tMin, tMax, tolerance, &boxes))
+    if (const auto hit = nearestRoot(nets, PlaneRay(ray), tMin, tMax, tolerance, &boxes))
         best = ReferenceHit{hit->t, patches[hit->net], -1, hit->u, hit->v, hit->certain, {}};
     if (stats)
         stats->boxes += boxes;

@@ -32,6 +32,7 @@ bool renderTile(const RenderScene& scene, const RenderJob& job, const core::Ligh
     const ShadingContext ctx{scene, lighting, job.settings.maxReflectionDepth,
                              job.settings.shadows};
     const int W = job.width, H = job.height;
+    const core::CameraRays rays(job.camera, W, H);
     if (pass.blockSize > 1) { // coarse preview: one ray per block, filling the block
         const int b = pass.blockSize;
         for (int by = tile.y; by < tile.y + tile.height; by += b) {
@@ -40,7 +41,7 @@ bool renderTile(const RenderScene& scene, const RenderJob& job, const core::Ligh
             for (int bx = tile.x; bx < tile.x + tile.width; bx += b) {
                 const int bw = std::min(b, tile.x + tile.width - bx);
                 const int bh = std::min(b, tile.y + tile.height - by);
-                const core::Ray ray = job.camera.ray(bx + 0.5 * bw, by + 0.5 * bh, W, H);
+                const core::Ray ray = rays.ray(bx + 0.5 * bw, by + 0.5 * bh);
                 const glm::vec3 c(primarySample(ctx, ray, stats));
                 for (int y = by; y < by + bh; ++y)
                     for (int x = bx; x < bx + bw; ++x)
@@ -56,7 +57,7 @@ bool renderTile(const RenderScene& scene, const RenderJob& job, const core::Ligh
         for (int x = tile.x; x < tile.x + tile.width; ++x)
             for (int s = pass.firstSample; s < pass.firstSample + pass.sampleCount; ++s) {
                 const glm::dvec2 p = samplePosition(x, y, s, n);
-                const core::Ray ray = job.camera.ray(x + p.x, y + p.y, W, H);
+                const core::Ray ray = rays.ray(x + p.x, y + p.y);
                 film.add(x, y, glm::vec3(primarySample(ctx, ray, stats)));
             }
     }

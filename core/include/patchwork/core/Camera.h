@@ -45,6 +45,18 @@ struct Camera {
 
 // A camera looking at the whole box from the front-right, above, with vertical fovy, so the
 // box's bounding sphere fits the view at the given aspect ratio.
+// Primary rays of one image, the camera's frame worked out once (Camera::ray per pixel redoes
+// it): the same arithmetic, so the same rays to the last bit.
+class CameraRays {
+public:
+    CameraRays(const Camera& camera, int width, int height);
+    Ray ray(double x, double y) const;
+
+private:
+    glm::dvec3 m_eye, m_forward, m_right, m_up;
+    double m_width, m_height, m_aspect, m_h;
+};
+
 Camera frameBounds(const Bounds& bounds, double fovyDegrees, double aspect);
 
 } // namespace core

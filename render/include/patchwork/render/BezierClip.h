@@ -6,6 +6,8 @@
 // one (a point within the tolerance of the ray; a Newton polish then pins its distance). The
 // reference intersector is built on it, and the direct method falls back on it where Newton
 // cannot tell.
+#include "patchwork/render/PlaneRay.h"
+
 #include "patchwork/core/BSplineSurface.h"
 #include "patchwork/core/Camera.h"
 
@@ -40,7 +42,7 @@ struct ClipHit {
 enum class HullTest { Octagon, ConvexHull };
 
 // The nearest root in (tMin, tMax) over the nets (all of them, without bounding-box culling).
-std::optional<ClipHit> nearestRoot(const std::vector<const BezierNet*>& nets, const core::Ray& ray,
+std::optional<ClipHit> nearestRoot(const std::vector<const BezierNet*>& nets, const PlaneRay& ray,
                                    double tMin, double tMax, double tolerance,
                                    size_t* boxes = nullptr, HullTest test = HullTest::Octagon);
 
