@@ -152,8 +152,10 @@ RenderWindow::RenderWindow(editor::Document* document, Viewport* viewport, QWidg
     connect(m_flatness, &QDoubleSpinBox::valueChanged, this, subdivisionChanged);
     connect(m_depth, &QSpinBox::valueChanged, this, subdivisionChanged);
 
+    // Edits posted in one turn of the event loop (a drag's moves) start one render; a render
+    // under way is cancelled by the next start, so waiting longer only delays the picture.
     m_liveTimer.setSingleShot(true);
-    m_liveTimer.setInterval(30);
+    m_liveTimer.setInterval(0);
     connect(&m_liveTimer, &QTimer::timeout, this, &RenderWindow::startRender);
     auto edited = [this] {
         if (m_live->isChecked() && isVisible())
