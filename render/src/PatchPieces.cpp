@@ -10,11 +10,18 @@
 
 namespace render {
 
-// Four quarters and the nets they point into, allocated together.
+namespace {
+std::atomic<int64_t> g_refinementBytes{0};
+} // namespace
+
+// Four quarters and the nets they point into, allocated together; counted against
+// kRefinementCacheBytes while alive.
 struct PieceQuarters {
     PatchPiece piece[4];
     std::vector<glm::dvec3> points;
     std::vector<double> weights;
+    int64_t bytes = 0;
+    ~PieceQuarters() { g_refinementBytes.fetch_sub(bytes, std::memory_order_relaxed); }
 };
 
 namespace {
@@ -224,10 +231,18 @@ const PatchPiece* PatchPiece::quarters() const {
         return made->piece;
     if (refinementLevels <= 0 || !hasNet())
         return nullptr;
+    const int n = net.count();
+    const int64_t bytes = int64_t(sizeof(PieceQuarters)) +
+                          4 * int64_t(n) * int64_t(sizeof(glm::dvec3) + (net.weights ? 8 : 0));
+    if (g_refinementBytes.fetch_add(bytes, std::memory_order_relaxed) + bytes >
+        int64_t(kRefinementCacheBytes)) {
+        g_refinementBytes.fetch_sub(bytes, std::memory_order_relaxed);
+        return nullptr;
+    }
     // Made outside any lock; when two threads race, one set is kept and the other dropped.
     auto made = std::make_unique<PieceQuarters>();
+    made->bytes = bytes;
     const std::array<OwnedNet, 4> nets = quarterNets(net);
-    const int n = net.count();
     made->points.reserve(4 * size_t(n));
     for (const OwnedNet& q : nets) {
         made->points.insert(made->points.end(), q.points.begin(), q.points.end());
@@ -320,6 +335,10 @@ PatchPieces wholePatchPiece(const core::BSplineSurface& surface) {
         piece.net = {du, dv, out.points.data(), out.weights.empty() ? nullptr : out.weights.data()};
     out.pieces.push_back(std::move(piece));
     return out;
+}
+
+size_t refinementCacheBytes() {
+    return size_t(std::max<int64_t>(0, g_refinementBytes.load(std::memory_order_relaxed)));
 }
 
 size_t refinementCount(const PatchPieces& pieces) {

@@ -83,6 +83,11 @@ void BM_Render(benchmark::State& state) {
         state.SetIterationTime(r.stats.seconds);
     }
     state.counters["Mrays_per_s"] = rays / seconds * 1e-6;
+    // Patch pieces' memory once the frames have made the refinement they need.
+    double pieceBytes = 0;
+    for (const auto& g : rs.patchGeometry())
+        pieceBytes += g ? double(g->pieces.memoryBytes()) : 0;
+    state.counters["pieces_MB"] = pieceBytes / (1 << 20);
     state.SetLabel(label(index, method));
 }
 

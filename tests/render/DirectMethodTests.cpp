@@ -139,6 +139,30 @@ TEST(Newton, ConvergesOnAPlaneAndReportsMisses) {
     EXPECT_TRUE(p.failed || p.culled);
 }
 
+TEST(PatchPieces, RefinementIsMadeOnFirstUseWithinTheCacheAndFreedWithItsScene) {
+    const auto scene = loadScene("bezier-vase.s3d");
+    const size_t before = refinementCacheBytes();
+    {
+        const RenderScene rs(scene, GeometrySettings{});
+        EXPECT_EQ(refinementCacheBytes(), before) << "nothing is refined before a ray needs it";
+        size_t made = 0;
+        for (const auto& g : rs.patchGeometry())
+            made += refinementCount(g->pieces);
+        EXPECT_EQ(made, 0u);
+        RayStats stats;
+        const core::Camera camera = scene->effectiveCamera(4.0 / 3.0);
+        for (int y = 0; y < 60; ++y)
+            for (int x = 0; x < 80; ++x)
+                rs.intersect(camera.ray(x + 0.5, y + 0.5, 80, 60), 0, 1e30, stats);
+        for (const auto& g : rs.patchGeometry())
+            made += refinementCount(g->pieces);
+        EXPECT_GT(made, 0u);
+        EXPECT_GT(refinementCacheBytes(), before);
+        EXPECT_LE(refinementCacheBytes(), kRefinementCacheBytes);
+    }
+    EXPECT_EQ(refinementCacheBytes(), before);
+}
+
 TEST(RenderScene, ReusesGeometryOfUnchangedPatchesOnly) {
     auto scene = std::make_shared<core::Scene>(*loadScene("32-patches.s3d"));
     for (Method method : {Method::Direct, Method::Tessellated}) {

@@ -88,17 +88,23 @@ TEST(BlockingRender, EveryPixelGetsExactlyTheRequestedSamples) {
 }
 
 TEST(BlockingRender, OneAndTwoThreadsGiveIdenticalImages) {
-    const auto scene = loadScene("two-patches.s3d");
-    for (Method method : {Method::Direct, Method::Tessellated}) {
-        GeometrySettings g;
-        g.method = method;
-        const RenderScene rs(scene, g);
-        RenderJob job = smallJob(*scene, 2);
-        job.settings.threads = 1;
-        const RenderResult one = renderBlocking(rs, job);
-        job.settings.threads = 2;
-        const RenderResult two = renderBlocking(rs, job);
-        EXPECT_TRUE(sameFilm(one.film, two.film)) << toString(method);
+    for (const char* name : {"two-patches.s3d", "bezier-vase.s3d"}) {
+        const auto scene = loadScene(name);
+        for (Method method : {Method::Direct, Method::Tessellated}) {
+            GeometrySettings g;
+            g.method = method;
+            RenderJob job = smallJob(*scene, 2);
+            // Fresh scenes: the direct method's refinement is made during the frame, by
+            // whichever thread needs it first.
+            job.settings.threads = 1;
+            const RenderResult one = renderBlocking(RenderScene(scene, g), job);
+            job.settings.threads = 2;
+            const RenderScene shared(scene, g);
+            const RenderResult two = renderBlocking(shared, job);
+            EXPECT_TRUE(sameFilm(one.film, two.film)) << name << " " << toString(method);
+            // A second frame finds the refinement made: the same image.
+            EXPECT_TRUE(sameFilm(two.film, renderBlocking(shared, job).film)) << name;
+        }
     }
 }
 

@@ -45,7 +45,7 @@ struct PatchPiece {
     bool singleRootFor(const glm::dvec3& d) const;
     bool hasNet() const { return net.points != nullptr; }
     // The four quarters (u fastest), made on first use by any thread and kept; null when
-    // refinementLevels is 0 or the piece has no net.
+    // refinementLevels is 0, the piece has no net or kRefinementCacheBytes is spent.
     const PatchPiece* quarters() const;
     bool quartersMade() const { return m_quarters.load(std::memory_order_acquire) != nullptr; }
 
@@ -81,6 +81,9 @@ PatchPieces subdividePatch(const core::BSplineSurface& surface,
 // The whole patch as one piece (its bounds and normal cone; its net when it is one Bezier
 // patch), without refinement.
 PatchPieces wholePatchPiece(const core::BSplineSurface& surface);
+
+// Bytes of refinement made on first use and alive now, all scenes of the process.
+size_t refinementCacheBytes();
 
 // Quarters made so far below the boxes, all levels.
 size_t refinementCount(const PatchPieces& pieces);

@@ -5,6 +5,7 @@
 #include "patchwork/core/Evaluator.h"
 #include "patchwork/core/Scene.h"
 
+#include <cstddef>
 #include <optional>
 #include <string_view>
 
@@ -34,7 +35,7 @@ struct SubdivisionSettings {
     int maxDepth = 4;      // depth 1 is the first split into four
     // Below each box, quarters to this many more levels, tried only where Newton fails in the
     // box or meets the surface at a grazing angle (where the flatness test was not enough).
-    int refinementLevels = 3;
+    int refinementLevels = 6; // made on first use, within kRefinementCacheBytes
     bool operator==(const SubdivisionSettings&) const = default;
 };
 
@@ -54,6 +55,11 @@ struct RenderSettings {
     int maxReflectionDepth = 4;
     bool shadows = true;
 };
+
+// Memory the direct method may spend, process-wide, on refinement made on first use (the
+// quarters below its boxes). Past it, rays fall back on subdivision: as exact, slower. Under
+// it, which quarters exist never depends on thread timing, so neither do images.
+inline constexpr size_t kRefinementCacheBytes = size_t(256) << 20;
 
 // Image size when nothing else decides it (the CLI without --size).
 inline constexpr int kDefaultWidth = 800;
