@@ -4,6 +4,8 @@
 
 #include "HullTests.h"
 
+#include "patchwork/core/BezierEvaluation.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -14,12 +16,16 @@ namespace render {
 
 PlaneRay::PlaneRay(const core::Ray& ray) : origin(ray.origin), direction(ray.direction) {
     const glm::dvec3& d = direction;
-    // Any unit vector orthogonal to d: drop the smallest component's axis.
-    n1 = std::abs(d.x) > std::abs(d.y) ? glm::normalize(glm::dvec3(d.z, 0, -d.x))
-                                       : glm::normalize(glm::dvec3(0, d.z, -d.y));
-    n2 = glm::normalize(glm::cross(d, n1));
+    // Any unit vector orthogonal to d: drop the smallest component's axis. Then d x n1 is unit
+    // already (both unit and orthogonal).
+    if (std::abs(d.x) > std::abs(d.y))
+        n1 = glm::dvec3(d.z, 0, -d.x) / std::sqrt(d.z * d.z + d.x * d.x);
+    else
+        n1 = glm::dvec3(0, d.z, -d.y) / std::sqrt(d.z * d.z + d.y * d.y);
+    n2 = glm::cross(d, n1);
     d1 = -glm::dot(n1, origin);
     d2 = -glm::dot(n2, origin);
+    inverseDirection = 1.0 / d;
 }
 
 namespace {
@@ -30,80 +36,48 @@ bool usesNet(const PatchPiece& piece, core::EvaluatorKind evaluator) {
     return piece.hasNet() && evaluator == core::EvaluatorKind::DeBoor;
 }
 
-// Point and partials (in the surface's parameters) at (u, v).
-struct PieceEvaluator {
-    const core::BSplineSurface& surface;
-    core::EvaluatorKind kind;
-    const PatchPiece& piece;
-    bool net;
-    double pu, pv;
-    PieceEvaluator(const core::BSplineSurface& s, core::EvaluatorKind k, const PatchPiece& p)
-        : surface(s), kind(k), piece(p), net(usesNet(p, k)), pu(p.u1 - p.u0), pv(p.v1 - p.v0) {}
-    core::SurfacePoint operator()(double u, double v) const {
-        if (!net)
-            return core::evaluate(kind, surface, u, v);
-        core::SurfacePoint sp =
-            core::evaluateBezier(piece.net, (u - piece.u0) / pu, (v - piece.v0) / pv);
-        sp.du /= pu;
-        sp.dv /= pv;
-        return sp;
-    }
+// F = (f1, f2), the signed distances of S(u, v) from the ray's two planes, and its Jacobian
+// with respect to the surface's (u, v).
+struct Residual {
+    double f1, f2, j11, j12, j21, j22;
 };
 
-} // namespace
-
-NewtonResult newtonFrom(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
-                        const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
-                        const NewtonSettings& settings, double u, double v) {
-    NewtonResult result;
-    const PieceEvaluator evaluate(surface, evaluator, piece);
-    // Where iterates may go: a Bezier net is the surface only over its piece; the whole
-    // surface may be followed over its domain.
-    double du0, du1, dv0, dv1;
-    if (evaluate.net) {
-        du0 = piece.u0;
-        du1 = piece.u1;
-        dv0 = piece.v0;
-        dv1 = piece.v1;
-    } else {
-        std::tie(du0, du1) = surface.domain(core::ParamDir::U);
-        std::tie(dv0, dv1) = surface.domain(core::ParamDir::V);
-    }
-    const double pu = evaluate.pu, pv = evaluate.pv;
+// Newton's iteration on F from (u, v), iterates kept in [lo, hi]. On success result.u, v hold
+// the root (result.point is left to the caller); returns false on failure (result.failed).
+template <class Evaluate>
+bool iterate(Evaluate&& evaluate, const PatchPiece& piece, double lo[2], double hi[2],
+             const NewtonSettings& settings, double u, double v, NewtonResult& result) {
+    const double pu = piece.u1 - piece.u0, pv = piece.v1 - piece.v0;
     double previousError = INFINITY;
     bool perturbed = false;
     bool wasOutside = false;
     for (;;) {
         if (result.iterations == settings.maxIterations) {
             result.failed = true;
-            return result;
+            return false;
         }
         ++result.iterations;
-        const core::SurfacePoint sp = evaluate(u, v);
-        const double f1 = glm::dot(ray.n1, sp.position) + ray.d1;
-        const double f2 = glm::dot(ray.n2, sp.position) + ray.d2;
-        const double error = std::sqrt(f1 * f1 + f2 * f2);
+        const Residual r = evaluate(u, v);
+        const double error = std::sqrt(r.f1 * r.f1 + r.f2 * r.f2);
         result.closest = std::min(result.closest, error);
         if (error < settings.tolerance) {
-            result.point = sp;
             result.u = u;
             result.v = v;
-            break;
+            return true;
         }
         if (error > previousError) { // diverging
             result.failed = true;
-            return result;
+            return false;
         }
         previousError = error;
-        const double j11 = glm::dot(ray.n1, sp.du), j12 = glm::dot(ray.n1, sp.dv);
-        const double j21 = glm::dot(ray.n2, sp.du), j22 = glm::dot(ray.n2, sp.dv);
-        const double det = j11 * j22 - j12 * j21;
-        const double scale = (std::abs(j11) + std::abs(j22)) * (std::abs(j12) + std::abs(j21)) +
-                             j11 * j11 + j22 * j22;
+        const double det = r.j11 * r.j22 - r.j12 * r.j21;
+        const double scale = (std::abs(r.j11) + std::abs(r.j22)) *
+                                 (std::abs(r.j12) + std::abs(r.j21)) +
+                             r.j11 * r.j11 + r.j22 * r.j22;
         if (!(std::abs(det) > 1e-14 * scale)) {
             if (perturbed) {
                 result.failed = true;
-                return result;
+                return false;
             }
             // Singular (a pole, a collapsed edge): move a little off the degenerate spot, into
             // the piece (a step towards its edge would be clamped straight back), once.
@@ -113,31 +87,112 @@ NewtonResult newtonFrom(const core::BSplineSurface& surface, core::EvaluatorKind
             previousError = INFINITY;
             continue;
         }
-        u -= (j22 * f1 - j12 * f2) / det;
-        v -= (j11 * f2 - j21 * f1) / det;
+        u -= (r.j22 * r.f1 - r.j12 * r.f2) / det;
+        v -= (r.j11 * r.f2 - r.j21 * r.f1) / det;
         if (!std::isfinite(u) || !std::isfinite(v)) {
             result.failed = true;
-            return result;
+            return false;
         }
-        // A step past the domain edge is pulled back onto it: near an edge the linearisation
-        // often overshoots although the root is inside. Pulled back twice in a row means the
-        // root lies outside the patch: the ray leaves the domain, a failure.
-        const double cu = std::clamp(u, du0, du1), cv = std::clamp(v, dv0, dv1);
+        // A step past the edge is pulled back onto it: near an edge the linearisation often
+        // overshoots although the root is inside. Pulled back twice in a row means the root
+        // lies outside: the ray leaves the region, a failure.
+        const double cu = std::clamp(u, lo[0], hi[0]), cv = std::clamp(v, lo[1], hi[1]);
         const bool outside = cu != u || cv != v;
         if (outside && wasOutside) {
             result.failed = true;
-            return result;
+            return false;
         }
         wasOutside = outside;
         u = cu;
         v = cv;
     }
-    const double mu = settings.pieceMargin * pu, mv = settings.pieceMargin * pv;
-    if (u < piece.u0 - mu || u > piece.u1 + mu || v < piece.v0 - mv || v > piece.v1 + mv)
-        return result; // converged onto a neighbour's part: that piece reports it
+}
+
+// A root counts for the piece only inside it (with the margin); then its distance and range.
+void finish(const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
+            const NewtonSettings& settings, NewtonResult& result) {
+    const double mu = settings.pieceMargin * (piece.u1 - piece.u0);
+    const double mv = settings.pieceMargin * (piece.v1 - piece.v0);
+    if (result.u < piece.u0 - mu || result.u > piece.u1 + mu || result.v < piece.v0 - mv ||
+        result.v > piece.v1 + mv)
+        return; // converged onto a neighbour's part: that piece reports it
     result.converged = true;
     result.t = glm::dot(result.point.position - ray.origin, ray.direction);
     result.hit = result.t > tMin && result.t < tMax;
+}
+
+// The piece's net seen along the ray: (f1, f2) of each control point. Newton runs on it in
+// two dimensions (the projection is affine, so it commutes with the rational combination),
+// and the hull test reads it.
+struct ProjectedNet {
+    static constexpr int kInline = 64;
+    glm::dvec2 inlinePoints[kInline];
+    std::vector<glm::dvec2> more;
+    const glm::dvec2* points = inlinePoints;
+    ProjectedNet(const PatchPiece& piece, const PlaneRay& ray) {
+        glm::dvec2* out = inlinePoints;
+        if (piece.hullSize > kInline) {
+            more.resize(size_t(piece.hullSize));
+            out = more.data();
+            points = out;
+        }
+        for (int k = 0; k < piece.hullSize; ++k)
+            out[k] = {glm::dot(ray.n1, piece.hull[k]) + ray.d1,
+                      glm::dot(ray.n2, piece.hull[k]) + ray.d2};
+    }
+};
+
+// Newton on the projected net (the piece has a net and the fast evaluator is chosen).
+NewtonResult newtonOnNet(const PatchPiece& piece, const ProjectedNet& projected,
+                         const PlaneRay& ray, double tMin, double tMax,
+                         const NewtonSettings& settings, double u, double v) {
+    NewtonResult result;
+    const double pu = piece.u1 - piece.u0, pv = piece.v1 - piece.v0;
+    const int du = piece.net.du, dv = piece.net.dv;
+    auto evaluate = [&](double uu, double vv) {
+        const auto p = core::bezier::evaluateAny(du, dv, projected.points, piece.net.weights,
+                                                 (uu - piece.u0) / pu, (vv - piece.v0) / pv);
+        return Residual{p.position.x, p.position.y, p.ds.x / pu,
+                        p.dt.x / pv,  p.ds.y / pu,      p.dt.y / pv};
+    };
+    double lo[2] = {piece.u0, piece.v0}, hi[2] = {piece.u1, piece.v1};
+    if (!iterate(evaluate, piece, lo, hi, settings, u, v, result))
+        return result;
+    core::SurfacePoint sp =
+        core::evaluateBezier(piece.net, (result.u - piece.u0) / pu, (result.v - piece.v0) / pv);
+    sp.du /= pu;
+    sp.dv /= pv;
+    result.point = sp;
+    finish(piece, ray, tMin, tMax, settings, result);
+    return result;
+}
+
+} // namespace
+
+NewtonResult newtonFrom(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
+                        const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
+                        const NewtonSettings& settings, double u, double v) {
+    if (usesNet(piece, evaluator))
+        return newtonOnNet(piece, ProjectedNet(piece, ray), ray, tMin, tMax, settings, u, v);
+    NewtonResult result;
+    core::SurfacePoint sp{};
+    auto evaluate = [&](double uu, double vv) {
+        sp = core::evaluate(evaluator, surface, uu, vv);
+        return Residual{glm::dot(ray.n1, sp.position) + ray.d1,
+                        glm::dot(ray.n2, sp.position) + ray.d2,
+                        glm::dot(ray.n1, sp.du),
+                        glm::dot(ray.n1, sp.dv),
+                        glm::dot(ray.n2, sp.du),
+                        glm::dot(ray.n2, sp.dv)};
+    };
+    // The whole surface may be followed over its domain.
+    const auto [u0, u1] = surface.domain(core::ParamDir::U);
+    const auto [v0, v1] = surface.domain(core::ParamDir::V);
+    double lo[2] = {u0, v0}, hi[2] = {u1, v1};
+    if (!iterate(evaluate, piece, lo, hi, settings, u, v, result))
+        return result;
+    result.point = sp; // the last evaluation was at the root
+    finish(piece, ray, tMin, tMax, settings, result);
     return result;
 }
 
@@ -148,10 +203,10 @@ namespace {
 bool missesBoxOrSlab(const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
                      double tolerance) {
     double lo = tMin, hi = tMax;
-    auto clip = [&](double origin, double direction, double a, double b) {
+    auto clip = [&](double origin, double direction, double inverse, double a, double b) {
         if (direction == 0)
             return origin >= a && origin <= b;
-        double t0 = (a - origin) / direction, t1 = (b - origin) / direction;
+        double t0 = (a - origin) * inverse, t1 = (b - origin) * inverse;
         if (t0 > t1)
             std::swap(t0, t1);
         lo = std::max(lo, t0);
@@ -159,19 +214,21 @@ bool missesBoxOrSlab(const PatchPiece& piece, const PlaneRay& ray, double tMin, 
         return lo <= hi;
     };
     for (int c = 0; c < 3; ++c)
-        if (!clip(ray.origin[c], ray.direction[c], piece.bounds.lo[c] - tolerance,
+        if (!clip(ray.origin[c], ray.direction[c], ray.inverseDirection[c],
+                  piece.bounds.lo[c] - tolerance,
                   piece.bounds.hi[c] + tolerance))
             return true;
-    return !clip(glm::dot(piece.slabAxis, ray.origin), glm::dot(piece.slabAxis, ray.direction),
+    const double along = glm::dot(piece.slabAxis, ray.direction);
+    return !clip(glm::dot(piece.slabAxis, ray.origin), along, 1.0 / along,
                  piece.slabLo - tolerance, piece.slabHi + tolerance);
 }
 
 // True when the convex hull of the control net, seen along the ray, leaves the ray out: then
 // so does the surface piece.
-bool missesHull(const PatchPiece& piece, const PlaneRay& ray, double tolerance) {
-    return hullMissesRay(piece.hullSize, [&](int k, double& x, double& y, double& near) {
-        x = glm::dot(ray.n1, piece.hull[k]) + ray.d1;
-        y = glm::dot(ray.n2, piece.hull[k]) + ray.d2;
+bool missesHull(int count, const glm::dvec2* projected, double tolerance) {
+    return hullMissesRay(count, [&](int k, double& x, double& y, double& near) {
+        x = projected[k].x;
+        y = projected[k].y;
         near = tolerance;
     });
 }
@@ -263,17 +320,22 @@ NewtonResult clipSearch(const core::BSplineSurface& surface, core::EvaluatorKind
 NewtonResult intersectPiece(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
                             const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
                             const NewtonSettings& settings) {
-    if (piece.hullSize > 0 &&
-        (missesBoxOrSlab(piece, ray, tMin, tMax, settings.tolerance) ||
-         missesHull(piece, ray, settings.tolerance))) {
-        NewtonResult culled;
-        culled.culled = true;
+    NewtonResult culled;
+    culled.culled = true;
+    if (piece.hullSize > 0 && missesBoxOrSlab(piece, ray, tMin, tMax, settings.tolerance))
         return culled;
-    }
-    const double pu = piece.u1 - piece.u0, pv = piece.v1 - piece.v0;
+    const ProjectedNet projected(piece, ray); // (f1, f2) of the hull's points
+    if (piece.hullSize > 0 && missesHull(piece.hullSize, projected.points, settings.tolerance))
+        return culled;
+    const bool onNet = usesNet(piece, evaluator);
+    auto runFrom = [&](double s, double t) {
+        const double u = piece.u0 + s * (piece.u1 - piece.u0);
+        const double v = piece.v0 + t * (piece.v1 - piece.v0);
+        return onNet ? newtonOnNet(piece, projected, ray, tMin, tMax, settings, u, v)
+                     : newtonFrom(surface, evaluator, piece, ray, tMin, tMax, settings, u, v);
+    };
     const glm::dvec2 start = startingPoint(piece, ray);
-    NewtonResult result = newtonFrom(surface, evaluator, piece, ray, tMin, tMax, settings,
-                                     piece.u0 + start.x * pu, piece.v0 + start.y * pv);
+    NewtonResult result = runFrom(start.x, start.y);
     // A root settles the piece when the piece cannot hold a second one along this ray (its
     // normal cone keeps the ray off every tangent plane): then it is the nearest, and when it
     // lies outside (tMin, tMax) there is none inside. Otherwise search the quarters.
@@ -304,8 +366,7 @@ NewtonResult intersectPiece(const core::BSplineSurface& surface, core::Evaluator
         // close to the ray (most failing runs are rays that just miss: they stay far).
         if (result.closest < kNear * glm::length(piece.bounds.extent()))
             for (const auto& q : kQuarter)
-                keepNearest(newtonFrom(surface, evaluator, piece, ray, tMin, tMax, settings,
-                                       piece.u0 + q[0] * pu, piece.v0 + q[1] * pv));
+                keepNearest(runFrom(q[0], q[1]));
         // Newton cannot prove there is no nearer root here, nor that a ray through the hull
         // misses the surface: subdivision can. It runs where the piece may hold a second root
         // nearer than the one found, or where no root was found although the hull is hit.

@@ -11,6 +11,7 @@ struct PlaneRay {
     glm::dvec3 origin, direction; // direction unit length
     glm::dvec3 n1, n2;            // unit, orthogonal to each other and to direction
     double d1, d2;                // plane offsets: N.x + d = 0 on the ray
+    glm::dvec3 inverseDirection;  // 1 / direction per component (inf where it is 0)
     explicit PlaneRay(const core::Ray& ray);
 };
 
