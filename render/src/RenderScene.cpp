@@ -4,9 +4,11 @@
 
 #include <glm/geometric.hpp>
 
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <new>
 #include <stdexcept>
 
 namespace render {
@@ -42,19 +44,28 @@ struct GeometryRecord {
     float boxPadding = 0;
 };
 
-// Embree hands our callbacks this context; the double-precision ray and the best patch hit
-// live beside Embree's single-precision ray.
+// Embree hands our callbacks this context; the double-precision rays and the best patch hits
+// live beside Embree's single-precision rays, one entry per lane (one for single rays).
 struct TraceContext {
     RTCIntersectContext embree; // must stay the first member
-    const PlaneRay* ray;
+    const PlaneRay* rays;
     RayStats* stats;
-    double bestT;
-    NewtonResult best;
+    double* bestT;
+    NewtonResult* best;
+    unsigned width; // lanes: 1, or the packet's size
 
-    TraceContext(const PlaneRay& planes, RayStats& rayStats, double tMax)
-        : ray(&planes), stats(&rayStats), bestT(tMax) {
+    TraceContext(const PlaneRay* planes, RayStats& rayStats, double* bestTs, NewtonResult* bests,
+                 unsigned lanes)
+        : rays(planes), stats(&rayStats), bestT(bestTs), best(bests), width(lanes) {
         rtcInitIntersectContext(&embree);
-        ++stats->rays;
+        if (lanes > 1)
+            embree.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    }
+    // Embree calls packet queries' callbacks with the packet's width and a mask.
+    unsigned lane(unsigned i, unsigned n) const {
+        assert(width == 1 ? n == 1 : n == width);
+        (void)n;
+        return width == 1 ? 0 : i;
     }
 };
 
@@ -78,48 +89,59 @@ void pieceBounds(const RTCBoundsFunctionArguments* args) {
     o->upper_z = hi(b.hi.z);
 }
 
-NewtonResult newtonOn(const GeometryRecord& g, unsigned primID, TraceContext& ctx, double tMin,
-                      double tMax, bool anyHit = false) {
+NewtonResult newtonOn(const GeometryRecord& g, unsigned primID, const PlaneRay& ray,
+                      RayStats& stats, double tMin, double tMax, bool anyHit = false) {
     NewtonSettings settings = *g.newton;
     settings.anyHit = anyHit;
-    const NewtonResult r = intersectPiece(*g.surface, g.evaluator, g.pieces->pieces[primID], *ctx.ray,
-                                          tMin, tMax, settings);
-    ++ctx.stats->newtonCalls;
-    ctx.stats->newtonIterations += static_cast<uint64_t>(r.iterations);
-    ctx.stats->newtonFailures += r.failed ? 1 : 0;
+    const NewtonResult r =
+        intersectPiece(*g.surface, g.evaluator, g.pieces->pieces[primID], ray, tMin, tMax, settings);
+    ++stats.newtonCalls;
+    stats.newtonIterations += static_cast<uint64_t>(r.iterations);
+    stats.newtonFailures += r.failed ? 1 : 0;
     return r;
 }
 
 void pieceIntersect(const RTCIntersectFunctionNArguments* args) {
-    if (!args->valid[0])
-        return;
     const auto* g = static_cast<const GeometryRecord*>(args->geometryUserPtr);
     auto& ctx = *reinterpret_cast<TraceContext*>(args->context);
-    auto* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
-    const double tMax = std::min(ctx.bestT, static_cast<double>(rh->ray.tfar));
-    const NewtonResult r = newtonOn(*g, args->primID, ctx, rh->ray.tnear, tMax);
-    if (!r.hit)
-        return;
-    ctx.bestT = r.t;
-    ctx.best = r;
-    rh->ray.tfar = static_cast<float>(r.t);
-    rh->hit.u = static_cast<float>(r.u);
-    rh->hit.v = static_cast<float>(r.v);
-    rh->hit.Ng_x = rh->hit.Ng_y = 0;
-    rh->hit.Ng_z = 1;
-    rh->hit.primID = args->primID;
-    rh->hit.geomID = args->geomID;
-    rh->hit.instID[0] = args->context->instID[0];
+    RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
+    RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (!args->valid[i])
+            continue;
+        const unsigned lane = ctx.lane(i, args->N);
+        float& tfar = RTCRayN_tfar(ray, args->N, i);
+        const double tMax = std::min(ctx.bestT[lane], static_cast<double>(tfar));
+        const NewtonResult r = newtonOn(*g, args->primID, ctx.rays[lane], *ctx.stats,
+                                        RTCRayN_tnear(ray, args->N, i), tMax);
+        if (!r.hit)
+            continue;
+        ctx.bestT[lane] = r.t;
+        ctx.best[lane] = r;
+        tfar = static_cast<float>(r.t);
+        RTCHitN_u(hit, args->N, i) = static_cast<float>(r.u);
+        RTCHitN_v(hit, args->N, i) = static_cast<float>(r.v);
+        RTCHitN_Ng_x(hit, args->N, i) = RTCHitN_Ng_y(hit, args->N, i) = 0;
+        RTCHitN_Ng_z(hit, args->N, i) = 1;
+        RTCHitN_primID(hit, args->N, i) = args->primID;
+        RTCHitN_geomID(hit, args->N, i) = args->geomID;
+        RTCHitN_instID(hit, args->N, i, 0) = args->context->instID[0];
+    }
 }
 
 void pieceOccluded(const RTCOccludedFunctionNArguments* args) {
-    if (!args->valid[0])
-        return;
     const auto* g = static_cast<const GeometryRecord*>(args->geometryUserPtr);
     auto& ctx = *reinterpret_cast<TraceContext*>(args->context);
-    auto* ray = reinterpret_cast<RTCRay*>(args->ray);
-    if (newtonOn(*g, args->primID, ctx, ray->tnear, ray->tfar, /*anyHit=*/true).hit)
-        ray->tfar = -std::numeric_limits<float>::infinity();
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (!args->valid[i])
+            continue;
+        const unsigned lane = ctx.lane(i, args->N);
+        float& tfar = RTCRayN_tfar(args->ray, args->N, i);
+        if (newtonOn(*g, args->primID, ctx.rays[lane], *ctx.stats,
+                     RTCRayN_tnear(args->ray, args->N, i), tfar, /*anyHit=*/true)
+                .hit)
+            tfar = -std::numeric_limits<float>::infinity();
+    }
 }
 
 void fillRay(RTCRay& r, const core::Ray& ray, double tMin, double tMax) {
@@ -338,7 +360,10 @@ std::optional<Hit> RenderScene::intersect(const core::Ray& ray, double tMin, dou
     if (m_reference)
         return referenceHit(ray, tMin, tMax, stats);
     const PlaneRay planes(ray);
-    TraceContext ctx(planes, stats, tMax);
+    double bestT = tMax;
+    NewtonResult best;
+    TraceContext ctx(&planes, stats, &bestT, &best, 1);
+    ++stats.rays;
     RTCRayHit rh;
     fillRay(rh.ray, ray, tMin, tMax);
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
@@ -346,14 +371,67 @@ std::optional<Hit> RenderScene::intersect(const core::Ray& ray, double tMin, dou
     rtcIntersect1(m_embree->scene, &ctx.embree, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
         return std::nullopt;
+    return hitFrom(ray, rh.hit.geomID, rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v, best);
+}
 
-    const GeometryRecord& g = *m_embree->records[rh.hit.geomID];
+void RenderScene::intersectPacket(const core::Ray* rays, int count, double tMin, double tMax,
+                                  std::optional<Hit>* hits, RayStats& stats) const {
+    assert(count >= 0 && count <= kPacketSize);
+    if (m_reference || count == 1) {
+        for (int k = 0; k < count; ++k)
+            hits[k] = intersect(rays[k], tMin, tMax, stats);
+        return;
+    }
+    static_assert(kPacketSize == 8, "the packet is Embree's RTCRayHit8");
+    alignas(32) int valid[8];
+    alignas(32) RTCRayHit8 rh;
+    // PlaneRay has no default constructor: the planes live in raw storage, built per lane.
+    alignas(PlaneRay) unsigned char storage[8 * sizeof(PlaneRay)];
+    auto* planes = reinterpret_cast<PlaneRay*>(storage);
+    double bestT[8];
+    NewtonResult best[8];
+    for (int k = 0; k < 8; ++k) {
+        const core::Ray& ray = rays[k < count ? k : 0];
+        new (&planes[k]) PlaneRay(ray);
+        bestT[k] = tMax;
+        valid[k] = k < count ? -1 : 0;
+        RTCRay single;
+        fillRay(single, ray, tMin, tMax);
+        rh.ray.org_x[k] = single.org_x;
+        rh.ray.org_y[k] = single.org_y;
+        rh.ray.org_z[k] = single.org_z;
+        rh.ray.dir_x[k] = single.dir_x;
+        rh.ray.dir_y[k] = single.dir_y;
+        rh.ray.dir_z[k] = single.dir_z;
+        rh.ray.tnear[k] = single.tnear;
+        rh.ray.tfar[k] = single.tfar;
+        rh.ray.time[k] = 0;
+        rh.ray.mask[k] = 0xFFFFFFFF;
+        rh.ray.id[k] = unsigned(k);
+        rh.ray.flags[k] = 0;
+        rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
+    stats.rays += uint64_t(count);
+    TraceContext ctx(planes, stats, bestT, best, 8);
+    rtcIntersect8(valid, m_embree->scene, &ctx.embree, &rh);
+    for (int k = 0; k < count; ++k)
+        hits[k] = rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID
+                      ? std::nullopt
+                      : hitFrom(rays[k], rh.hit.geomID[k], rh.hit.primID[k], rh.ray.tfar[k],
+                                rh.hit.u[k], rh.hit.v[k], best[k]);
+}
+
+std::optional<Hit> RenderScene::hitFrom(const core::Ray& ray, unsigned geomID, unsigned primID,
+                                        float tfar, float bu, float bv,
+                                        const NewtonResult& best) const {
+    const GeometryRecord& g = *m_embree->records[geomID];
     Hit hit{};
     hit.patchIndex = g.patchIndex;
     hit.meshIndex = g.meshIndex;
     hit.material = g.material;
     if (g.kind == GeometryRecord::Kind::PatchPieces) {
-        const NewtonResult& r = ctx.best;
+        const NewtonResult& r = best;
         hit.t = r.t;
         hit.u = r.u;
         hit.v = r.v;
@@ -363,14 +441,14 @@ std::optional<Hit> RenderScene::intersect(const core::Ray& ray, double tMin, dou
         return hit;
     }
     // Triangles: Embree's (u, v) are the barycentric weights of the second and third vertex.
-    const uint32_t* tri = &g.indices[3 * rh.hit.primID];
+    const uint32_t* tri = &g.indices[3 * primID];
     const glm::dvec3& p0 = g.positions[tri[0]];
     const glm::dvec3& p1 = g.positions[tri[1]];
     const glm::dvec3& p2 = g.positions[tri[2]];
     // Embree works in float: its t is off by about 6e-8 t, which from a far camera exceeds
     // any offset for secondary rays (acne). The hit again in double, on the triangle found.
-    double b1 = rh.hit.u, b2 = rh.hit.v;
-    hit.t = rh.ray.tfar;
+    double b1 = bu, b2 = bv;
+    hit.t = tfar;
     {
         const glm::dvec3 e1 = p1 - p0, e2 = p2 - p0;
         const glm::dvec3 p = glm::cross(ray.direction, e2);
@@ -435,7 +513,10 @@ bool RenderScene::occluded(const core::Ray& ray, double tMin, double tMax, RaySt
         return m_reference->nearest(ray, tMin, tMax).has_value();
     }
     const PlaneRay planes(ray);
-    TraceContext ctx(planes, stats, tMax);
+    double bestT = tMax;
+    NewtonResult best;
+    TraceContext ctx(&planes, stats, &bestT, &best, 1);
+    ++stats.rays;
     RTCRay r;
     fillRay(r, ray, tMin, tMax);
     rtcOccluded1(m_embree->scene, &ctx.embree, &r);

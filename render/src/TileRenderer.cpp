@@ -32,7 +32,7 @@ bool renderTile(const RenderScene& scene, const RenderJob& job, const core::Ligh
     const ShadingContext ctx{scene, lighting, job.settings.maxReflectionDepth,
                              job.settings.shadows};
     const int W = job.width, H = job.height;
-    const core::CameraRays rays(job.camera, W, H);
+    const core::CameraRays cameraRays(job.camera, W, H);
     if (pass.blockSize > 1) { // coarse preview: one ray per block, filling the block
         const int b = pass.blockSize;
         for (int by = tile.y; by < tile.y + tile.height; by += b) {
@@ -41,7 +41,7 @@ bool renderTile(const RenderScene& scene, const RenderJob& job, const core::Ligh
             for (int bx = tile.x; bx < tile.x + tile.width; bx += b) {
                 const int bw = std::min(b, tile.x + tile.width - bx);
                 const int bh = std::min(b, tile.y + tile.height - by);
-                const core::Ray ray = rays.ray(bx + 0.5 * bw, by + 0.5 * bh);
+                const core::Ray ray = cameraRays.ray(bx + 0.5 * bw, by + 0.5 * bh);
                 const glm::vec3 c(primarySample(ctx, ray, stats));
                 for (int y = by; y < by + bh; ++y)
                     for (int x = bx; x < bx + bw; ++x)
@@ -51,14 +51,35 @@ bool renderTile(const RenderScene& scene, const RenderJob& job, const core::Ligh
         return true;
     }
     const int n = job.settings.samplesPerPixel;
-    for (int y = tile.y; y < tile.y + tile.height; ++y) {
+    const double eps = rayEpsilon(scene);
+    constexpr double kInfinity = std::numeric_limits<double>::infinity();
+    // Primary rays go in packets of 4 x 2 pixels (one sample each): coherent rays traverse
+    // Embree together; each hit is then shaded on its own.
+    constexpr int kBlockW = 4, kBlockH = 2;
+    static_assert(kBlockW * kBlockH == RenderScene::kPacketSize);
+    core::Ray rays[RenderScene::kPacketSize];
+    std::optional<Hit> hits[RenderScene::kPacketSize];
+    int xs[RenderScene::kPacketSize], ys[RenderScene::kPacketSize];
+    for (int by = tile.y; by < tile.y + tile.height; by += kBlockH) {
         if (cancel && cancel->load(std::memory_order_relaxed))
             return false;
-        for (int x = tile.x; x < tile.x + tile.width; ++x)
+        for (int bx = tile.x; bx < tile.x + tile.width; bx += kBlockW)
             for (int s = pass.firstSample; s < pass.firstSample + pass.sampleCount; ++s) {
-                const glm::dvec2 p = samplePosition(x, y, s, n);
-                const core::Ray ray = rays.ray(x + p.x, y + p.y);
-                film.add(x, y, glm::vec3(primarySample(ctx, ray, stats)));
+                int count = 0;
+                for (int y = by; y < std::min(by + kBlockH, tile.y + tile.height); ++y)
+                    for (int x = bx; x < std::min(bx + kBlockW, tile.x + tile.width); ++x) {
+                        const glm::dvec2 p = samplePosition(x, y, s, n);
+                        rays[count] = cameraRays.ray(x + p.x, y + p.y);
+                        xs[count] = x;
+                        ys[count] = y;
+                        ++count;
+                    }
+                scene.intersectPacket(rays, count, eps, kInfinity, hits, stats);
+                for (int k = 0; k < count; ++k) {
+                    ++stats.primaryRays;
+                    stats.primaryHits += hits[k] ? 1 : 0;
+                    film.add(xs[k], ys[k], glm::vec3(shade(ctx, rays[k], hits[k], stats)));
+                }
             }
     }
     return true;

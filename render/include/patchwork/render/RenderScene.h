@@ -65,6 +65,11 @@ public:
     std::optional<Hit> intersect(const core::Ray& ray, double tMin, double tMax,
                                  RayStats& stats) const;
     bool occluded(const core::Ray& ray, double tMin, double tMax, RayStats& stats) const;
+    // Up to kPacketSize coherent rays (a block of primary rays) at once: Embree traverses them
+    // as a packet. The same hits as intersect() per ray.
+    static constexpr int kPacketSize = 8;
+    void intersectPacket(const core::Ray* rays, int count, double tMin, double tMax,
+                         std::optional<Hit>* hits, RayStats& stats) const;
 
     const core::Scene& scene() const { return *m_scene; }
     const GeometrySettings& settings() const { return m_settings; }
@@ -78,6 +83,8 @@ public:
 private:
     RenderScene(std::shared_ptr<const core::Scene> scene, const GeometrySettings& settings,
                 const RenderScene* previous, const std::atomic<bool>* cancel);
+    std::optional<Hit> hitFrom(const core::Ray& ray, unsigned geomID, unsigned primID, float tfar,
+                               float bu, float bv, const NewtonResult& best) const;
     std::optional<Hit> referenceHit(const core::Ray& ray, double tMin, double tMax,
                                     RayStats& stats) const;
     struct Embree;
