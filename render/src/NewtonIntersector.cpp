@@ -1,5 +1,7 @@
 #include "patchwork/render/NewtonIntersector.h"
 
+#include "PieceSearch.h"
+
 #include "patchwork/render/BezierClip.h"
 
 #include "HullTests.h"
@@ -9,7 +11,6 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
-#include <tuple>
 #include <cmath>
 
 namespace render {
@@ -28,89 +29,68 @@ PlaneRay::PlaneRay(const core::Ray& ray) : origin(ray.origin), direction(ray.dir
     inverseDirection = 1.0 / d;
 }
 
-namespace {
+namespace detail {
 
-// The piece's own Bezier net serves Newton when the fast evaluator is chosen: no knot search,
-// local parameters; the basis-function evaluator runs on the whole surface, as the reference.
-bool usesNet(const PatchPiece& piece, core::EvaluatorKind evaluator) {
-    return piece.hasNet() && evaluator == core::EvaluatorKind::DeBoor;
-}
+NewtonStepper::NewtonStepper(const PatchPiece& piece, const double lo[2], const double hi[2],
+                             double u0, double v0)
+    : u(u0), v(v0), m_piece(&piece), m_lo{lo[0], lo[1]}, m_hi{hi[0], hi[1]} {}
 
-// F = (f1, f2), the signed distances of S(u, v) from the ray's two planes, and its Jacobian
-// with respect to the surface's (u, v).
-struct Residual {
-    double f1, f2, j11, j12, j21, j22;
-};
-
-// Newton's iteration on F from (u, v), iterates kept in [lo, hi]. On success result.u, v hold
-// the root (result.point is left to the caller); returns false on failure (result.failed).
-template <class Evaluate>
-bool iterate(Evaluate&& evaluate, const PatchPiece& piece, double lo[2], double hi[2],
-             const NewtonSettings& settings, double u, double v, NewtonResult& result) {
-    const double pu = piece.u1 - piece.u0, pv = piece.v1 - piece.v0;
-    double previousError = INFINITY;
-    bool perturbed = false;
-    bool wasOutside = false;
-    for (;;) {
-        if (result.iterations == settings.maxIterations) {
-            result.failed = true;
-            return false;
-        }
-        ++result.iterations;
-        const Residual r = evaluate(u, v);
-        const double error = std::sqrt(r.f1 * r.f1 + r.f2 * r.f2);
-        result.closest = std::min(result.closest, error);
-        if (error < settings.tolerance) {
-            result.u = u;
-            result.v = v;
-            return true;
-        }
-        if (error > previousError) { // diverging
-            result.failed = true;
-            return false;
-        }
-        previousError = error;
-        const double det = r.j11 * r.j22 - r.j12 * r.j21;
-        const double scale = (std::abs(r.j11) + std::abs(r.j22)) *
-                                 (std::abs(r.j12) + std::abs(r.j21)) +
-                             r.j11 * r.j11 + r.j22 * r.j22;
-        if (!(std::abs(det) > 1e-14 * scale)) {
-            if (perturbed) {
-                result.failed = true;
-                return false;
-            }
-            // Singular (a pole, a collapsed edge): move a little off the degenerate spot, into
-            // the piece (a step towards its edge would be clamped straight back), once.
-            perturbed = true;
-            u += (u < 0.5 * (piece.u0 + piece.u1) ? 0.1 : -0.1) * pu;
-            v += (v < 0.5 * (piece.v0 + piece.v1) ? 0.1 : -0.1) * pv;
-            previousError = INFINITY;
-            continue;
-        }
-        u -= (r.j22 * r.f1 - r.j12 * r.f2) / det;
-        v -= (r.j11 * r.f2 - r.j21 * r.f1) / det;
-        if (!std::isfinite(u) || !std::isfinite(v)) {
-            result.failed = true;
-            return false;
-        }
-        // A step past the edge is pulled back onto it: near an edge the linearisation often
-        // overshoots although the root is inside. Pulled back twice in a row means the root
-        // lies outside: the ray leaves the region, a failure.
-        const double cu = std::clamp(u, lo[0], hi[0]), cv = std::clamp(v, lo[1], hi[1]);
-        const bool outside = cu != u || cv != v;
-        if (outside && wasOutside) {
-            result.failed = true;
-            return false;
-        }
-        wasOutside = outside;
-        u = cu;
-        v = cv;
+NewtonStepper::Outcome NewtonStepper::step(const Residual& r, const NewtonSettings& settings,
+                                           NewtonResult& result) {
+    const PatchPiece& piece = *m_piece;
+    const double error = std::sqrt(r.f1 * r.f1 + r.f2 * r.f2);
+    result.closest = std::min(result.closest, error);
+    if (error < settings.tolerance) {
+        result.u = u;
+        result.v = v;
+        return Outcome::Root;
     }
+    if (error > m_previousError) { // diverging
+        result.failed = true;
+        return Outcome::Failed;
+    }
+    m_previousError = error;
+    const double det = r.j11 * r.j22 - r.j12 * r.j21;
+    const double scale =
+        (std::abs(r.j11) + std::abs(r.j22)) * (std::abs(r.j12) + std::abs(r.j21)) +
+        r.j11 * r.j11 + r.j22 * r.j22;
+    if (!(std::abs(det) > 1e-14 * scale)) {
+        if (m_perturbed) {
+            result.failed = true;
+            return Outcome::Failed;
+        }
+        // Singular (a pole, a collapsed edge): move a little off the degenerate spot, into the
+        // piece (a step towards its edge would be clamped straight back), once.
+        m_perturbed = true;
+        u += (u < 0.5 * (piece.u0 + piece.u1) ? 0.1 : -0.1) * (piece.u1 - piece.u0);
+        v += (v < 0.5 * (piece.v0 + piece.v1) ? 0.1 : -0.1) * (piece.v1 - piece.v0);
+        m_previousError = INFINITY;
+        return Outcome::Continue;
+    }
+    u -= (r.j22 * r.f1 - r.j12 * r.f2) / det;
+    v -= (r.j11 * r.f2 - r.j21 * r.f1) / det;
+    if (!std::isfinite(u) || !std::isfinite(v)) {
+        result.failed = true;
+        return Outcome::Failed;
+    }
+    // A step past the edge is pulled back onto it: near an edge the linearisation often
+    // overshoots although the root is inside. Pulled back twice in a row means the root lies
+    // outside: the ray leaves the region, a failure.
+    const double cu = std::clamp(u, m_lo[0], m_hi[0]), cv = std::clamp(v, m_lo[1], m_hi[1]);
+    const bool outside = cu != u || cv != v;
+    if (outside && m_wasOutside) {
+        result.failed = true;
+        return Outcome::Failed;
+    }
+    m_wasOutside = outside;
+    u = cu;
+    v = cv;
+    return Outcome::Continue;
 }
 
 // A root counts for the piece only inside it (with the margin); then its distance and range.
-void finish(const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
-            const NewtonSettings& settings, NewtonResult& result) {
+void finishRoot(const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
+                const NewtonSettings& settings, NewtonResult& result) {
     const double mu = settings.pieceMargin * (piece.u1 - piece.u0);
     const double mv = settings.pieceMargin * (piece.v1 - piece.v0);
     if (result.u < piece.u0 - mu || result.u > piece.u1 + mu || result.v < piece.v0 - mv ||
@@ -121,82 +101,16 @@ void finish(const PatchPiece& piece, const PlaneRay& ray, double tMin, double tM
     result.hit = result.t > tMin && result.t < tMax;
 }
 
-// The piece's net seen along the ray: (f1, f2) of each control point. Newton runs on it in
-// two dimensions (the projection is affine, so it commutes with the rational combination),
-// and the hull test reads it.
-struct ProjectedNet {
-    static constexpr int kInline = 64;
-    glm::dvec2 inlinePoints[kInline];
-    std::vector<glm::dvec2> more;
-    const glm::dvec2* points = inlinePoints;
-    ProjectedNet(const PatchPiece& piece, const PlaneRay& ray) {
-        glm::dvec2* out = inlinePoints;
-        if (piece.hullSize > kInline) {
-            more.resize(size_t(piece.hullSize));
-            out = more.data();
-            points = out;
-        }
-        for (int k = 0; k < piece.hullSize; ++k)
-            out[k] = {glm::dot(ray.n1, piece.hull[k]) + ray.d1,
-                      glm::dot(ray.n2, piece.hull[k]) + ray.d2};
-    }
-};
-
-// Newton on the projected net (the piece has a net and the fast evaluator is chosen).
-NewtonResult newtonOnNet(const PatchPiece& piece, const ProjectedNet& projected,
-                         const PlaneRay& ray, double tMin, double tMax,
-                         const NewtonSettings& settings, double u, double v) {
-    NewtonResult result;
+void finishOnNet(const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
+                 const NewtonSettings& settings, NewtonResult& result) {
     const double pu = piece.u1 - piece.u0, pv = piece.v1 - piece.v0;
-    const int du = piece.net.du, dv = piece.net.dv;
-    auto evaluate = [&](double uu, double vv) {
-        const auto p = core::bezier::evaluateAny(du, dv, projected.points, piece.net.weights,
-                                                 (uu - piece.u0) / pu, (vv - piece.v0) / pv);
-        return Residual{p.position.x, p.position.y, p.ds.x / pu,
-                        p.dt.x / pv,  p.ds.y / pu,      p.dt.y / pv};
-    };
-    double lo[2] = {piece.u0, piece.v0}, hi[2] = {piece.u1, piece.v1};
-    if (!iterate(evaluate, piece, lo, hi, settings, u, v, result))
-        return result;
     core::SurfacePoint sp =
         core::evaluateBezier(piece.net, (result.u - piece.u0) / pu, (result.v - piece.v0) / pv);
     sp.du /= pu;
     sp.dv /= pv;
     result.point = sp;
-    finish(piece, ray, tMin, tMax, settings, result);
-    return result;
+    finishRoot(piece, ray, tMin, tMax, settings, result);
 }
-
-} // namespace
-
-NewtonResult newtonFrom(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
-                        const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
-                        const NewtonSettings& settings, double u, double v) {
-    if (usesNet(piece, evaluator))
-        return newtonOnNet(piece, ProjectedNet(piece, ray), ray, tMin, tMax, settings, u, v);
-    NewtonResult result;
-    core::SurfacePoint sp{};
-    auto evaluate = [&](double uu, double vv) {
-        sp = core::evaluate(evaluator, surface, uu, vv);
-        return Residual{glm::dot(ray.n1, sp.position) + ray.d1,
-                        glm::dot(ray.n2, sp.position) + ray.d2,
-                        glm::dot(ray.n1, sp.du),
-                        glm::dot(ray.n1, sp.dv),
-                        glm::dot(ray.n2, sp.du),
-                        glm::dot(ray.n2, sp.dv)};
-    };
-    // The whole surface may be followed over its domain.
-    const auto [u0, u1] = surface.domain(core::ParamDir::U);
-    const auto [v0, v1] = surface.domain(core::ParamDir::V);
-    double lo[2] = {u0, v0}, hi[2] = {u1, v1};
-    if (!iterate(evaluate, piece, lo, hi, settings, u, v, result))
-        return result;
-    result.point = sp; // the last evaluation was at the root
-    finish(piece, ray, tMin, tMax, settings, result);
-    return result;
-}
-
-namespace {
 
 // True when the ray's part in (tMin, tMax) misses the piece's box or its slab (both grown by
 // the tolerance, so rounding cannot drop a root).
@@ -262,6 +176,86 @@ glm::dvec2 startingPoint(const PatchPiece& piece, const PlaneRay& ray) {
     const double s = 0.5 + (c * p - b * q) / det, w = 0.5 + (a * q - b * p) / det;
     return {std::clamp(s, 0.02, 0.98), std::clamp(w, 0.02, 0.98)};
 }
+
+} // namespace detail
+
+using namespace detail;
+
+namespace {
+
+// Newton's iteration on F from (u, v), iterates kept in [lo, hi]. On success result.u, v hold
+// the root (result.point is left to the caller); returns false on failure (result.failed).
+template <class Evaluate>
+bool iterate(Evaluate&& evaluate, const PatchPiece& piece, double lo[2], double hi[2],
+             const NewtonSettings& settings, double u, double v, NewtonResult& result) {
+    NewtonStepper stepper(piece, lo, hi, u, v);
+    for (;;) {
+        if (result.iterations == settings.maxIterations) {
+            result.failed = true;
+            return false;
+        }
+        ++result.iterations;
+        switch (stepper.step(evaluate(stepper.u, stepper.v), settings, result)) {
+        case NewtonStepper::Outcome::Continue:
+            break;
+        case NewtonStepper::Outcome::Root:
+            return true;
+        case NewtonStepper::Outcome::Failed:
+            return false;
+        }
+    }
+}
+
+// Newton on the projected net (the piece has a net and the fast evaluator is chosen).
+NewtonResult newtonOnNet(const PatchPiece& piece, const ProjectedNet& projected,
+                         const PlaneRay& ray, double tMin, double tMax,
+                         const NewtonSettings& settings, double u, double v) {
+    NewtonResult result;
+    const double pu = piece.u1 - piece.u0, pv = piece.v1 - piece.v0;
+    const int du = piece.net.du, dv = piece.net.dv;
+    auto evaluate = [&](double uu, double vv) {
+        const auto p = core::bezier::evaluateAny(du, dv, projected.points, piece.net.weights,
+                                                 (uu - piece.u0) / pu, (vv - piece.v0) / pv);
+        return Residual{p.position.x, p.position.y, p.ds.x / pu,
+                        p.dt.x / pv,  p.ds.y / pu,      p.dt.y / pv};
+    };
+    double lo[2] = {piece.u0, piece.v0}, hi[2] = {piece.u1, piece.v1};
+    if (!iterate(evaluate, piece, lo, hi, settings, u, v, result))
+        return result;
+    finishOnNet(piece, ray, tMin, tMax, settings, result);
+    return result;
+}
+
+} // namespace
+
+NewtonResult newtonFrom(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
+                        const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
+                        const NewtonSettings& settings, double u, double v) {
+    if (usesNet(piece, evaluator))
+        return newtonOnNet(piece, ProjectedNet(piece, ray), ray, tMin, tMax, settings, u, v);
+    NewtonResult result;
+    core::SurfacePoint sp{};
+    auto evaluate = [&](double uu, double vv) {
+        sp = core::evaluate(evaluator, surface, uu, vv);
+        return Residual{glm::dot(ray.n1, sp.position) + ray.d1,
+                        glm::dot(ray.n2, sp.position) + ray.d2,
+                        glm::dot(ray.n1, sp.du),
+                        glm::dot(ray.n1, sp.dv),
+                        glm::dot(ray.n2, sp.du),
+                        glm::dot(ray.n2, sp.dv)};
+    };
+    // The whole surface may be followed over its domain.
+    const auto [u0, u1] = surface.domain(core::ParamDir::U);
+    const auto [v0, v1] = surface.domain(core::ParamDir::V);
+    double lo[2] = {u0, v0}, hi[2] = {u1, v1};
+    if (!iterate(evaluate, piece, lo, hi, settings, u, v, result))
+        return result;
+    result.point = sp; // the last evaluation was at the root
+    finishRoot(piece, ray, tMin, tMax, settings, result);
+    return result;
+}
+
+namespace {
 
 // How close (relative to the piece's size) a failed run must have come to the ray to be worth
 // restarting from the quarters.

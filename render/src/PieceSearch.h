@@ -1,0 +1,88 @@
+#pragma once
+// The direct method's per-piece building blocks, shared by the single-ray search
+// (NewtonIntersector.cpp) and the packet kernel (PacketNewton.cpp): the same arithmetic in
+// both, so a ray gets the same answer whichever way it is traced.
+#include "patchwork/render/NewtonIntersector.h"
+
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+
+#include <vector>
+
+namespace render::detail {
+
+// The piece's own Bezier net serves Newton when the fast evaluator is chosen: no knot search,
+// local parameters; the basis-function evaluator runs on the whole surface, as the reference.
+inline bool usesNet(const PatchPiece& piece, core::EvaluatorKind evaluator) {
+    return piece.hasNet() && evaluator == core::EvaluatorKind::DeBoor;
+}
+
+// F = (f1, f2), the signed distances of S(u, v) from the ray's two planes, and its Jacobian
+// with respect to the surface's (u, v).
+struct Residual {
+    double f1, f2, j11, j12, j21, j22;
+};
+
+// One Newton run's state and step: from the residual at (u, v), move (u, v), or stop at a root
+// or a failure. Iterates stay in [lo, hi].
+class NewtonStepper {
+public:
+    enum class Outcome { Continue, Root, Failed };
+    NewtonStepper(const PatchPiece& piece, const double lo[2], const double hi[2], double u,
+                  double v);
+    Outcome step(const Residual& r, const NewtonSettings& settings, NewtonResult& result);
+    double u, v;
+
+private:
+    const PatchPiece* m_piece;
+    double m_lo[2], m_hi[2];
+    double m_previousError = INFINITY;
+    bool m_perturbed = false;
+    bool m_wasOutside = false;
+};
+
+// A root at (result.u, result.v) counts for the piece only inside it (with the margin); then
+// its distance and whether it is in range.
+void finishRoot(const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
+                const NewtonSettings& settings, NewtonResult& result);
+
+// The root found on the piece's net: its point and partials from the 3D net, then finishRoot.
+void finishOnNet(const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
+                 const NewtonSettings& settings, NewtonResult& result);
+
+// The piece's net seen along the ray: (f1, f2) of each control point. Newton runs on it in
+// two dimensions (the projection is affine, so it commutes with the rational combination),
+// and the hull test reads it.
+struct ProjectedNet {
+    static constexpr int kInline = 64;
+    glm::dvec2 inlinePoints[kInline];
+    std::vector<glm::dvec2> more;
+    const glm::dvec2* points = inlinePoints;
+    ProjectedNet(const PatchPiece& piece, const PlaneRay& ray) {
+        glm::dvec2* out = inlinePoints;
+        if (piece.hullSize > kInline) {
+            more.resize(size_t(piece.hullSize));
+            out = more.data();
+            points = out;
+        }
+        for (int k = 0; k < piece.hullSize; ++k)
+            out[k] = {glm::dot(ray.n1, piece.hull[k]) + ray.d1,
+                      glm::dot(ray.n2, piece.hull[k]) + ray.d2};
+    }
+};
+
+// True when the ray's part in (tMin, tMax) misses the piece's box or its slab (both grown by
+// the tolerance, so rounding cannot drop a root).
+bool missesBoxOrSlab(const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
+                     double tolerance);
+
+// True when the convex hull of the control net, seen along the ray, leaves the ray out: then
+// so does the surface piece.
+bool missesHull(int count, const glm::dvec2* projected, double tolerance);
+
+// Where Newton starts on the piece, in its local [0, 1]^2: where the ray meets the slab's
+// middle plane, mapped through the parallelogram of the net's corners (the corners are on the
+// surface). The centre when the ray runs along the plane or the corners are degenerate.
+glm::dvec2 startingPoint(const PatchPiece& piece, const PlaneRay& ray);
+
+} // namespace render::detail
