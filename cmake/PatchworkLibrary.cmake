@@ -11,5 +11,8 @@ function(patchwork_add_library name)
     PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(patchwork_${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE} patchwork_warnings)
+  # No fused multiply-adds behind our back: the SIMD kernels repeat the scalar arithmetic
+  # operation for operation, so a ray gets the same bits whichever path traces it.
+  target_compile_options(patchwork_${name} PRIVATE -ffp-contract=off)
   set_target_properties(patchwork_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()

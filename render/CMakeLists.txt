@@ -8,6 +8,7 @@ patchwork_add_library(render
     src/BlockingRender.cpp
     src/Comparison.cpp
     src/NewtonIntersector.cpp
+    src/PacketNewton.cpp
     src/PatchPieces.cpp
     src/ReferenceIntersector.cpp
     src/ProgressiveRenderer.cpp
@@ -18,5 +19,3 @@ patchwork_add_library(render
     src/TileSchedule.cpp
   PUBLIC patchwork_core patchwork_io Qt6::Core
   PRIVATE embree hwy::hwy)
-# Highway re-includes BezierBatch.cpp once per instruction set, by its name.
-target_include_directories(patchwork_render PRIVATE src)

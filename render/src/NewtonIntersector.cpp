@@ -321,21 +321,36 @@ NewtonResult intersectPiece(const core::BSplineSurface& surface, core::Evaluator
     const ProjectedNet projected(piece, ray); // (f1, f2) of the hull's points
     if (piece.hullSize > 0 && missesHull(piece.hullSize, projected.points, settings.tolerance))
         return culled;
-    const bool onNet = usesNet(piece, evaluator);
-    auto runFrom = [&](double s, double t) {
-        const double u = piece.u0 + s * (piece.u1 - piece.u0);
-        const double v = piece.v0 + t * (piece.v1 - piece.v0);
-        return onNet ? newtonOnNet(piece, projected, ray, tMin, tMax, settings, u, v)
-                     : newtonFrom(surface, evaluator, piece, ray, tMin, tMax, settings, u, v);
-    };
     const glm::dvec2 start = startingPoint(piece, ray);
-    NewtonResult result = runFrom(start.x, start.y);
-    // A root settles the piece when the piece cannot hold a second one along this ray (its
-    // normal cone keeps the ray off every tangent plane): then it is the nearest, and when it
-    // lies outside (tMin, tMax) there is none inside. Otherwise search the quarters.
-    if ((result.hit && settings.anyHit) ||
-        (result.converged && piece.singleRootFor(ray.direction)))
+    const NewtonResult first =
+        newtonOnPiece(surface, evaluator, piece, projected, ray, tMin, tMax, settings, start);
+    return searchAfter(surface, evaluator, piece, projected, ray, tMin, tMax, settings, first);
+}
+
+namespace detail {
+
+NewtonResult newtonOnPiece(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
+                           const PatchPiece& piece, const ProjectedNet& projected,
+                           const PlaneRay& ray, double tMin, double tMax,
+                           const NewtonSettings& settings, glm::dvec2 start) {
+    const double u = piece.u0 + start.x * (piece.u1 - piece.u0);
+    const double v = piece.v0 + start.y * (piece.v1 - piece.v0);
+    return usesNet(piece, evaluator)
+               ? newtonOnNet(piece, projected, ray, tMin, tMax, settings, u, v)
+               : newtonFrom(surface, evaluator, piece, ray, tMin, tMax, settings, u, v);
+}
+
+NewtonResult searchAfter(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
+                         const PatchPiece& piece, const ProjectedNet& projected,
+                         const PlaneRay& ray, double tMin, double tMax,
+                         const NewtonSettings& settings, const NewtonResult& first) {
+    NewtonResult result = first;
+    if (settles(piece, ray, settings, result))
         return result;
+    auto runFrom = [&](double s, double t) {
+        return newtonOnPiece(surface, evaluator, piece, projected, ray, tMin, tMax, settings,
+                             {s, t});
+    };
     if (result.hit)
         tMax = result.t;
     int iterations = result.iterations;
@@ -372,5 +387,7 @@ NewtonResult intersectPiece(const core::BSplineSurface& surface, core::Evaluator
     result.failed = !result.hit && result.failed;
     return result;
 }
+
+} // namespace detail
 
 } // namespace render

@@ -58,6 +58,18 @@ struct ProjectedNet {
     glm::dvec2 inlinePoints[kInline];
     std::vector<glm::dvec2> more;
     const glm::dvec2* points = inlinePoints;
+    ProjectedNet(const ProjectedNet&) = delete;
+    // From points already projected, `stride` doubles apart in x and y.
+    ProjectedNet(int count, const double* x, const double* y, int stride) {
+        glm::dvec2* out = inlinePoints;
+        if (count > kInline) {
+            more.resize(size_t(count));
+            out = more.data();
+            points = out;
+        }
+        for (int k = 0; k < count; ++k)
+            out[k] = {x[k * stride], y[k * stride]};
+    }
     ProjectedNet(const PatchPiece& piece, const PlaneRay& ray) {
         glm::dvec2* out = inlinePoints;
         if (piece.hullSize > kInline) {
@@ -84,5 +96,27 @@ bool missesHull(int count, const glm::dvec2* projected, double tolerance);
 // middle plane, mapped through the parallelogram of the net's corners (the corners are on the
 // surface). The centre when the ray runs along the plane or the corners are degenerate.
 glm::dvec2 startingPoint(const PatchPiece& piece, const PlaneRay& ray);
+
+// A root settles the piece when the piece cannot hold a second one along this ray (its normal
+// cone keeps the ray off every tangent plane): then it is the nearest, and when it lies outside
+// (tMin, tMax) there is none inside. For shadow rays any root in range settles it.
+inline bool settles(const PatchPiece& piece, const PlaneRay& ray, const NewtonSettings& settings,
+                    const NewtonResult& r) {
+    return (r.hit && settings.anyHit) || (r.converged && piece.singleRootFor(ray.direction));
+}
+
+// Newton from `start` (the piece's local parameters) on its net or, with the basis-function
+// evaluator or no net, on the whole surface.
+NewtonResult newtonOnPiece(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
+                           const PatchPiece& piece, const ProjectedNet& projected,
+                           const PlaneRay& ray, double tMin, double tMax,
+                           const NewtonSettings& settings, glm::dvec2 start);
+
+// The rest of the search once the first run (from startingPoint) gave `first`: settled by it,
+// or the quarters, or restarts and subdivision at the last level.
+NewtonResult searchAfter(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
+                         const PatchPiece& piece, const ProjectedNet& projected,
+                         const PlaneRay& ray, double tMin, double tMax,
+                         const NewtonSettings& settings, const NewtonResult& first);
 
 } // namespace render::detail

@@ -1,5 +1,7 @@
 #include "patchwork/render/RenderScene.h"
 
+#include "PacketNewton.h"
+
 #include <embree3/rtcore.h>
 
 #include <glm/geometric.hpp>
@@ -89,16 +91,42 @@ void pieceBounds(const RTCBoundsFunctionArguments* args) {
     o->upper_z = hi(b.hi.z);
 }
 
+void countNewton(const NewtonResult& r, RayStats& stats);
+
 NewtonResult newtonOn(const GeometryRecord& g, unsigned primID, const PlaneRay& ray,
                       RayStats& stats, double tMin, double tMax, bool anyHit = false) {
     NewtonSettings settings = *g.newton;
     settings.anyHit = anyHit;
     const NewtonResult r =
         intersectPiece(*g.surface, g.evaluator, g.pieces->pieces[primID], ray, tMin, tMax, settings);
+    countNewton(r, stats);
+    return r;
+}
+
+void countNewton(const NewtonResult& r, RayStats& stats) {
     ++stats.newtonCalls;
     stats.newtonIterations += static_cast<uint64_t>(r.iterations);
     stats.newtonFailures += r.failed ? 1 : 0;
-    return r;
+}
+
+// The lanes of a packet query meeting one piece, searched together.
+void packetOn(const GeometryRecord& g, unsigned primID, TraceContext& ctx, const int* valid,
+              RTCRayN* ray, unsigned n, bool anyHit, detail::LaneResults& out) {
+    detail::PacketLanes lanes;
+    for (unsigned i = 0; i < n; ++i) {
+        lanes.rays[i] = &ctx.rays[i];
+        lanes.active[i] = valid[i] != 0;
+        lanes.tMin[i] = RTCRayN_tnear(ray, n, i);
+        const double tfar = RTCRayN_tfar(ray, n, i);
+        lanes.tMax[i] = anyHit ? tfar : std::min(ctx.bestT[i], tfar);
+    }
+    NewtonSettings settings = *g.newton;
+    settings.anyHit = anyHit;
+    detail::intersectPieceOnPacket(*g.surface, g.evaluator, g.pieces->pieces[primID], lanes,
+                                   settings, out);
+    for (unsigned i = 0; i < n; ++i)
+        if (lanes.active[i])
+            countNewton(out.lane[i], *ctx.stats);
 }
 
 void pieceIntersect(const RTCIntersectFunctionNArguments* args) {
@@ -106,14 +134,20 @@ void pieceIntersect(const RTCIntersectFunctionNArguments* args) {
     auto& ctx = *reinterpret_cast<TraceContext*>(args->context);
     RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
     RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
+    detail::LaneResults results;
+    const bool packet = args->N == unsigned(detail::kPacketLanes) && ctx.width == args->N;
+    if (packet)
+        packetOn(*g, args->primID, ctx, args->valid, ray, args->N, false, results);
     for (unsigned i = 0; i < args->N; ++i) {
         if (!args->valid[i])
             continue;
         const unsigned lane = ctx.lane(i, args->N);
         float& tfar = RTCRayN_tfar(ray, args->N, i);
-        const double tMax = std::min(ctx.bestT[lane], static_cast<double>(tfar));
-        const NewtonResult r = newtonOn(*g, args->primID, ctx.rays[lane], *ctx.stats,
-                                        RTCRayN_tnear(ray, args->N, i), tMax);
+        const NewtonResult r =
+            packet ? results.lane[i]
+                   : newtonOn(*g, args->primID, ctx.rays[lane], *ctx.stats,
+                              RTCRayN_tnear(ray, args->N, i),
+                              std::min(ctx.bestT[lane], static_cast<double>(tfar)));
         if (!r.hit)
             continue;
         ctx.bestT[lane] = r.t;
@@ -132,14 +166,21 @@ void pieceIntersect(const RTCIntersectFunctionNArguments* args) {
 void pieceOccluded(const RTCOccludedFunctionNArguments* args) {
     const auto* g = static_cast<const GeometryRecord*>(args->geometryUserPtr);
     auto& ctx = *reinterpret_cast<TraceContext*>(args->context);
+    detail::LaneResults results;
+    const bool packet = args->N == unsigned(detail::kPacketLanes) && ctx.width == args->N;
+    if (packet)
+        packetOn(*g, args->primID, ctx, args->valid, args->ray, args->N, true, results);
     for (unsigned i = 0; i < args->N; ++i) {
         if (!args->valid[i])
             continue;
         const unsigned lane = ctx.lane(i, args->N);
         float& tfar = RTCRayN_tfar(args->ray, args->N, i);
-        if (newtonOn(*g, args->primID, ctx.rays[lane], *ctx.stats,
-                     RTCRayN_tnear(args->ray, args->N, i), tfar, /*anyHit=*/true)
-                .hit)
+        const bool hit = packet ? results.lane[i].hit
+                                : newtonOn(*g, args->primID, ctx.rays[lane], *ctx.stats,
+                                           RTCRayN_tnear(args->ray, args->N, i), tfar,
+                                           /*anyHit=*/true)
+                                      .hit;
+        if (hit)
             tfar = -std::numeric_limits<float>::infinity();
     }
 }
