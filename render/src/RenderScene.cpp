@@ -415,6 +415,28 @@ std::optional<Hit> RenderScene::intersect(const core::Ray& ray, double tMin, dou
     return hitFrom(ray, rh.hit.geomID, rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v, best);
 }
 
+namespace {
+
+// Lane k of an Embree packet from a double ray (as fillRay does for single rays).
+void fillLane(RTCRay8& packet, int k, const core::Ray& ray, double tMin, double tMax) {
+    RTCRay single;
+    fillRay(single, ray, tMin, tMax);
+    packet.org_x[k] = single.org_x;
+    packet.org_y[k] = single.org_y;
+    packet.org_z[k] = single.org_z;
+    packet.dir_x[k] = single.dir_x;
+    packet.dir_y[k] = single.dir_y;
+    packet.dir_z[k] = single.dir_z;
+    packet.tnear[k] = single.tnear;
+    packet.tfar[k] = single.tfar;
+    packet.time[k] = 0;
+    packet.mask[k] = 0xFFFFFFFF;
+    packet.id[k] = unsigned(k);
+    packet.flags[k] = 0;
+}
+
+} // namespace
+
 void RenderScene::intersectPacket(const core::Ray* rays, int count, double tMin, double tMax,
                                   std::optional<Hit>* hits, RayStats& stats) const {
     assert(count >= 0 && count <= kPacketSize);
@@ -436,20 +458,7 @@ void RenderScene::intersectPacket(const core::Ray* rays, int count, double tMin,
         new (&planes[k]) PlaneRay(ray);
         bestT[k] = tMax;
         valid[k] = k < count ? -1 : 0;
-        RTCRay single;
-        fillRay(single, ray, tMin, tMax);
-        rh.ray.org_x[k] = single.org_x;
-        rh.ray.org_y[k] = single.org_y;
-        rh.ray.org_z[k] = single.org_z;
-        rh.ray.dir_x[k] = single.dir_x;
-        rh.ray.dir_y[k] = single.dir_y;
-        rh.ray.dir_z[k] = single.dir_z;
-        rh.ray.tnear[k] = single.tnear;
-        rh.ray.tfar[k] = single.tfar;
-        rh.ray.time[k] = 0;
-        rh.ray.mask[k] = 0xFFFFFFFF;
-        rh.ray.id[k] = unsigned(k);
-        rh.ray.flags[k] = 0;
+        fillLane(rh.ray, k, ray, tMin, tMax);
         rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
     }
@@ -461,6 +470,34 @@ void RenderScene::intersectPacket(const core::Ray* rays, int count, double tMin,
                       ? std::nullopt
                       : hitFrom(rays[k], rh.hit.geomID[k], rh.hit.primID[k], rh.ray.tfar[k],
                                 rh.hit.u[k], rh.hit.v[k], best[k]);
+}
+
+void RenderScene::occludedPacket(const core::Ray* rays, const double* tMin, const double* tMax,
+                                 int count, bool* occluded, RayStats& stats) const {
+    assert(count >= 0 && count <= kPacketSize);
+    if (m_reference || count == 1) {
+        for (int k = 0; k < count; ++k)
+            occluded[k] = this->occluded(rays[k], tMin[k], tMax[k], stats);
+        return;
+    }
+    alignas(32) int valid[8];
+    alignas(32) RTCRay8 packet;
+    alignas(PlaneRay) unsigned char storage[8 * sizeof(PlaneRay)];
+    auto* planes = reinterpret_cast<PlaneRay*>(storage);
+    double bestT[8];
+    NewtonResult best[1]; // unused by shadow rays
+    for (int k = 0; k < 8; ++k) {
+        const int from = k < count ? k : 0;
+        new (&planes[k]) PlaneRay(rays[from]);
+        bestT[k] = tMax[from];
+        valid[k] = k < count ? -1 : 0;
+        fillLane(packet, k, rays[from], tMin[from], tMax[from]);
+    }
+    stats.rays += uint64_t(count);
+    TraceContext ctx(planes, stats, bestT, best, 8);
+    rtcOccluded8(valid, m_embree->scene, &ctx.embree, &packet);
+    for (int k = 0; k < count; ++k)
+        occluded[k] = packet.tfar[k] < 0;
 }
 
 std::optional<Hit> RenderScene::hitFrom(const core::Ray& ray, unsigned geomID, unsigned primID,

@@ -30,35 +30,66 @@ glm::dvec3 radiance(const ShadingContext& c, const core::Ray& ray, RayStats& sta
                  depth);
 }
 
-glm::dvec3 shade(const ShadingContext& c, const core::Ray& ray, const std::optional<Hit>& found,
-                 RayStats& stats, int depth) {
+namespace {
+
+// Both normals turned towards the viewer (two-sided surfaces).
+struct Facing {
+    glm::dvec3 n, ng;
+};
+Facing facing(const core::Ray& ray, const Hit& hit) {
+    const glm::dvec3 toEye = -ray.direction;
+    return {glm::dot(hit.normal, toEye) < 0 ? -hit.normal : hit.normal,
+            glm::dot(hit.geometricNormal, toEye) < 0 ? -hit.geometricNormal : hit.geometricNormal};
+}
+
+} // namespace
+
+LightSample lightSample(const ShadingContext& c, const core::Ray& ray, const Hit& hit,
+                        const core::PointLight& light) {
+    LightSample sample;
+    const Facing f = facing(ray, hit);
+    glm::dvec3 toLight = light.position - hit.position;
+    const double distance = glm::length(toLight);
+    if (distance <= 0)
+        return sample;
+    toLight /= distance;
+    const double lambert = glm::dot(f.n, toLight);
+    if (lambert <= 0 || glm::dot(f.ng, toLight) <= 0)
+        return sample;
     const double eps = rayEpsilon(c.scene);
+    sample.lit = true;
+    sample.toLight = toLight;
+    sample.lambert = lambert;
+    sample.shadowRay = {secondaryOrigin(c.scene, hit, f.ng), toLight};
+    sample.tMin = eps;
+    sample.tMax = distance - eps;
+    return sample;
+}
+
+glm::dvec3 shade(const ShadingContext& c, const core::Ray& ray, const std::optional<Hit>& found,
+                 RayStats& stats, int depth, const uint8_t* lightVisible) {
     if (!found)
         return c.lighting.background;
     const Hit& hit = *found;
     const core::Material& m = *hit.material;
-    // Two-sided: turn both normals towards the viewer.
     const glm::dvec3 toEye = -ray.direction;
-    glm::dvec3 n = glm::dot(hit.normal, toEye) < 0 ? -hit.normal : hit.normal;
-    const glm::dvec3 ng =
-        glm::dot(hit.geometricNormal, toEye) < 0 ? -hit.geometricNormal : hit.geometricNormal;
-    const glm::dvec3 origin = secondaryOrigin(c.scene, hit, ng);
+    const Facing f = facing(ray, hit);
+    const glm::dvec3 n = f.n;
+    const glm::dvec3 origin = secondaryOrigin(c.scene, hit, f.ng);
 
     glm::dvec3 colour = c.lighting.ambient * m.diffuse;
-    for (const core::PointLight& light : c.lighting.lights) {
-        glm::dvec3 toLight = light.position - hit.position;
-        const double distance = glm::length(toLight);
-        if (distance <= 0)
+    for (size_t i = 0; i < c.lighting.lights.size(); ++i) {
+        const core::PointLight& light = c.lighting.lights[i];
+        const LightSample sample = lightSample(c, ray, hit, light);
+        if (!sample.lit)
             continue;
-        toLight /= distance;
-        const double lambert = glm::dot(n, toLight);
-        if (lambert <= 0 || glm::dot(ng, toLight) <= 0)
+        if (c.shadows && (lightVisible ? !lightVisible[i]
+                                       : c.scene.occluded(sample.shadowRay, sample.tMin,
+                                                          sample.tMax, stats)))
             continue;
-        if (c.shadows && c.scene.occluded({origin, toLight}, eps, distance - eps, stats))
-            continue;
-        const glm::dvec3 halfway = glm::normalize(toLight + toEye);
+        const glm::dvec3 halfway = glm::normalize(sample.toLight + toEye);
         const double specular = std::pow(std::max(0.0, glm::dot(n, halfway)), m.phongExponent);
-        colour += light.color * (m.diffuse * lambert + m.specular * specular);
+        colour += light.color * (m.diffuse * sample.lambert + m.specular * specular);
     }
     if (m.reflectance > 0 && depth < c.maxReflectionDepth) {
         const glm::dvec3 reflected =

@@ -5,6 +5,7 @@
 #include <QThread>
 
 #include <algorithm>
+#include <vector>
 #include <limits>
 
 namespace render {
@@ -22,6 +23,39 @@ glm::dvec3 primarySample(const ShadingContext& ctx, const core::Ray& ray, RaySta
     ++stats.primaryRays;
     stats.primaryHits += hit ? 1 : 0;
     return shade(ctx, ray, hit, stats);
+}
+
+// The shadow rays of a packet's hits, one packet per light: visible[k * lights + i] is 1 when
+// light i reaches hit k (or shadows are off, or the light is behind the surface: then shade()
+// does not read it).
+void traceShadowPackets(const ShadingContext& ctx, const core::Ray* rays,
+                        const std::optional<Hit>* hits, int count, std::vector<uint8_t>& visible,
+                        RayStats& stats) {
+    const size_t lights = ctx.lighting.lights.size();
+    std::fill(visible.begin(), visible.end(), uint8_t(1));
+    if (!ctx.shadows)
+        return;
+    for (size_t i = 0; i < lights; ++i) {
+        core::Ray shadow[RenderScene::kPacketSize];
+        double tMin[RenderScene::kPacketSize], tMax[RenderScene::kPacketSize];
+        int lane[RenderScene::kPacketSize];
+        int n = 0;
+        for (int k = 0; k < count; ++k) {
+            if (!hits[k])
+                continue;
+            const LightSample sample = lightSample(ctx, rays[k], *hits[k], ctx.lighting.lights[i]);
+            if (!sample.lit)
+                continue;
+            shadow[n] = sample.shadowRay;
+            tMin[n] = sample.tMin;
+            tMax[n] = sample.tMax;
+            lane[n++] = k;
+        }
+        bool occluded[RenderScene::kPacketSize];
+        ctx.scene.occludedPacket(shadow, tMin, tMax, n, occluded, stats);
+        for (int j = 0; j < n; ++j)
+            visible[size_t(lane[j]) * lights + i] = occluded[j] ? 0 : 1;
+    }
 }
 
 } // namespace
@@ -60,6 +94,8 @@ bool renderTile(const RenderScene& scene, const RenderJob& job, const core::Ligh
     core::Ray rays[RenderScene::kPacketSize];
     std::optional<Hit> hits[RenderScene::kPacketSize];
     int xs[RenderScene::kPacketSize], ys[RenderScene::kPacketSize];
+    const size_t lights = lighting.lights.size();
+    std::vector<uint8_t> visible(RenderScene::kPacketSize * std::max<size_t>(lights, 1));
     for (int by = tile.y; by < tile.y + tile.height; by += kBlockH) {
         if (cancel && cancel->load(std::memory_order_relaxed))
             return false;
@@ -75,10 +111,13 @@ bool renderTile(const RenderScene& scene, const RenderJob& job, const core::Ligh
                         ++count;
                     }
                 scene.intersectPacket(rays, count, eps, kInfinity, hits, stats);
+                traceShadowPackets(ctx, rays, hits, count, visible, stats);
                 for (int k = 0; k < count; ++k) {
                     ++stats.primaryRays;
                     stats.primaryHits += hits[k] ? 1 : 0;
-                    film.add(xs[k], ys[k], glm::vec3(shade(ctx, rays[k], hits[k], stats)));
+                    film.add(xs[k], ys[k],
+                             glm::vec3(shade(ctx, rays[k], hits[k], stats, 0,
+                                             visible.data() + size_t(k) * lights)));
                 }
             }
     }

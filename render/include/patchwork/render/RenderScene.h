@@ -70,6 +70,9 @@ public:
     static constexpr int kPacketSize = 8;
     void intersectPacket(const core::Ray* rays, int count, double tMin, double tMax,
                          std::optional<Hit>* hits, RayStats& stats) const;
+    // The same for shadow rays, each over its own (tMin[k], tMax[k]).
+    void occludedPacket(const core::Ray* rays, const double* tMin, const double* tMax, int count,
+                        bool* occluded, RayStats& stats) const;
 
     const core::Scene& scene() const { return *m_scene; }
     const GeometrySettings& settings() const { return m_settings; }
