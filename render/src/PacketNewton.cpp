@@ -42,6 +42,143 @@ void ProjectNet(const LanePlanes& planes, const glm::dvec3* points, int count, L
     }
 }
 
+
+// missesBoxOrSlab for every lane, operation for operation: a lane is culled when a clip
+// interval empties (lo and hi only move towards each other, so the end decides) or a
+// direction component that is zero leaves the origin outside the slab.
+void BoxOrSlab(const PatchPiece& piece, const LaneRays& rays, double tolerance,
+               LaneTests& out) {
+    const D d;
+    const V zero = hn::Zero(d), one = hn::Set(d, 1.0);
+    for (size_t l = 0; l < size_t(kPacketLanes); l += hn::Lanes(d)) {
+        V lo = hn::Load(d, rays.tMin + l), hi = hn::Load(d, rays.tMax + l);
+        auto outside = hn::Lt(zero, zero); // all false
+        auto clip = [&](V origin, V direction, V inverse, double a, double b) {
+            const V va = hn::Set(d, a), vb = hn::Set(d, b);
+            const auto flat = hn::Eq(direction, zero);
+            outside = hn::Or(outside, hn::AndNot(hn::And(hn::Ge(origin, va), hn::Le(origin, vb)),
+                                                 flat));
+            const V t0 = hn::Mul(hn::Sub(va, origin), inverse);
+            const V t1 = hn::Mul(hn::Sub(vb, origin), inverse);
+            const V near = hn::Min(t0, t1), far = hn::Max(t0, t1);
+            lo = hn::IfThenElse(flat, lo, hn::IfThenElse(hn::Lt(lo, near), near, lo));
+            hi = hn::IfThenElse(flat, hi, hn::IfThenElse(hn::Lt(far, hi), far, hi));
+        };
+        const V ox = hn::Load(d, rays.ox + l), oy = hn::Load(d, rays.oy + l),
+                oz = hn::Load(d, rays.oz + l);
+        const V dx = hn::Load(d, rays.dx + l), dy = hn::Load(d, rays.dy + l),
+                dz = hn::Load(d, rays.dz + l);
+        clip(ox, dx, hn::Load(d, rays.ix + l), piece.bounds.lo.x - tolerance,
+             piece.bounds.hi.x + tolerance);
+        clip(oy, dy, hn::Load(d, rays.iy + l), piece.bounds.lo.y - tolerance,
+             piece.bounds.hi.y + tolerance);
+        clip(oz, dz, hn::Load(d, rays.iz + l), piece.bounds.lo.z - tolerance,
+             piece.bounds.hi.z + tolerance);
+        const V ax = hn::Set(d, piece.slabAxis.x), ay = hn::Set(d, piece.slabAxis.y),
+                az = hn::Set(d, piece.slabAxis.z);
+        const V along = hn::Add(hn::Add(hn::Mul(ax, dx), hn::Mul(ay, dy)), hn::Mul(az, dz));
+        const V at = hn::Add(hn::Add(hn::Mul(ax, ox), hn::Mul(ay, oy)), hn::Mul(az, oz));
+        clip(at, along, hn::Div(one, along), piece.slabLo - tolerance, piece.slabHi + tolerance);
+        const auto culled = hn::Or(outside, hn::Not(hn::Le(lo, hi)));
+        hn::Store(hn::IfThenElseZero(culled, one), d, out.culled + l);
+    }
+}
+
+// hullMissesRay on every lane's column of the projection, operation for operation; lanes
+// already culled stay culled.
+void Hull(const LaneNet& net, int count, double tolerance, LaneTests& out) {
+    const D d;
+    const V zero = hn::Zero(d), one = hn::Set(d, 1.0), near = hn::Set(d, tolerance);
+    const V margin = hn::Set(d, 1e-9);
+    for (size_t l = 0; l < size_t(kPacketLanes); l += hn::Lanes(d)) {
+        auto alive = hn::Eq(hn::Load(d, out.culled + l), zero); // undecided, not yet culled
+        const auto wasCulled = hn::Not(alive);
+        V loX = zero, loY = zero, hiX = zero, hiY = zero;
+        for (int k = 0; k < count; ++k) {
+            const V x = hn::Load(d, net.x + k * kPacketLanes + l);
+            const V y = hn::Load(d, net.y + k * kPacketLanes + l);
+            const V length = hn::Add(hn::Abs(x), hn::Abs(y));
+            alive = hn::And(alive, hn::Gt(length, near)); // near the ray: may hit
+            if (k == 0) {
+                loX = hiX = x;
+                loY = hiY = y;
+                continue;
+            }
+            const V fromLo = hn::Sub(hn::Mul(loX, y), hn::Mul(loY, x));
+            const V toHi = hn::Sub(hn::Mul(x, hiY), hn::Mul(y, hiX));
+            const V scale = hn::Mul(
+                hn::Mul(margin, length),
+                hn::Add(hn::Add(hn::Add(hn::Abs(loX), hn::Abs(loY)), hn::Abs(hiX)), hn::Abs(hiY)));
+            const V minusScale = hn::Neg(scale);
+            const V dot = hn::Add(hn::Add(hn::Add(hn::Mul(loX, x), hn::Mul(loY, y)),
+                                          hn::Mul(x, hiX)),
+                                  hn::Mul(y, hiY));
+            const auto inside = hn::And(hn::And(hn::Ge(fromLo, minusScale), hn::Ge(toHi, minusScale)),
+                                        hn::Gt(dot, minusScale));
+            const auto extendHi =
+                hn::AndNot(inside, hn::And(hn::Gt(fromLo, scale), hn::Lt(toHi, zero)));
+            const auto extendLo = hn::AndNot(
+                hn::Or(inside, extendHi), hn::And(hn::Gt(toHi, scale), hn::Lt(fromLo, zero)));
+            alive = hn::And(alive, hn::Or(inside, hn::Or(extendHi, extendLo)));
+            hiX = hn::IfThenElse(extendHi, x, hiX);
+            hiY = hn::IfThenElse(extendHi, y, hiY);
+            loX = hn::IfThenElse(extendLo, x, loX);
+            loY = hn::IfThenElse(extendLo, y, loY);
+        }
+        // Still undecided after every point: the points fit in a wedge, the hull misses.
+        const auto culled = count > 0 ? hn::Or(wasCulled, alive) : wasCulled;
+        hn::Store(hn::IfThenElseZero(culled, one), d, out.culled + l);
+    }
+}
+
+// startingPoint for every lane, operation for operation (std::clamp's order included).
+void Starts(const PatchPiece& piece, const LaneRays& rays, LaneTests& out) {
+    const D d;
+    const int nu = piece.net.du + 1, nv = piece.net.dv + 1;
+    const glm::dvec3& c00 = piece.net.points[0];
+    const glm::dvec3& c10 = piece.net.points[nu - 1];
+    const glm::dvec3& c01 = piece.net.points[nu * (nv - 1)];
+    const glm::dvec3& c11 = piece.net.points[nu * nv - 1];
+    const glm::dvec3 e1 = 0.5 * ((c10 - c00) + (c11 - c01));
+    const glm::dvec3 e2 = 0.5 * ((c01 - c00) + (c11 - c10));
+    const glm::dvec3 centre = 0.25 * (c00 + c10 + c01 + c11);
+    const double a = glm::dot(e1, e1), b = glm::dot(e1, e2), c = glm::dot(e2, e2);
+    const double det = a * c - b * b;
+    const bool degenerate = !(det > 1e-12 * a * c);
+    const V half = hn::Set(d, 0.5);
+    const V ax = hn::Set(d, piece.slabAxis.x), ay = hn::Set(d, piece.slabAxis.y),
+            az = hn::Set(d, piece.slabAxis.z);
+    const V middle = hn::Set(d, 0.5 * (piece.slabLo + piece.slabHi));
+    const V lowest = hn::Set(d, 0.02), highest = hn::Set(d, 0.98);
+    auto clamp = [&](V v) {
+        const V raised = hn::IfThenElse(hn::Lt(v, lowest), lowest, v);
+        return hn::IfThenElse(hn::Lt(highest, raised), highest, raised);
+    };
+    for (size_t l = 0; l < size_t(kPacketLanes); l += hn::Lanes(d)) {
+        const V ox = hn::Load(d, rays.ox + l), oy = hn::Load(d, rays.oy + l),
+                oz = hn::Load(d, rays.oz + l);
+        const V dx = hn::Load(d, rays.dx + l), dy = hn::Load(d, rays.dy + l),
+                dz = hn::Load(d, rays.dz + l);
+        const V along = hn::Add(hn::Add(hn::Mul(ax, dx), hn::Mul(ay, dy)), hn::Mul(az, dz));
+        const auto usable = hn::Gt(hn::Abs(along), hn::Set(d, 1e-3));
+        const V at = hn::Add(hn::Add(hn::Mul(ax, ox), hn::Mul(ay, oy)), hn::Mul(az, oz));
+        const V t = hn::Div(hn::Sub(middle, at), along);
+        const V rx = hn::Sub(hn::Add(ox, hn::Mul(t, dx)), hn::Set(d, centre.x));
+        const V ry = hn::Sub(hn::Add(oy, hn::Mul(t, dy)), hn::Set(d, centre.y));
+        const V rz = hn::Sub(hn::Add(oz, hn::Mul(t, dz)), hn::Set(d, centre.z));
+        const V p = hn::Add(hn::Add(hn::Mul(hn::Set(d, e1.x), rx), hn::Mul(hn::Set(d, e1.y), ry)),
+                            hn::Mul(hn::Set(d, e1.z), rz));
+        const V q = hn::Add(hn::Add(hn::Mul(hn::Set(d, e2.x), rx), hn::Mul(hn::Set(d, e2.y), ry)),
+                            hn::Mul(hn::Set(d, e2.z), rz));
+        const V va = hn::Set(d, a), vb = hn::Set(d, b), vc = hn::Set(d, c), vdet = hn::Set(d, det);
+        const V s = hn::Add(half, hn::Div(hn::Sub(hn::Mul(vc, p), hn::Mul(vb, q)), vdet));
+        const V w = hn::Add(half, hn::Div(hn::Sub(hn::Mul(va, q), hn::Mul(vb, p)), vdet));
+        const auto take = degenerate ? hn::Lt(half, half) : usable;
+        hn::Store(hn::IfThenElse(take, clamp(s), half), d, out.s + l);
+        hn::Store(hn::IfThenElse(take, clamp(w), half), d, out.t + l);
+    }
+}
+
 // core::bezier::bernstein, operation for operation.
 template <int N>
 HWY_INLINE void Bernstein(D d, int n, V x, V* b, V* db) {
@@ -166,12 +303,17 @@ namespace render::detail {
 
 HWY_EXPORT(ProjectNet);
 HWY_EXPORT(Evaluate);
+HWY_EXPORT(BoxOrSlab);
+HWY_EXPORT(Hull);
+HWY_EXPORT(Starts);
 
 void firstStageOnPacket(const PatchPiece& piece, const PacketLanes& lanes,
                         const NewtonSettings& settings, LaneNet& net, LaneResults& results,
                         bool* culled) {
     NewtonResult* first = results.lane;
     LanePlanes planes;
+    LaneRays rays;
+    LaneTests tests;
     for (int l = 0; l < kPacketLanes; ++l) {
         const PlaneRay& r = *lanes.rays[l];
         planes.n1x[l] = r.n1.x;
@@ -182,10 +324,23 @@ void firstStageOnPacket(const PatchPiece& piece, const PacketLanes& lanes,
         planes.n2y[l] = r.n2.y;
         planes.n2z[l] = r.n2.z;
         planes.d2[l] = r.d2;
+        rays.ox[l] = r.origin.x;
+        rays.oy[l] = r.origin.y;
+        rays.oz[l] = r.origin.z;
+        rays.dx[l] = r.direction.x;
+        rays.dy[l] = r.direction.y;
+        rays.dz[l] = r.direction.z;
+        rays.ix[l] = r.inverseDirection.x;
+        rays.iy[l] = r.inverseDirection.y;
+        rays.iz[l] = r.inverseDirection.z;
+        rays.tMin[l] = lanes.tMin[l];
+        rays.tMax[l] = lanes.tMax[l];
+        tests.culled[l] = lanes.active[l] ? 0.0 : 1.0;
     }
     HWY_DYNAMIC_DISPATCH(ProjectNet)(planes, piece.hull, piece.hullSize, net);
+    HWY_DYNAMIC_DISPATCH(Hull)(net, piece.hullSize, settings.tolerance, tests);
+    HWY_DYNAMIC_DISPATCH(Starts)(piece, rays, tests);
 
-    // The hull test per lane, on the lane's column of the projection.
     std::optional<NewtonStepper> steppers[kPacketLanes];
     bool running[kPacketLanes] = {};
     for (int l = 0; l < kPacketLanes; ++l) {
@@ -193,17 +348,13 @@ void firstStageOnPacket(const PatchPiece& piece, const PacketLanes& lanes,
         if (!lanes.active[l])
             continue;
         new (&first[l]) NewtonResult();
-        glm::dvec2 column[LaneNet::kMaxPoints];
-        for (int k = 0; k < piece.hullSize; ++k)
-            column[k] = {net.x[k * kPacketLanes + l], net.y[k * kPacketLanes + l]};
-        if (missesHull(piece.hullSize, column, settings.tolerance)) {
+        if (tests.culled[l] != 0) {
             culled[l] = true;
             continue;
         }
-        const glm::dvec2 start = startingPoint(piece, *lanes.rays[l]);
         const double lo[2] = {piece.u0, piece.v0}, hi[2] = {piece.u1, piece.v1};
-        steppers[l].emplace(piece, lo, hi, piece.u0 + start.x * (piece.u1 - piece.u0),
-                            piece.v0 + start.y * (piece.v1 - piece.v0));
+        steppers[l].emplace(piece, lo, hi, piece.u0 + tests.s[l] * (piece.u1 - piece.u0),
+                            piece.v0 + tests.t[l] * (piece.v1 - piece.v0));
         running[l] = true;
     }
     // Newton in lockstep: one SIMD evaluation per step for every running lane, then each
@@ -257,18 +408,46 @@ void intersectPieceOnPacket(const core::BSplineSurface& surface, core::Evaluator
     NewtonResult* out = results.lane;
     NewtonResult culledResult;
     culledResult.culled = true;
-    int active = 0;
-    for (int l = 0; l < kPacketLanes; ++l) {
-        if (!lanes.active[l])
-            continue;
-        if (piece.hullSize > 0 && missesBoxOrSlab(piece, *lanes.rays[l], lanes.tMin[l],
-                                                  lanes.tMax[l], settings.tolerance)) {
-            out[l] = culledResult;
-            lanes.active[l] = false;
-            continue;
+    // Inactive lanes borrow an active lane's ray, so every lane computes on real numbers.
+    int donor = -1;
+    for (int l = 0; l < kPacketLanes && donor < 0; ++l)
+        if (lanes.active[l])
+            donor = l;
+    if (donor < 0)
+        return;
+    for (int l = 0; l < kPacketLanes; ++l)
+        if (!lanes.active[l]) {
+            lanes.rays[l] = lanes.rays[donor];
+            lanes.tMin[l] = lanes.tMin[donor];
+            lanes.tMax[l] = lanes.tMax[donor];
         }
-        ++active;
+    int active = 0;
+    if (piece.hullSize > 0) {
+        LaneRays rays;
+        LaneTests tests;
+        for (int l = 0; l < kPacketLanes; ++l) {
+            const PlaneRay& r = *lanes.rays[l];
+            rays.ox[l] = r.origin.x;
+            rays.oy[l] = r.origin.y;
+            rays.oz[l] = r.origin.z;
+            rays.dx[l] = r.direction.x;
+            rays.dy[l] = r.direction.y;
+            rays.dz[l] = r.direction.z;
+            rays.ix[l] = r.inverseDirection.x;
+            rays.iy[l] = r.inverseDirection.y;
+            rays.iz[l] = r.inverseDirection.z;
+            rays.tMin[l] = lanes.tMin[l];
+            rays.tMax[l] = lanes.tMax[l];
+        }
+        HWY_DYNAMIC_DISPATCH(BoxOrSlab)(piece, rays, settings.tolerance, tests);
+        for (int l = 0; l < kPacketLanes; ++l)
+            if (lanes.active[l] && tests.culled[l] != 0) {
+                out[l] = culledResult;
+                lanes.active[l] = false;
+            }
     }
+    for (int l = 0; l < kPacketLanes; ++l)
+        active += lanes.active[l];
     const bool packet =
         active >= 2 && usesNet(piece, evaluator) && piece.hullSize <= LaneNet::kMaxPoints;
     LaneResults firstResults;

@@ -22,6 +22,18 @@ struct LaneSamples {
     alignas(64) double f1[kPacketLanes], f2[kPacketLanes];
     alignas(64) double ds1[kPacketLanes], dt1[kPacketLanes], ds2[kPacketLanes], dt2[kPacketLanes];
 };
+// The lanes' rays, structure of arrays (PlaneRay's fields).
+struct LaneRays {
+    alignas(64) double ox[kPacketLanes], oy[kPacketLanes], oz[kPacketLanes];
+    alignas(64) double dx[kPacketLanes], dy[kPacketLanes], dz[kPacketLanes];
+    alignas(64) double ix[kPacketLanes], iy[kPacketLanes], iz[kPacketLanes];
+    alignas(64) double tMin[kPacketLanes], tMax[kPacketLanes];
+};
+// Per-lane answers of the culling tests and the starting points (1.0: culled).
+struct LaneTests {
+    alignas(64) double culled[kPacketLanes];
+    alignas(64) double s[kPacketLanes], t[kPacketLanes];
+};
 struct LanePlanes {
     alignas(64) double n1x[kPacketLanes], n1y[kPacketLanes], n1z[kPacketLanes], d1[kPacketLanes];
     alignas(64) double n2x[kPacketLanes], n2y[kPacketLanes], n2z[kPacketLanes], d2[kPacketLanes];

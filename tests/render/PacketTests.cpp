@@ -1,11 +1,13 @@
 // Packets against single rays: every pixel of a 4 x 2 packet gets the hit the single-ray
-// search gives it. Per piece the two paths do the same arithmetic (the SIMD kernel repeats the
+// search gives it, and every shadow ray of a packet the single ray's answer. Per piece the two paths do the same arithmetic (the SIMD kernel repeats the
 // scalar operations), so hits agree to the bit except where Embree's packet traversal reaches
 // the same root through a neighbouring piece first: those must agree within the Newton
 // tolerance, and the test counts them.
 #include "RenderTestSupport.h"
 
 #include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -50,6 +52,35 @@ TEST_P(Packets, GiveEverySingleRaysHit) {
                 worst += !same;
             }
         }
+    // Shadow rays towards a light above the scene from every hit of a packet, as packets.
+    size_t shadows = 0;
+    const glm::dvec3 light = scene->bounds().center() + glm::dvec3(0.3, -0.2, 1.0) * rs.sceneSize();
+    for (int by = 0; by < H; by += 2)
+        for (int bx = 0; bx < W; bx += 4) {
+            core::Ray rays[8];
+            double tMin[8], tMax[8];
+            int n = 0;
+            for (int k = 0; k < 8; ++k) {
+                const core::Ray primary = camera.ray(bx + k % 4 + 0.5, by + k / 4 + 0.5, W, H);
+                const auto hit = rs.intersect(primary, 0, INFINITY, stats);
+                if (!hit)
+                    continue;
+                const glm::dvec3 toLight = light - hit->position;
+                const double distance = glm::length(toLight);
+                rays[n] = {hit->position + 1e-6 * rs.sceneSize() * hit->geometricNormal *
+                                               (glm::dot(hit->geometricNormal, toLight) > 0 ? 1.0 : -1.0),
+                           toLight / distance};
+                tMin[n] = 1e-7 * rs.sceneSize();
+                tMax[n++] = distance;
+            }
+            bool packet[8];
+            rs.occludedPacket(rays, tMin, tMax, n, packet, stats);
+            for (int k = 0; k < n; ++k) {
+                ASSERT_EQ(packet[k], rs.occluded(rays[k], tMin[k], tMax[k], stats)) << GetParam();
+                ++shadows;
+            }
+        }
+    EXPECT_GT(shadows, 1000u);
     std::printf("PACKETS %-22s hits %zu bit-identical %zu within tolerance %zu (largest dt %.3g)\n",
                 GetParam(), hits, identical, worst, largest);
     EXPECT_GT(hits, 1000u);
@@ -57,9 +88,11 @@ TEST_P(Packets, GiveEverySingleRaysHit) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Packets,
-                         ::testing::Values("two-patches.s3d", "bezier-vase.s3d",
-                                           "rational-sphere.s3d", "mixed-degrees.s3d",
-                                           "stress-folds.s3d", "stress-degenerate.s3d"),
+                         ::testing::Values("two-patches.s3d", "32-patches.s3d", "bezier-vase.s3d",
+                                           "rational-sphere.s3d", "rational-torus.s3d",
+                                           "mixed-degrees.s3d", "nonuniform-knots.s3d",
+                                           "stress-folds.s3d", "stress-saddle.s3d",
+                                           "stress-degenerate.s3d"),
                          [](const auto& info) {
                              std::string name = info.param;
                              name = name.substr(0, name.find('.'));
