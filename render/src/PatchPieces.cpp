@@ -36,32 +36,46 @@ struct OwnedNet {
     }
 };
 
-// The net's four quarters by de Casteljau at the middle, u fastest.
-std::array<OwnedNet, 4> quarterNets(const core::BezierNetView& net) {
-    const int n = net.count();
-    std::vector<glm::dvec4> h(n), lowU(n), highU(n), parts[4];
-    for (int k = 0; k < n; ++k) {
+// The net's four quarters by de Casteljau at the middle, u fastest, written to points[q]
+// (and weights[q] for a rational net), each net.count() long.
+void quarterNetsInto(const core::BezierNetView& net, glm::dvec3* const points[4],
+                     double* const weights[4]) {
+    const size_t n = size_t(net.count());
+    thread_local std::vector<glm::dvec4> scratch; // no allocation per call
+    scratch.resize(7 * n);
+    glm::dvec4* h = scratch.data();
+    glm::dvec4 *lowU = h + n, *highU = h + 2 * n, *parts[4] = {h + 3 * n, h + 4 * n, h + 5 * n,
+                                                              h + 6 * n};
+    for (size_t k = 0; k < n; ++k) {
         const double w = net.weights ? net.weights[k] : 1.0;
         h[k] = glm::dvec4(net.points[k] * w, w);
     }
-    for (auto& p : parts)
-        p.resize(n);
-    core::splitBezier(h.data(), net.du, net.dv, true, 0.5, lowU.data(), highU.data());
-    core::splitBezier(lowU.data(), net.du, net.dv, false, 0.5, parts[0].data(), parts[2].data());
-    core::splitBezier(highU.data(), net.du, net.dv, false, 0.5, parts[1].data(), parts[3].data());
+    core::splitBezier(h, net.du, net.dv, true, 0.5, lowU, highU);
+    core::splitBezier(lowU, net.du, net.dv, false, 0.5, parts[0], parts[2]);
+    core::splitBezier(highU, net.du, net.dv, false, 0.5, parts[1], parts[3]);
+    for (int q = 0; q < 4; ++q)
+        for (size_t k = 0; k < n; ++k) {
+            points[q][k] = glm::dvec3(parts[q][k]) / parts[q][k].w;
+            if (net.weights)
+                weights[q][k] = parts[q][k].w;
+        }
+}
+
+std::array<OwnedNet, 4> quarterNets(const core::BezierNetView& net) {
     std::array<OwnedNet, 4> out;
+    glm::dvec3* points[4];
+    double* weights[4] = {nullptr, nullptr, nullptr, nullptr};
     for (int q = 0; q < 4; ++q) {
         out[q].du = net.du;
         out[q].dv = net.dv;
-        out[q].points.resize(n);
-        for (int k = 0; k < n; ++k)
-            out[q].points[k] = glm::dvec3(parts[q][k]) / parts[q][k].w;
+        out[q].points.resize(size_t(net.count()));
+        points[q] = out[q].points.data();
         if (net.weights) {
-            out[q].weights.resize(n);
-            for (int k = 0; k < n; ++k)
-                out[q].weights[k] = parts[q][k].w;
+            out[q].weights.resize(size_t(net.count()));
+            weights[q] = out[q].weights.data();
         }
     }
+    quarterNetsInto(net, points, weights);
     return out;
 }
 
@@ -84,10 +98,13 @@ bool separableWeights(int nu, int nv, const double* weights) {
 // curve's derivative is a non-negative combination of its control points' forward
 // differences, Floater 1992), likewise S_v; so every normal S_u x S_v is a non-negative
 // combination of the generators' cross products. Their cone bounds the normals.
-void computeNormalCone(PatchPiece& piece, int nu, int nv, const glm::dvec3* points,
-                       const double* weights) {
+PatchPiece::NormalCone normalConeOf(int nu, int nv, const glm::dvec3* points,
+                                    const double* weights) {
+    PatchPiece::NormalCone cone;
     auto point = [&](int i, int j) { return points[i + j * nu]; };
-    std::vector<glm::dvec3> alongU, alongV;
+    thread_local std::vector<glm::dvec3> alongU, alongV; // no allocation per call
+    alongU.clear();
+    alongV.clear();
     auto add = [](std::vector<glm::dvec3>& out, const glm::dvec3& d) {
         const double length = glm::length(d);
         if (length > 0) // coincident points (collapsed edges) add nothing
@@ -121,36 +138,45 @@ void computeNormalCone(PatchPiece& piece, int nu, int nv, const glm::dvec3* poin
                     }
     }
     // The cone's axis: the mean of the generators' normals; its width: the widest of them.
+    thread_local std::vector<glm::dvec3> normals; // no allocation per call
+    normals.clear();
     glm::dvec3 sum(0.0);
     for (const auto& a : alongU)
         for (const auto& b : alongV) {
             const glm::dvec3 c = glm::cross(a, b);
             const double length = glm::length(c);
             if (!(length > 0))
-                return; // parallel generators: no cone
-            sum += c / length;
+                return cone; // parallel generators: no cone
+            normals.push_back(c / length);
+            sum += normals.back();
         }
     if (alongU.empty() || alongV.empty() || !(glm::length(sum) > 0))
-        return;
+        return cone;
     const glm::dvec3 axis = glm::normalize(sum);
     double minCos = 1.0;
-    for (const auto& a : alongU)
-        for (const auto& b : alongV)
-            minCos = std::min(minCos, glm::dot(glm::normalize(glm::cross(a, b)), axis));
+    for (const glm::dvec3& n : normals)
+        minCos = std::min(minCos, glm::dot(n, axis));
     if (!(minCos > 0))
-        return; // a cone of 90 degrees or more certifies nothing
-    piece.normalAxis = axis;
+        return cone; // a cone of 90 degrees or more certifies nothing
+    cone.axis = axis;
     // |d . axis| > sin(half-angle) keeps d . n away from 0 for every n in the cone; a small
     // margin covers rounding in the generators.
-    piece.normalSine = std::sqrt(std::max(0.0, 1.0 - minCos * minCos)) + 1e-9;
+    cone.sine = std::sqrt(std::max(0.0, 1.0 - minCos * minCos)) + 1e-9;
+    return cone;
 }
 
-// Box and normal cone from a net of nu x nv points.
-void describe(PatchPiece& piece, int nu, int nv, const glm::dvec3* points, const double* weights) {
+// Box, slab and normal cone from a net of nu x nv points. With lazyCone the cone is left for
+// the first ray that asks, and the slab's axis is the normal of the corners' diagonals.
+void describe(PatchPiece& piece, int nu, int nv, const glm::dvec3* points, const double* weights,
+              bool lazyCone = false) {
     for (int k = 0; k < nu * nv; ++k)
         piece.bounds.add(points[k]);
-    computeNormalCone(piece, nu, nv, points, weights);
-    glm::dvec3 axis = piece.normalAxis;
+    glm::dvec3 axis(0.0);
+    if (!lazyCone) {
+        const PatchPiece::NormalCone cone = normalConeOf(nu, nv, points, weights);
+        piece.setNormalCone(cone);
+        axis = cone.axis;
+    }
     if (!(glm::length(axis) > 0)) {
         const glm::dvec3 n = glm::cross(points[nu * nv - 1] - points[0],
                                         points[nu * (nv - 1)] - points[nu - 1]);
@@ -215,15 +241,36 @@ void subdivide(const OwnedNet& net, const Rect& r, int depth, const SubdivisionS
 
 PatchPiece::PatchPiece(PatchPiece&& o) noexcept
     : u0(o.u0), u1(o.u1), v0(o.v0), v1(o.v1), bounds(o.bounds), depth(o.depth), net(o.net),
-      hull(o.hull), hullSize(o.hullSize), normalAxis(o.normalAxis), normalSine(o.normalSine),
-      refinementLevels(o.refinementLevels), slabAxis(o.slabAxis), slabLo(o.slabLo),
-      slabHi(o.slabHi),
-      m_quarters(o.m_quarters.exchange(nullptr)) {}
+      hull(o.hull), hullSize(o.hullSize), refinementLevels(o.refinementLevels),
+      slabAxis(o.slabAxis), slabLo(o.slabLo), slabHi(o.slabHi),
+      m_quarters(o.m_quarters.exchange(nullptr)), m_coneState(o.m_coneState.load()),
+      m_cone(o.m_cone) {}
 
 PatchPiece::~PatchPiece() { delete m_quarters.load(); }
 
+void PatchPiece::setNormalCone(const NormalCone& cone) {
+    m_cone = cone;
+    m_coneState.store(2, std::memory_order_release);
+}
+
+PatchPiece::NormalCone PatchPiece::normalCone() const {
+    if (m_coneState.load(std::memory_order_acquire) == 2)
+        return m_cone;
+    // A pure function of the net: threads racing here compute the same cone; one stores it.
+    const NormalCone cone = hasNet() ? normalConeOf(net.du + 1, net.dv + 1, net.points,
+                                                    net.weights)
+                                     : NormalCone{};
+    int expected = 0;
+    if (m_coneState.compare_exchange_strong(expected, 1, std::memory_order_acq_rel)) {
+        m_cone = cone;
+        m_coneState.store(2, std::memory_order_release);
+    }
+    return cone;
+}
+
 bool PatchPiece::singleRootFor(const glm::dvec3& d) const {
-    return std::abs(glm::dot(d, normalAxis)) > normalSine;
+    const NormalCone cone = normalCone();
+    return std::abs(glm::dot(d, cone.axis)) > cone.sine;
 }
 
 const PatchPiece* PatchPiece::quarters() const {
@@ -242,12 +289,17 @@ const PatchPiece* PatchPiece::quarters() const {
     // Made outside any lock; when two threads race, one set is kept and the other dropped.
     auto made = std::make_unique<PieceQuarters>();
     made->bytes = bytes;
-    const std::array<OwnedNet, 4> nets = quarterNets(net);
-    made->points.reserve(4 * size_t(n));
-    for (const OwnedNet& q : nets) {
-        made->points.insert(made->points.end(), q.points.begin(), q.points.end());
-        made->weights.insert(made->weights.end(), q.weights.begin(), q.weights.end());
-    }
+    made->points.resize(4 * size_t(n));
+    if (net.weights)
+        made->weights.resize(4 * size_t(n));
+    glm::dvec3* const points[4] = {made->points.data(), made->points.data() + n,
+                                   made->points.data() + 2 * n, made->points.data() + 3 * n};
+    double* const weights[4] = {
+        net.weights ? made->weights.data() : nullptr,
+        net.weights ? made->weights.data() + n : nullptr,
+        net.weights ? made->weights.data() + 2 * n : nullptr,
+        net.weights ? made->weights.data() + 3 * n : nullptr};
+    quarterNetsInto(net, points, weights);
     const double um = 0.5 * (u0 + u1), vm = 0.5 * (v0 + v1);
     const Rect parts[4] = {{u0, um, v0, vm}, {um, u1, v0, vm}, {u0, um, vm, v1}, {um, u1, vm, v1}};
     for (int q = 0; q < 4; ++q) {
@@ -262,7 +314,7 @@ const PatchPiece* PatchPiece::quarters() const {
                  made->weights.empty() ? nullptr : made->weights.data() + q * n};
         p.hull = p.net.points;
         p.hullSize = n;
-        describe(p, net.du + 1, net.dv + 1, p.net.points, p.net.weights);
+        describe(p, net.du + 1, net.dv + 1, p.net.points, p.net.weights, /*lazyCone=*/true);
     }
     PieceQuarters* expected = nullptr;
     if (m_quarters.compare_exchange_strong(expected, made.get(), std::memory_order_acq_rel))

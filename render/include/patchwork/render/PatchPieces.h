@@ -29,19 +29,25 @@ struct PatchPiece {
     // B-spline net's for a multi-span region).
     const glm::dvec3* hull = nullptr;
     int hullSize = 0;
-    // A cone holding every normal the piece can have (from its tangent generators): a ray
-    // whose direction d has |d . axis| > sine is nowhere tangent to the piece, so it meets
-    // the piece at most once (the ray's projection of the piece is one to one). sine > 1: no
-    // such cone (the piece folds too much to tell).
-    glm::dvec3 normalAxis{0.0};
-    double normalSine = 2.0;
     int refinementLevels = 0; // how many levels of quarters may still be made below
     // A slab holding the net: slabLo <= slabAxis . P <= slabHi for every control point (the
-    // normal cone's axis, or the corners' diagonals' normal): much thinner than the box for a
-    // flat piece, so rays through the box that miss the piece are dropped at two dot products.
+    // normal cone's axis, or the corners' diagonals' normal; quarters keep their box's):
+    // much thinner than the box for a flat piece, so rays through the box that miss the piece
+    // are dropped at two dot products.
     glm::dvec3 slabAxis{0.0};
     double slabLo = 0, slabHi = 0;
 
+    // A cone holding every normal the piece can have (from its tangent generators): a ray
+    // whose direction d has |d . axis| > sine is nowhere tangent to the piece, so it meets
+    // the piece at most once (the ray's projection of the piece is one to one). sine > 1: no
+    // such cone (the piece folds too much to tell). Boxes have it from the build; quarters
+    // work it out when a ray first asks (most are only ever culled).
+    struct NormalCone {
+        glm::dvec3 axis{0.0};
+        double sine = 2.0;
+    };
+    NormalCone normalCone() const;
+    void setNormalCone(const NormalCone& cone);
     bool singleRootFor(const glm::dvec3& d) const;
     bool hasNet() const { return net.points != nullptr; }
     // The four quarters (u fastest), made on first use by any thread and kept; null when
@@ -57,6 +63,8 @@ struct PatchPiece {
 
 private:
     mutable std::atomic<PieceQuarters*> m_quarters{nullptr};
+    mutable std::atomic<int> m_coneState{0}; // 0: not worked out, 1: being stored, 2: stored
+    mutable NormalCone m_cone;
 };
 
 // One patch's boxes and the nets they point into.
