@@ -18,6 +18,7 @@ patchwork_add_library(core
     src/SharedEdges.cpp
     src/SurfaceEdits.cpp
     src/Tessellator.cpp
+    src/Trim.cpp
   PUBLIC glm::glm)
 target_compile_definitions(patchwork_core PUBLIC GLM_FORCE_XYZW_ONLY)
 set_target_properties(patchwork_core PROPERTIES AUTOMOC OFF)

@@ -7,6 +7,7 @@ add_executable(core_tests
   S3dMalformedTests.cpp
   CameraTests.cpp
   TessellatorTests.cpp
+  TrimTests.cpp
 )
 target_link_libraries(core_tests PRIVATE patchwork_core GTest::gtest_main patchwork_warnings)
 target_compile_definitions(core_tests PRIVATE

@@ -1,0 +1,84 @@
+#pragma once
+// Trim loops: which part of a patch's (u, v) domain is surface. A loop is a closed chain of
+// NURBS curves in the parameter plane; a point is surface when an odd number of loops enclose
+// it (even-odd over all loops), the domain's rectangle counting as a loop when none is an outer
+// one (docs/s3d.md, "Trim loops").
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace core {
+
+// A NURBS curve in a patch's parameter plane.
+struct TrimCurve {
+    int degree = 1;
+    std::vector<double> knots;      // points.size() + degree + 1 non-decreasing values
+    std::vector<glm::dvec2> points; // (u, v)
+    std::vector<double> weights;    // empty: polynomial; else one per point, > 0
+    bool operator==(const TrimCurve&) const = default;
+
+    std::pair<double, double> domain() const;
+    glm::dvec2 evaluate(double t) const;
+    glm::dvec2 start() const { return evaluate(domain().first); }
+    glm::dvec2 end() const { return evaluate(domain().second); }
+};
+
+struct TrimLoop {
+    enum class Kind { Outer = 0, Hole = 1 }; // the author's intent; the region rule ignores it
+    Kind kind = Kind::Hole;
+    std::vector<TrimCurve> curves;
+    bool operator==(const TrimLoop&) const = default;
+};
+
+// The clamped uniform knot vector for `count` points of `degree` (the default of a 'Q' block
+// without 'k').
+std::vector<double> clampedUniformTrimKnots(int degree, int count);
+
+// What is wrong with one curve on its own (degree, knot count and order, weights), or nullopt.
+std::optional<std::string> trimCurveProblem(const TrimCurve& curve);
+
+// What is wrong with a loop over the domain [u0, u1] x [v0, v1]: a gap between consecutive
+// curves (or between the last and the first) above 1e-9 of the domain's diagonal, or a curve
+// leaving the domain by more than that. `curve` names the curve at fault.
+struct TrimLoopProblem {
+    size_t curve;
+    std::string message;
+};
+std::optional<TrimLoopProblem> trimLoopProblem(const TrimLoop& loop, double u0, double u1,
+                                               double v0, double v1);
+
+// Point-in-region for one patch, built once: the loops cut into pieces monotone in v, indexed
+// by v; a query counts the crossings of the ray from (u, v) towards +u. Exact for points away
+// from the curves (the crossing is found on the curve itself, by bisection in its parameter),
+// consistent on them (half-open v intervals: a chain's joint is counted once).
+class TrimRegion {
+public:
+    TrimRegion() = default; // no loops: the whole domain
+    TrimRegion(const std::vector<TrimLoop>& loops, double u0, double u1, double v0, double v1);
+    bool trimmed() const { return m_trimmed; }
+    bool contains(double u, double v) const;
+    // Whether no curve can cross the rectangle (its region membership is then that of any of
+    // its points), from the curve pieces' bounding boxes.
+    bool crossedBy(double u0, double u1, double v0, double v1) const;
+
+private:
+    struct Piece { // a rational Bezier arc, monotone in v
+        std::vector<glm::dvec3> points; // (u w, v w, w)
+        double uLo, uHi, vLo, vHi;
+        bool rising; // v grows with the parameter
+    };
+    double crossingU(const Piece& piece, double v) const;
+    bool m_trimmed = false;
+    bool m_domainCounts = false; // no outer loop: the domain's rectangle is one
+    std::vector<Piece> m_pieces;
+    double m_v0 = 0, m_v1 = 1;
+    std::vector<std::vector<int>> m_buckets; // pieces overlapping each band of v
+    std::vector<glm::dvec4> m_boxes;         // (uLo, uHi, vLo, vHi) of every arc, level ones too
+};
+
+} // namespace core

@@ -1,0 +1,185 @@
+// Trim loops against independent truth: analytic circles (the exact rational circle of the
+// format's example), polygons through a textbook crossing-number test, a cubic loop through a
+// dense polyline of its own points, islands in holes; and each malformed loop refused.
+#include "patchwork/core/Trim.h"
+
+#include <glm/geometric.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace {
+
+using core::TrimCurve;
+using core::TrimLoop;
+using core::TrimRegion;
+
+// The exact rational circle (nine points, degree 2) of centre c, radius r, clockwise.
+TrimCurve circle(glm::dvec2 c, double r) {
+    const double s = std::sqrt(0.5);
+    TrimCurve curve;
+    curve.degree = 2;
+    curve.knots = {0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1};
+    const glm::dvec2 offsets[9] = {{1, 0}, {1, -1}, {0, -1}, {-1, -1}, {-1, 0},
+                                   {-1, 1}, {0, 1},  {1, 1},  {1, 0}};
+    for (int i = 0; i < 9; ++i) {
+        curve.points.push_back(c + r * offsets[i]);
+        curve.weights.push_back(i % 2 ? s : 1.0);
+    }
+    return curve;
+}
+
+TrimCurve polyline(const std::vector<glm::dvec2>& points) {
+    TrimCurve c;
+    c.degree = 1;
+    c.points = points;
+    c.knots.push_back(0);
+    for (size_t i = 0; i < points.size(); ++i)
+        c.knots.push_back(double(i));
+    c.knots.push_back(double(points.size() - 1));
+    return c;
+}
+
+// The textbook even-odd test (W. R. Franklin's pnpoly), independent of TrimRegion.
+bool insidePolygon(const std::vector<glm::dvec2>& p, glm::dvec2 q) {
+    bool inside = false;
+    for (size_t i = 0, j = p.size() - 1; i < p.size(); j = i++)
+        if ((p[i].y > q.y) != (p[j].y > q.y) &&
+            q.x < (p[j].x - p[i].x) * (q.y - p[i].y) / (p[j].y - p[i].y) + p[i].x)
+            inside = !inside;
+    return inside;
+}
+
+TEST(TrimCurve, TheRationalCircleLiesOnTheCircle) {
+    const TrimCurve c = circle({0.5, 0.5}, 0.25);
+    ASSERT_FALSE(core::trimCurveProblem(c));
+    for (int i = 0; i <= 1000; ++i)
+        EXPECT_NEAR(glm::length(c.evaluate(i / 1000.0) - glm::dvec2(0.5, 0.5)), 0.25, 1e-15);
+}
+
+TEST(TrimRegion, ARoundHoleAgreesWithTheCircleOnRandomAndNearPoints) {
+    const TrimRegion region({TrimLoop{TrimLoop::Kind::Hole, {circle({0.5, 0.5}, 0.25)}}}, 0, 1, 0,
+                            1);
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> unit(0, 1), angle(0, 2 * M_PI), near(1e-12, 1e-11);
+    for (int k = 0; k < 100000; ++k) {
+        const glm::dvec2 q(unit(rng), unit(rng));
+        ASSERT_EQ(region.contains(q.x, q.y), glm::length(q - glm::dvec2(0.5)) > 0.25)
+            << q.x << " " << q.y;
+    }
+    for (int k = 0; k < 20000; ++k) { // within 1e-11 of the curve, on both sides
+        const double a = angle(rng), r = 0.25 + (k % 2 ? 1 : -1) * near(rng);
+        const glm::dvec2 q = glm::dvec2(0.5) + r * glm::dvec2(std::cos(a), std::sin(a));
+        ASSERT_EQ(region.contains(q.x, q.y), k % 2 == 1) << "angle " << a;
+    }
+}
+
+TEST(TrimRegion, APolygonOuterLoopAgreesWithTheTextbookTest) {
+    std::vector<glm::dvec2> star;
+    for (int i = 0; i < 14; ++i) {
+        const double a = 2 * M_PI * i / 14, r = i % 2 ? 0.2 : 0.45;
+        star.push_back({0.5 + r * std::cos(a), 0.5 + r * std::sin(a)});
+    }
+    star.push_back(star.front());
+    const TrimRegion region({TrimLoop{TrimLoop::Kind::Outer, {polyline(star)}}}, 0, 1, 0, 1);
+    std::mt19937 rng(2);
+    std::uniform_real_distribution<double> unit(0, 1);
+    for (int k = 0; k < 100000; ++k) {
+        const glm::dvec2 q(unit(rng), unit(rng));
+        ASSERT_EQ(region.contains(q.x, q.y), insidePolygon(star, q)) << q.x << " " << q.y;
+    }
+    // Points within 1e-12 of an edge, off its middle, on the side its normal tells.
+    for (size_t i = 0; i + 1 < star.size(); ++i) {
+        const glm::dvec2 a = star[i], b = star[i + 1], m = 0.5 * (a + b);
+        const glm::dvec2 n = glm::normalize(glm::dvec2(b.y - a.y, a.x - b.x));
+        for (double side : {1.0, -1.0}) {
+            const glm::dvec2 q = m + side * 1e-12 * n;
+            EXPECT_EQ(region.contains(q.x, q.y), insidePolygon(star, q)) << "edge " << i;
+        }
+    }
+}
+
+TEST(TrimRegion, AnIslandInAHoleIsSurfaceAgain) {
+    const std::vector<glm::dvec2> square = {{0.05, 0.05}, {0.95, 0.05}, {0.95, 0.95},
+                                            {0.05, 0.95}, {0.05, 0.05}};
+    const TrimRegion region({TrimLoop{TrimLoop::Kind::Outer, {polyline(square)}},
+                             TrimLoop{TrimLoop::Kind::Hole, {circle({0.5, 0.5}, 0.3)}},
+                             TrimLoop{TrimLoop::Kind::Outer, {circle({0.5, 0.5}, 0.1)}}},
+                            0, 1, 0, 1);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> unit(0, 1);
+    for (int k = 0; k < 50000; ++k) {
+        const glm::dvec2 q(unit(rng), unit(rng));
+        const double d = glm::length(q - glm::dvec2(0.5));
+        const bool inSquare = q.x > 0.05 && q.x < 0.95 && q.y > 0.05 && q.y < 0.95;
+        ASSERT_EQ(region.contains(q.x, q.y), inSquare && (d > 0.3 || d < 0.1));
+    }
+}
+
+TEST(TrimRegion, ACubicOuterLoopAgreesWithADensePolylineOfItself) {
+    TrimCurve c;
+    c.degree = 3;
+    c.points = {{0.5, 0.1}, {0.95, 0.1}, {0.9, 0.9}, {0.5, 0.6}, {0.1, 0.9}, {0.05, 0.1},
+                {0.5, 0.1}};
+    c.knots = core::clampedUniformTrimKnots(3, int(c.points.size()));
+    ASSERT_FALSE(core::trimCurveProblem(c));
+    const TrimLoop loop{TrimLoop::Kind::Outer, {c}};
+    ASSERT_FALSE(core::trimLoopProblem(loop, 0, 1, 0, 1));
+    const TrimRegion region({loop}, 0, 1, 0, 1);
+    std::vector<glm::dvec2> dense;
+    for (int i = 0; i <= 20000; ++i) // chords of ~1.5e-4: within ~1e-8 of the curve
+        dense.push_back(c.evaluate(i / 20000.0));
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<double> unit(0, 1);
+    int compared = 0;
+    for (int k = 0; k < 10000; ++k) {
+        const glm::dvec2 q(unit(rng), unit(rng));
+        double nearest = INFINITY; // keep points the polyline's chords cannot misjudge
+        for (size_t i = 0; i < dense.size(); i += 5)
+            nearest = std::min(nearest, glm::length(dense[i] - q));
+        if (nearest < 2e-3)
+            continue;
+        ++compared;
+        ASSERT_EQ(region.contains(q.x, q.y), insidePolygon(dense, q)) << q.x << " " << q.y;
+    }
+    EXPECT_GT(compared, 7000);
+}
+
+TEST(TrimRegion, UntrimmedContainsEverythingAndCrossingsAreFound) {
+    const TrimRegion none;
+    EXPECT_FALSE(none.trimmed());
+    EXPECT_TRUE(none.contains(0.3, 0.3));
+    const TrimRegion hole({TrimLoop{TrimLoop::Kind::Hole, {circle({0.5, 0.5}, 0.25)}}}, 0, 1, 0,
+                          1);
+    // Conservative: never "not crossed" where a curve runs; "not crossed" well away from them.
+    EXPECT_TRUE(hole.crossedBy(0.7, 0.8, 0.45, 0.55));   // across the circle's right side
+    EXPECT_TRUE(hole.crossedBy(0.74, 0.76, 0.49, 0.51)); // a small square on the curve
+    EXPECT_FALSE(hole.crossedBy(0.0, 0.1, 0.0, 0.1));    // a corner, far from it
+    EXPECT_FALSE(hole.crossedBy(0.45, 0.55, 0.45, 0.55)); // inside the hole
+}
+
+TEST(TrimLoops, MalformedLoopsAreRefusedWithTheReason) {
+    TrimCurve open = polyline({{0.2, 0.2}, {0.8, 0.2}, {0.8, 0.8}});
+    const auto gap = core::trimLoopProblem(TrimLoop{TrimLoop::Kind::Hole, {open}}, 0, 1, 0, 1);
+    ASSERT_TRUE(gap);
+    EXPECT_NE(gap->message.find("open"), std::string::npos) << gap->message;
+    EXPECT_NE(gap->message.find("gap"), std::string::npos) << gap->message;
+    const auto outside = core::trimLoopProblem(
+        TrimLoop{TrimLoop::Kind::Hole, {circle({0.9, 0.5}, 0.25)}}, 0, 1, 0, 1);
+    ASSERT_TRUE(outside);
+    EXPECT_NE(outside->message.find("leaves the domain"), std::string::npos) << outside->message;
+    TrimCurve shortKnots = circle({0.5, 0.5}, 0.2);
+    shortKnots.knots.pop_back();
+    EXPECT_TRUE(core::trimCurveProblem(shortKnots));
+    TrimCurve badWeight = circle({0.5, 0.5}, 0.2);
+    badWeight.weights[3] = 0;
+    ASSERT_TRUE(core::trimCurveProblem(badWeight));
+    EXPECT_NE(core::trimCurveProblem(badWeight)->find("> 0"), std::string::npos);
+    TrimCurve decreasing = circle({0.5, 0.5}, 0.2);
+    std::swap(decreasing.knots[3], decreasing.knots[6]);
+    EXPECT_TRUE(core::trimCurveProblem(decreasing));
+}
+
+} // namespace
