@@ -95,11 +95,19 @@ void printText(const core::Scene& scene, const QString& path) {
         const auto& s = p.surface;
         const auto [u0, u1] = s.domain(core::ParamDir::U);
         const auto [v0, v1] = s.domain(core::ParamDir::V);
+        std::string trims;
+        if (!p.trims.empty()) {
+            size_t holes = 0;
+            for (const auto& loop : p.trims)
+                holes += loop.kind == core::TrimLoop::Kind::Hole;
+            trims = ", " + std::to_string(p.trims.size()) + " trim loop(s) (" +
+                    std::to_string(holes) + " hole(s))";
+        }
         std::printf("  patch %zu \"%s\": degree %d x %d, %d x %d control points%s, "
-                    "domain [%g, %g] x [%g, %g]\n",
+                    "domain [%g, %g] x [%g, %g]%s\n",
                     i, p.name.c_str(), s.degree(core::ParamDir::U), s.degree(core::ParamDir::V),
                     s.count(core::ParamDir::U), s.count(core::ParamDir::V),
-                    s.isRational() ? " (rational)" : "", u0, u1, v0, v1);
+                    s.isRational() ? " (rational)" : "", u0, u1, v0, v1, trims.c_str());
     }
     for (const auto& m : scene.meshes)
         std::printf("  %s \"%s\": %zu vertices, %zu faces%s\n", kindName(m.mesh.kind),

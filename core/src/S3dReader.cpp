@@ -31,6 +31,8 @@ private:
     void polyline(const Line& open);
     void triangleMesh(const Line& open);
     void patch(const Line& open);
+    TrimLoop trimLoop(const Line& header, const Line& open);
+    TrimCurve trimCurve(const Line& header, const Line& open);
     void skipBlock(const Line& open);
 
     bool m_polygonOpen = false; // the previous block was a P that can take more polygons
@@ -241,6 +243,8 @@ void Parser::patch(const Line& open) {
     int knotLine[2] = {0, 0};
     std::vector<glm::dvec3> points;
     std::vector<double> weights;
+    std::vector<TrimLoop> trims;
+    std::vector<int> trimLines;
     size_t coordinates = 0; // 3 or 4, fixed by the first 'v'
     bool first = true;
     Line end;
@@ -287,7 +291,15 @@ void Parser::patch(const Line& open) {
                 fail(l.number, error->message);
             knots[d] = std::move(k);
             knotLine[d] = l.number;
+        } else if (c == "U") {
+            trims.push_back(trimLoop(l, open));
+            trimLines.push_back(l.number);
+            // The loop's curves were read up to its last 'p'; the next line is the block's.
+        } else if (c == "Q" || c == "p") {
+            fail(l.number, cat("'", c, "' outside a trim loop ('U kind n 0' first)"));
         } else if (c == "v") {
+            if (!trims.empty())
+                fail(l.number, "control point after a trim loop: the loops follow the control points");
             if (coordinates == 0) {
                 coordinates = l.tokens.size() - 1;
                 if (coordinates != 3 && coordinates != 4)
@@ -336,11 +348,96 @@ void Parser::patch(const Line& open) {
     data.points = std::move(points);
     data.weights = std::move(weights);
     try {
-        m_result.scene.addPatch(BSplineSurface(std::move(data)), m_material,
-                                std::exchange(m_pendingName, {}));
-    } catch (const Error& e) { // every rule was checked above; this is a safety net
-        fail(open.number, e.message());
+        BSplineSurface surface(std::move(data));
+        const auto [u0, u1] = surface.domain(ParamDir::U);
+        const auto [v0, v1] = surface.domain(ParamDir::V);
+        for (size_t i = 0; i < trims.size(); ++i)
+            if (const auto problem = trimLoopProblem(trims[i], u0, u1, v0, v1))
+                fail(trimLines[i], problem->message);
+        const ObjectId id = m_result.scene.addPatch(std::move(surface), m_material,
+                                                    std::exchange(m_pendingName, {}));
+        if (!trims.empty()) {
+            m_result.scene.findPatch(id)->trims = std::move(trims);
+            warn(trimLines.front(),
+                 "trim loops are kept and saved, but not yet shown: the patch is drawn and "
+                 "ray-traced untrimmed");
+        }
+    } catch (const Error& e) {
+        if (e.line() > 0)
+            throw;
+        fail(open.number, e.message()); // every rule was checked above; a safety net
     }
+}
+
+TrimLoop Parser::trimLoop(const Line& header, const Line& open) {
+    requireAtLeast(header, 2);
+    const int kind = wholeNumber(header, 1);
+    if (kind != 0 && kind != 1)
+        fail(header.number, cat("trim loop kind is ", kind, ", expected 0 (outer) or 1 (hole)"));
+    const int n = wholeNumber(header, 2);
+    if (n < 1 || n > 100000)
+        fail(header.number, cat("trim loop has ", n, " curves, expected 1..100000"));
+    TrimLoop loop;
+    loop.kind = kind == 0 ? TrimLoop::Kind::Outer : TrimLoop::Kind::Hole;
+    for (int i = 0; i < n; ++i) {
+        Line q = blockLine(open);
+        if (q.tokens[0] != "Q")
+            fail(q.number, cat("trim loop (U at line ", header.number, ") has ", i,
+                               " curve(s), the header says ", n, "; expected 'Q d m 0'"));
+        loop.curves.push_back(trimCurve(q, open));
+    }
+    return loop;
+}
+
+TrimCurve Parser::trimCurve(const Line& header, const Line& open) {
+    requireAtLeast(header, 2);
+    TrimCurve c;
+    c.degree = wholeNumber(header, 1);
+    const int m = wholeNumber(header, 2);
+    if (c.degree < 1 || c.degree > 25)
+        fail(header.number, cat("trim curve degree is ", c.degree, ", expected 1..25"));
+    if (m < c.degree + 1 || m > int(kMaxControlPoints))
+        fail(header.number, cat("trim curve has ", m, " control point(s); degree ", c.degree,
+                                " needs ", c.degree + 1, "..", kMaxControlPoints));
+    int coordinates = 0;
+    while (int(c.points.size()) < m) {
+        Line l = blockLine(open);
+        const std::string_view command = l.tokens[0];
+        if (command == "k" && c.points.empty() && c.knots.empty()) {
+            requireAtLeast(l, 1);
+            if (wholeNumber(l, 1) != 2)
+                fail(l.number, "a trim curve's knot vector is 'k 2 ...'");
+            for (size_t f = 2; f < l.tokens.size(); ++f)
+                c.knots.push_back(number(l, f));
+            if (c.knots.size() != size_t(m + c.degree + 1))
+                fail(l.number, cat("trim curve knot vector has ", c.knots.size(),
+                                   " values, expected m + d + 1 = ", m + c.degree + 1));
+            continue;
+        }
+        if (command != "p")
+            fail(l.number, cat("trim curve (Q at line ", header.number, ") has ", c.points.size(),
+                               " of its ", m, " control points; expected 'p u v [w]'"));
+        const int fields = int(l.tokens.size()) - 1;
+        if (fields != 2 && fields != 3)
+            fail(l.number, cat("'p' has ", fields, " field(s), expected u v or u v w"));
+        if (coordinates == 0)
+            coordinates = fields;
+        else if (fields != coordinates)
+            fail(l.number, cat("'p' has ", fields, " field(s), but the first point of this curve has ",
+                               coordinates));
+        c.points.push_back({number(l, 1), number(l, 2)});
+        if (fields == 3) {
+            const double w = number(l, 3);
+            if (!(w > 0))
+                fail(l.number, cat("weight is ", w, ", must be > 0"));
+            c.weights.push_back(w);
+        }
+    }
+    if (c.knots.empty())
+        c.knots = clampedUniformTrimKnots(c.degree, m);
+    if (const auto problem = trimCurveProblem(c))
+        fail(header.number, *problem);
+    return c;
 }
 
 void Parser::skipBlock(const Line& open) {

@@ -75,6 +75,21 @@ void writePatch(Writer& w, const PatchObject& patch) {
             else
                 w.vertex(p);
         }
+    for (const TrimLoop& loop : patch.trims) {
+        w.header('U', loop.kind == TrimLoop::Kind::Outer ? 0 : 1, long(loop.curves.size()));
+        for (const TrimCurve& c : loop.curves) {
+            w.header('Q', c.degree, long(c.points.size()));
+            std::string k = "k 2";
+            for (double t : c.knots)
+                k += ' ' + formatExact(t);
+            w.text(k + '\n');
+            for (size_t i = 0; i < c.points.size(); ++i)
+                if (c.weights.empty())
+                    w.line('p', {c.points[i].x, c.points[i].y});
+                else
+                    w.line('p', {c.points[i].x, c.points[i].y, c.weights[i]});
+        }
+    }
     w.header('E');
 }
 

@@ -27,7 +27,7 @@ ObjectId Scene::addPatch(BSplineSurface surface, Material material, std::string 
     const ObjectId id = m_nextId++;
     if (name.empty())
         name = cat("Patch ", patches.size() + 1);
-    patches.push_back({id, std::move(name), std::move(surface), material});
+    patches.push_back({id, std::move(name), std::move(surface), material, {}});
     return id;
 }
 

@@ -70,6 +70,26 @@ std::vector<Malformed> cases() {
         {"mixed normals", "P 3 0 0\nn 0 0 1\nv 0 0 0\nv 1 0 0\n", 4, "without an 'n' normal"},
         {"light colour negative", "l 0 0 0 1 -1 1\n", 1, "light colour must not be negative"},
         {"empty domain", "T 2 1 0\nk 0 0 1 2 2 3 4\n", 2, "domain [2, 2] is empty"},
+        // Trim loops: kPatchHead + kPatchPoints is a bilinear patch over [0, 1]^2 (lines 1-7).
+        {"open trim loop", kPatchHead + kPatchPoints +
+             "U 1 1 0\nQ 1 3 0\np 0.2 0.2\np 0.8 0.2\np 0.8 0.8\nE 0 0 0\n",
+         8, "trim loop is open: curve 1 ends at (0.8, 0.8) but curve 1 starts at (0.2, 0.2)"},
+        {"trim curve leaves the domain", kPatchHead + kPatchPoints +
+             "U 1 1 0\nQ 1 4 0\np 0.5 0.5\np 1.5 0.5\np 0.5 0.9\np 0.5 0.5\nE 0 0 0\n",
+         8, "leaves the domain [0, 1] x [0, 1]"},
+        {"trim loop with too few curves", kPatchHead + kPatchPoints +
+             "U 1 2 0\nQ 1 4 0\np 0.2 0.2\np 0.8 0.2\np 0.5 0.8\np 0.2 0.2\nE 0 0 0\n",
+         14, "trim loop (U at line 8) has 1 curve(s), the header says 2"},
+        {"p outside a trim curve", kPatchHead + kPatchPoints + "p 0.2 0.2\n", 8,
+         "'p' outside a trim loop"},
+        {"trim weight zero", kPatchHead + kPatchPoints + "U 1 1 0\nQ 1 2 0\np 0.2 0.2 1\np 0.3 0.3 0\n",
+         11, "weight is 0, must be > 0"},
+        {"trim knot vector length", kPatchHead + kPatchPoints + "U 1 1 0\nQ 1 2 0\nk 2 0 0 1\n", 10,
+         "trim curve knot vector has 3 values, expected m + d + 1 = 4"},
+        {"control point after a loop", kPatchHead + kPatchPoints +
+             "U 1 1 0\nQ 1 4 0\np 0.2 0.2\np 0.8 0.2\np 0.5 0.8\np 0.2 0.2\nv 0 0 0\n",
+         14, "control point after a trim loop"},
+        {"trim kind", kPatchHead + kPatchPoints + "U 2 1 0\n", 8, "trim loop kind is 2"},
     };
 }
 

@@ -2,6 +2,8 @@
 #include "patchwork/core/S3dReader.h"
 #include "patchwork/core/S3dWriter.h"
 
+#include <glm/geometric.hpp>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -85,6 +87,41 @@ l 5 -5 10 1 1 1
     EXPECT_EQ(r.scene.camera->fovyDegrees, 40);
     ASSERT_EQ(r.scene.lights.size(), 1u);
     EXPECT_EQ(r.scene.lights[0].color, glm::dvec3(1, 1, 1));
+}
+
+TEST(S3dRoundTrip, TrimLoopsOfTheSpecExampleLoadAndRoundTripBitForBit) {
+    // docs/s3d.md, "Trim loops": a plate with an exact rational circle hole of radius 0.25.
+    const std::string text = "T 1 1 0\nk 0 0 0 1 1\nk 1 0 0 1 1\nv -2 -2 0\nv 2 -2 0\nv -2 2 0\n"
+                             "v 2 2 0\nU 1 1 0\nQ 2 9 0\n"
+                             "k 2 0 0 0 0.25 0.25 0.5 0.5 0.75 0.75 1 1 1\n"
+                             "p 0.75 0.5 1\np 0.75 0.25 0.70710678118654757\np 0.5 0.25 1\n"
+                             "p 0.25 0.25 0.70710678118654757\np 0.25 0.5 1\n"
+                             "p 0.25 0.75 0.70710678118654757\np 0.5 0.75 1\n"
+                             "p 0.75 0.75 0.70710678118654757\np 0.75 0.5 1\nE 0 0 0\n"
+                             "T 1 1 0\nk 0 0 0 1 1\nk 1 0 0 1 1\nv 3 0 0\nv 4 0 0\nv 3 1 0\nv 4 1 0\n"
+                             "U 0 1 0\nQ 1 4 0\np 0.1 0.1\np 0.9 0.1\np 0.5 0.9\np 0.1 0.1\n"
+                             "U 1 1 0\nQ 3 4 0\np 0.4 0.3\np 0.6 0.3\np 0.5 0.5\np 0.4 0.3\nE 0 0 0\n";
+    const auto read = readS3d(text, "trims.s3d");
+    ASSERT_EQ(read.scene.patches.size(), 2u);
+    const auto& plate = read.scene.patches[0];
+    ASSERT_EQ(plate.trims.size(), 1u);
+    EXPECT_EQ(plate.trims[0].kind, TrimLoop::Kind::Hole);
+    ASSERT_EQ(plate.trims[0].curves.size(), 1u);
+    const TrimCurve& hole = plate.trims[0].curves[0];
+    EXPECT_EQ(hole.degree, 2);
+    EXPECT_EQ(hole.weights.size(), 9u);
+    for (double t : {0.0, 0.1, 0.37, 0.5, 0.9})
+        EXPECT_NEAR(glm::length(hole.evaluate(t) - glm::dvec2(0.5)), 0.25, 1e-15);
+    const auto& second = read.scene.patches[1];
+    ASSERT_EQ(second.trims.size(), 2u);
+    EXPECT_EQ(second.trims[0].kind, TrimLoop::Kind::Outer);
+    EXPECT_EQ(second.trims[1].curves[0].knots, core::clampedUniformTrimKnots(3, 4)); // no 'k'
+    EXPECT_FALSE(read.warnings.empty()) << "trims are not drawn yet: the reader says so";
+    // Written and read again: the same scene, to the bit.
+    const std::string written = writeS3d(read.scene);
+    const auto again = readS3d(written, "again.s3d");
+    EXPECT_EQ(again.scene, read.scene);
+    EXPECT_EQ(writeS3d(again.scene), written);
 }
 
 TEST(S3dRoundTrip, CountLineGivesClampedUniformBezier) {

@@ -1,6 +1,7 @@
 #pragma once
 // Everything an s3d file holds: patches (with stable ids), plain geometry, camera and lights.
 #include "patchwork/core/BSplineSurface.h"
+#include "patchwork/core/Trim.h"
 #include "patchwork/core/Bounds.h"
 #include "patchwork/core/Camera.h"
 
@@ -47,8 +48,10 @@ struct PatchObject {
     std::string name;
     BSplineSurface surface;
     Material material;
+    std::vector<TrimLoop> trims; // in the surface's (u, v); none: the whole domain
     bool operator==(const PatchObject& o) const {
-        return name == o.name && surface == o.surface && material == o.material;
+        return name == o.name && surface == o.surface && material == o.material &&
+               trims == o.trims;
     }
 };
 
