@@ -359,8 +359,8 @@ void Parser::patch(const Line& open) {
         if (!trims.empty()) {
             m_result.scene.findPatch(id)->trims = std::move(trims);
             warn(trimLines.front(),
-                 "trim loops are kept and saved, but not yet shown: the patch is drawn and "
-                 "ray-traced untrimmed");
+                 "trim loops: the direct method ray-traces them; the viewport and the "
+                 "tessellated method still show this patch untrimmed");
         }
     } catch (const Error& e) {
         if (e.line() > 0)

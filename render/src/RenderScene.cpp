@@ -41,6 +41,8 @@ struct GeometryRecord {
     // Patch pieces.
     const core::BSplineSurface* surface = nullptr;
     const PatchPieces* pieces = nullptr;
+    const core::TrimRegion* region = nullptr;              // trimmed patches only
+    const std::vector<uint8_t>* onTrimBoundary = nullptr; // per piece
     core::EvaluatorKind evaluator = core::EvaluatorKind::DeBoor;
     const NewtonSettings* newton = nullptr;
     float boxPadding = 0;
@@ -93,12 +95,34 @@ void pieceBounds(const RTCBoundsFunctionArguments* args) {
 
 void countNewton(const NewtonResult& r, RayStats& stats);
 
+// A hit outside a trimmed patch's region is no hit: the search goes on along the ray in the
+// same piece (behind a hole the patch may be met again), root after root.
+void keepInsideRegion(const GeometryRecord& g, unsigned primID, const PlaneRay& ray, double tMax,
+                      const NewtonSettings& settings, NewtonResult& r) {
+    if (!r.hit || !g.region || !(*g.onTrimBoundary)[primID])
+        return;
+    // Past the rejected root by more than its distance can be off (grazing rays included).
+    const double step = 64 * settings.tolerance;
+    int iterations = r.iterations;
+    for (int tries = 0; r.hit && !g.region->contains(r.u, r.v); ++tries) {
+        if (tries == 16) {
+            r.hit = false;
+            break;
+        }
+        r = intersectPiece(*g.surface, g.evaluator, g.pieces->pieces[primID], ray, r.t + step,
+                           tMax, settings);
+        iterations += r.iterations;
+    }
+    r.iterations = iterations;
+}
+
 NewtonResult newtonOn(const GeometryRecord& g, unsigned primID, const PlaneRay& ray,
                       RayStats& stats, double tMin, double tMax, bool anyHit = false) {
     NewtonSettings settings = *g.newton;
     settings.anyHit = anyHit;
-    const NewtonResult r =
+    NewtonResult r =
         intersectPiece(*g.surface, g.evaluator, g.pieces->pieces[primID], ray, tMin, tMax, settings);
+    keepInsideRegion(g, primID, ray, tMax, settings, r);
     countNewton(r, stats);
     return r;
 }
@@ -125,8 +149,10 @@ void packetOn(const GeometryRecord& g, unsigned primID, TraceContext& ctx, const
     detail::intersectPieceOnPacket(*g.surface, g.evaluator, g.pieces->pieces[primID], lanes,
                                    settings, out);
     for (unsigned i = 0; i < n; ++i)
-        if (lanes.active[i])
+        if (lanes.active[i]) {
+            keepInsideRegion(g, primID, ctx.rays[i], lanes.tMax[i], settings, out.lane[i]);
             countNewton(out.lane[i], *ctx.stats);
+        }
 }
 
 void pieceIntersect(const RTCIntersectFunctionNArguments* args) {
@@ -256,20 +282,45 @@ struct RenderScene::Embree {
 
 namespace {
 
-std::shared_ptr<const PatchGeometry> buildPatchGeometry(const core::BSplineSurface& surface,
+// Direct method on a trimmed patch: pieces wholly outside the region go, pieces a curve may
+// cross are marked for testing their hits.
+void applyTrims(PatchGeometry& g) {
+    const auto [u0, u1] = g.surface.domain(core::ParamDir::U);
+    const auto [v0, v1] = g.surface.domain(core::ParamDir::V);
+    g.region = std::make_unique<const core::TrimRegion>(g.trims, u0, u1, v0, v1);
+    std::vector<PatchPiece> kept;
+    for (PatchPiece& piece : g.pieces.pieces) {
+        const bool crossed = g.region->crossedBy(piece.u0, piece.u1, piece.v0, piece.v1);
+        if (!crossed &&
+            !g.region->contains(0.5 * (piece.u0 + piece.u1), 0.5 * (piece.v0 + piece.v1)))
+            continue;
+        g.onTrimBoundary.push_back(crossed ? 1 : 0);
+        kept.push_back(std::move(piece));
+    }
+    g.pieces.pieces = std::move(kept);
+}
+
+std::shared_ptr<const PatchGeometry> buildPatchGeometry(const core::PatchObject& patch,
                                                         const GeometrySettings& settings) {
+    const core::BSplineSurface& surface = patch.surface;
     auto g = std::make_shared<PatchGeometry>();
     g->surface = surface;
+    g->trims = patch.trims;
     g->settings = settings;
-    if (settings.method == Method::Direct)
+    if (settings.method == Method::Direct) {
         g->pieces = subdividePatch(surface, settings.subdivision);
-    else
+        if (!g->trims.empty())
+            applyTrims(*g);
+    } else
         g->triangles =
             core::tessellateUniform(surface, settings.tessellationLevel, settings.evaluator);
     return g;
 }
 
-bool reusable(const PatchGeometry& g, const core::BSplineSurface& s, const GeometrySettings& st) {
+bool reusable(const PatchGeometry& g, const core::PatchObject& patch, const GeometrySettings& st) {
+    const core::BSplineSurface& s = patch.surface;
+    if (g.trims != patch.trims)
+        return false;
     if (g.settings.method != st.method || g.settings.evaluator != st.evaluator)
         return false;
     if (st.method == Method::Direct ? !(g.settings.subdivision == st.subdivision)
@@ -328,12 +379,11 @@ RenderScene::RenderScene(std::shared_ptr<const core::Scene> scene, const Geometr
             m_cancelled = true;
             return;
         }
-        const auto& surface = patches[i].surface;
         if (previous && i < previous->m_patchGeometry.size() && previous->m_patchGeometry[i] &&
-            reusable(*previous->m_patchGeometry[i], surface, settings))
+            reusable(*previous->m_patchGeometry[i], patches[i], settings))
             m_patchGeometry[i] = previous->m_patchGeometry[i];
         else
-            m_patchGeometry[i] = buildPatchGeometry(surface, settings);
+            m_patchGeometry[i] = buildPatchGeometry(patches[i], settings);
 
         const PatchGeometry& g = *m_patchGeometry[i];
         auto record = std::make_unique<GeometryRecord>();
@@ -344,6 +394,8 @@ RenderScene::RenderScene(std::shared_ptr<const core::Scene> scene, const Geometr
             record->kind = GeometryRecord::Kind::PatchPieces;
             record->surface = &g.surface;
             record->pieces = &g.pieces;
+            record->region = g.region.get();
+            record->onTrimBoundary = &g.onTrimBoundary;
             record->newton = &m_newton;
             record->boxPadding = static_cast<float>(1e-6 * m_sceneSize);
             RTCGeometry geom = rtcNewGeometry(m_embree->device, RTC_GEOMETRY_TYPE_USER);

@@ -30,7 +30,8 @@ TEST(S3dRoundTrip, EverySceneReadsBackIdentically) {
     for (const auto& file : files) {
         SCOPED_TRACE(file);
         const S3dReadResult first = readS3dFile(file);
-        EXPECT_TRUE(first.warnings.empty());
+        for (const std::string& warning : first.warnings) // only the interim one about trims
+            EXPECT_NE(warning.find("trim loops"), std::string::npos) << warning;
         const std::string text = writeS3d(first.scene);
         const S3dReadResult second = readS3d(text, "written");
         EXPECT_TRUE(second.scene == first.scene);
@@ -116,7 +117,7 @@ TEST(S3dRoundTrip, TrimLoopsOfTheSpecExampleLoadAndRoundTripBitForBit) {
     ASSERT_EQ(second.trims.size(), 2u);
     EXPECT_EQ(second.trims[0].kind, TrimLoop::Kind::Outer);
     EXPECT_EQ(second.trims[1].curves[0].knots, core::clampedUniformTrimKnots(3, 4)); // no 'k'
-    EXPECT_FALSE(read.warnings.empty()) << "trims are not drawn yet: the reader says so";
+    EXPECT_FALSE(read.warnings.empty()) << "the viewport does not trim yet: the reader says so";
     // Written and read again: the same scene, to the bit.
     const std::string written = writeS3d(read.scene);
     const auto again = readS3d(written, "again.s3d");

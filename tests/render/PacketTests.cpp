@@ -92,7 +92,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Packets,
                                            "rational-sphere.s3d", "rational-torus.s3d",
                                            "mixed-degrees.s3d", "nonuniform-knots.s3d",
                                            "stress-folds.s3d", "stress-saddle.s3d",
-                                           "stress-degenerate.s3d"),
+                                           "stress-degenerate.s3d", "trimmed-plate.s3d"),
                          [](const auto& info) {
                              std::string name = info.param;
                              name = name.substr(0, name.find('.'));

@@ -42,10 +42,15 @@ struct Hit {
 
 // Derived geometry of one patch, reusable across snapshots while the patch is unchanged.
 struct PatchGeometry {
-    core::BSplineSurface surface; // the copy it was built from, to detect changes
+    core::BSplineSurface surface; // the copies it was built from, to detect changes
+    std::vector<core::TrimLoop> trims;
     GeometrySettings settings;
     PatchPieces pieces;             // direct method
     core::TriangleMesh triangles;   // tessellated method
+    // Trimmed patches, direct method: the region, and per piece whether a trim curve may cross
+    // it (hits there are tested; pieces wholly outside the region were dropped).
+    std::unique_ptr<const core::TrimRegion> region;
+    std::vector<uint8_t> onTrimBoundary;
 };
 
 class RenderScene {
