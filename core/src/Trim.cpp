@@ -297,18 +297,42 @@ TrimRegion::TrimRegion(const std::vector<TrimLoop>& loops, double u0, double u1,
 }
 
 double TrimRegion::crossingU(const Piece& piece, double v) const {
-    // Bisection in the arc's parameter for the point at height v (the arc is monotone in v).
+    // The point at height v of an arc monotone in v: regula falsi with the Illinois rule on
+    // f(t) = v(t) - v, which keeps a bracket (so it cannot leave the arc) and converges
+    // superlinearly; it stops when the bracket no longer shrinks or f is exactly zero.
     double lo = 0, hi = 1;
+    double fLo = project(piece.points.front()).y - v, fHi = project(piece.points.back()).y - v;
+    if (fLo == 0)
+        return project(piece.points.front()).x; // the arc starts (or ends) at height v
+    if (fHi == 0)
+        return project(piece.points.back()).x;
     glm::dvec2 p = project(piece.points.front());
-    for (int i = 0; i < 64 && lo < hi; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        if (mid == lo || mid == hi)
+    int side = 0;
+    for (int i = 0; i < 100; ++i) {
+        double t = (lo * fHi - hi * fLo) / (fHi - fLo);
+        if (!(t > lo && t < hi))
+            t = 0.5 * (lo + hi);
+        if (!(t > lo && t < hi))
+            break; // the bracket is down to adjacent doubles
+        p = project(deCasteljau(piece.points, t));
+        const double f = p.y - v;
+        if (f == 0)
             break;
-        p = project(deCasteljau(piece.points, mid));
-        if ((p.y < v) == piece.rising)
-            lo = mid;
-        else
-            hi = mid;
+        if ((f < 0) == (fLo < 0)) {
+            lo = t;
+            fLo = f;
+            if (side == -1)
+                fHi *= 0.5; // Illinois: the stale end's weight halves
+            side = -1;
+        } else {
+            hi = t;
+            fHi = f;
+            if (side == 1)
+                fLo *= 0.5;
+            side = 1;
+        }
+        if (hi - lo < 1e-15)
+            break;
     }
     return p.x;
 }

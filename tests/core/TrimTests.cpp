@@ -76,6 +76,21 @@ TEST(TrimRegion, ARoundHoleAgreesWithTheCircleOnRandomAndNearPoints) {
     }
 }
 
+TEST(TrimRegion, PointsLevelWithTheArcsJointsAreRightToo) {
+    // At the height of the circle's centre two arcs meet on each side, and at its top and
+    // bottom two arcs turn: the half-open rule must count each crossing once.
+    const TrimRegion region({TrimLoop{TrimLoop::Kind::Hole, {circle({0.5, 0.5}, 0.25)}}}, 0, 1, 0,
+                            1);
+    for (double v : {0.5, 0.75, 0.25})
+        for (int i = 0; i <= 1000; ++i) {
+            const double u = i / 1000.0;
+            const double d = std::hypot(u - 0.5, v - 0.5);
+            if (std::abs(d - 0.25) < 1e-12)
+                continue; // on the curve: either answer
+            ASSERT_EQ(region.contains(u, v), d > 0.25) << u << " " << v;
+        }
+}
+
 TEST(TrimRegion, APolygonOuterLoopAgreesWithTheTextbookTest) {
     std::vector<glm::dvec2> star;
     for (int i = 0; i < 14; ++i) {
