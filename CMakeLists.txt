@@ -61,8 +61,9 @@ endif()
 find_package(Qt6 6.4 REQUIRED COMPONENTS ${qt_components})
 qt_standard_project_setup()
 
-# The library direction: core <- io <- render <- editor <- ui <- app.
+# The library direction: core <- tessellation <- io <- render <- editor <- ui <- app.
 add_subdirectory(core)
+add_subdirectory(tessellation)
 add_subdirectory(io)
 add_subdirectory(render)
 if(PATCHWORK_BUILD_GUI)

@@ -19,6 +19,7 @@ patchwork_add_library(core
     src/SurfaceEdits.cpp
     src/Tessellator.cpp
     src/Trim.cpp
+    src/TrimCrossings.cpp
   PUBLIC glm::glm)
 target_compile_definitions(patchwork_core PUBLIC GLM_FORCE_XYZW_ONLY)
 set_target_properties(patchwork_core PROPERTIES AUTOMOC OFF)

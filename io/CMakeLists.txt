@@ -5,6 +5,6 @@ patchwork_add_library(io
     src/AtomicFile.cpp
     src/ImageFile.cpp
     src/MeshExport.cpp
-  PUBLIC patchwork_core Qt6::Core
+  PUBLIC patchwork_tessellation Qt6::Core
   PRIVATE OpenMeshCore OpenImageIO::OpenImageIO)
 set_target_properties(patchwork_io PROPERTIES AUTOMOC OFF)

@@ -358,9 +358,15 @@ void Parser::patch(const Line& open) {
                                                     std::exchange(m_pendingName, {}));
         if (!trims.empty()) {
             m_result.scene.findPatch(id)->trims = std::move(trims);
-            warn(trimLines.front(),
-                 "trim loops: the direct method ray-traces them; the viewport and the "
-                 "tessellated method still show this patch untrimmed");
+            if (const auto crossing = findTrimCrossing(m_result.scene.findPatch(id)->trims)) {
+                const std::string where = cat(" near (", crossing->at.x, ", ", crossing->at.y,
+                                              "): which side is surface there is not defined");
+                warn(trimLines[crossing->loopB],
+                     crossing->loopA == crossing->loopB
+                         ? "trim loop crosses itself" + where
+                         : cat("trim loop crosses the loop at line ", trimLines[crossing->loopA],
+                               where));
+            }
         }
     } catch (const Error& e) {
         if (e.line() > 0)

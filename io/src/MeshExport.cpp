@@ -1,5 +1,7 @@
 #include "patchwork/io/MeshExport.h"
 
+#include "patchwork/tessellation/PatchTessellation.h"
+
 #include "patchwork/io/AtomicFile.h"
 
 #include "patchwork/core/SharedEdges.h"
@@ -131,6 +133,7 @@ ExportReport exportMesh(const core::Scene& scene, const ExportOptions& options,
             selected.push_back(int(i));
     ExportReport report;
     std::vector<core::PatchGrid> grids;
+    std::vector<const std::vector<core::TrimLoop>*> trims; // beside grids
     for (int index : selected) {
         if (index < 0 || index >= int(scene.patches.size()))
             throw core::Error::badInput("there is no patch " + std::to_string(index) +
@@ -138,6 +141,7 @@ ExportReport exportMesh(const core::Scene& scene, const ExportOptions& options,
                                             std::to_string(scene.patches.size()) + ")",
                                         {}, 0, "patch");
         const core::BSplineSurface& s = scene.patches[index].surface;
+        trims.push_back(&scene.patches[index].trims);
         if (options.tolerance > 0) {
             core::AdaptiveResult r = core::tessellateAdaptive(s, options.tolerance, options.evaluator);
             grids.push_back({&s, std::move(r.us), std::move(r.vs)});
@@ -152,9 +156,12 @@ ExportReport exportMesh(const core::Scene& scene, const ExportOptions& options,
     core::mergeSharedEdgeLines(grids, core::findSharedEdges(grids, kWeldFraction * size));
     Mesh mesh;
     Welder welder(mesh, kWeldFraction * size);
-    for (const core::PatchGrid& g : grids) {
-        report.maxDeviation = std::max(report.maxDeviation, core::deviationBound(*g.surface, g.us, g.vs));
-        welder.append(core::tessellateGrid(*g.surface, g.us, g.vs, options.evaluator));
+    for (size_t i = 0; i < grids.size(); ++i) {
+        const core::PatchGrid& g = grids[i];
+        const double bound = core::deviationBound(*g.surface, g.us, g.vs);
+        report.maxDeviation = std::max(report.maxDeviation, bound);
+        welder.append(tessellation::tessellateGridTrimmed(*g.surface, *trims[i], g.us, g.vs,
+                                                          options.tolerance, options.evaluator));
     }
     if (whole)
         for (const auto& m : scene.meshes)

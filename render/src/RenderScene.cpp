@@ -2,6 +2,8 @@
 
 #include "PacketNewton.h"
 
+#include "patchwork/tessellation/PatchTessellation.h"
+
 #include <embree3/rtcore.h>
 
 #include <glm/geometric.hpp>
@@ -313,7 +315,7 @@ std::shared_ptr<const PatchGeometry> buildPatchGeometry(const core::PatchObject&
             applyTrims(*g);
     } else
         g->triangles =
-            core::tessellateUniform(surface, settings.tessellationLevel, settings.evaluator);
+            tessellation::tessellatePatch(patch, settings.tessellationLevel, settings.evaluator);
     return g;
 }
 

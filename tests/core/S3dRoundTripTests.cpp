@@ -30,8 +30,7 @@ TEST(S3dRoundTrip, EverySceneReadsBackIdentically) {
     for (const auto& file : files) {
         SCOPED_TRACE(file);
         const S3dReadResult first = readS3dFile(file);
-        for (const std::string& warning : first.warnings) // only the interim one about trims
-            EXPECT_NE(warning.find("trim loops"), std::string::npos) << warning;
+        EXPECT_TRUE(first.warnings.empty()) << first.warnings.front();
         const std::string text = writeS3d(first.scene);
         const S3dReadResult second = readS3d(text, "written");
         EXPECT_TRUE(second.scene == first.scene);
@@ -117,7 +116,7 @@ TEST(S3dRoundTrip, TrimLoopsOfTheSpecExampleLoadAndRoundTripBitForBit) {
     ASSERT_EQ(second.trims.size(), 2u);
     EXPECT_EQ(second.trims[0].kind, TrimLoop::Kind::Outer);
     EXPECT_EQ(second.trims[1].curves[0].knots, core::clampedUniformTrimKnots(3, 4)); // no 'k'
-    EXPECT_FALSE(read.warnings.empty()) << "the viewport does not trim yet: the reader says so";
+    EXPECT_TRUE(read.warnings.empty()) << read.warnings.front();
     // Written and read again: the same scene, to the bit.
     const std::string written = writeS3d(read.scene);
     const auto again = readS3d(written, "again.s3d");
@@ -202,4 +201,17 @@ TEST(S3dRoundTrip, NamesWithControlCharactersRoundTrip) {
                            .scene;
     EXPECT_EQ(read.patches[0].name, "x");
     EXPECT_TRUE(readS3d(writeS3d(read), "again.s3d").scene == read);
+}
+
+TEST(S3dTrims, CrossingLoopsLoadWithAWarningNamingBothLines) {
+    const std::string text = "T 1 1 0\nk 0 0 0 1 1\nk 1 0 0 1 1\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+                             "U 1 1 0\nQ 1 5 0\np 0.2 0.2\np 0.2 0.6\np 0.6 0.6\np 0.6 0.2\np 0.2 0.2\n"
+                             "U 1 1 0\nQ 1 5 0\np 0.4 0.4\np 0.4 0.8\np 0.8 0.8\np 0.8 0.4\np 0.4 0.4\n"
+                             "E 0 0 0\n";
+    const auto read = readS3d(text, "crossing.s3d");
+    ASSERT_EQ(read.scene.patches.size(), 1u);
+    EXPECT_EQ(read.scene.patches[0].trims.size(), 2u); // kept: the user's data, not ours to drop
+    ASSERT_EQ(read.warnings.size(), 1u);
+    EXPECT_NE(read.warnings[0].find("crossing.s3d:15"), std::string::npos) << read.warnings[0];
+    EXPECT_NE(read.warnings[0].find("line 8"), std::string::npos) << read.warnings[0];
 }

@@ -197,4 +197,33 @@ TEST(TrimLoops, MalformedLoopsAreRefusedWithTheReason) {
     EXPECT_TRUE(core::trimCurveProblem(decreasing));
 }
 
+TEST(TrimLoops, CrossingsOfALoopWithItselfOrAnotherAreFoundAndValidLoopsPass) {
+    // A figure of eight: a polyline whose third chord crosses its first.
+    const TrimLoop eight{TrimLoop::Kind::Hole,
+                         {polyline({{0.2, 0.2}, {0.8, 0.8}, {0.8, 0.2}, {0.2, 0.8}, {0.2, 0.2}})}};
+    const auto self = core::findTrimCrossing({eight});
+    ASSERT_TRUE(self);
+    EXPECT_EQ(self->loopA, 0u);
+    EXPECT_EQ(self->loopB, 0u);
+    EXPECT_NEAR(self->at.x, 0.5, 0.31); // on one of the crossing chords
+    // Two overlapping circles cross at two points; circles side by side or nested do not.
+    const TrimLoop a{TrimLoop::Kind::Hole, {circle({0.4, 0.5}, 0.2)}};
+    const TrimLoop b{TrimLoop::Kind::Hole, {circle({0.6, 0.5}, 0.2)}};
+    const auto both = core::findTrimCrossing({a, b});
+    ASSERT_TRUE(both);
+    EXPECT_EQ(both->loopA, 0u);
+    EXPECT_EQ(both->loopB, 1u);
+    // The crossings are at u = 0.5, v = 0.5 +- sqrt(0.2^2 - 0.1^2).
+    EXPECT_NEAR(both->at.x, 0.5, 0.02);
+    EXPECT_NEAR(std::abs(both->at.y - 0.5), std::sqrt(0.03), 0.02);
+    const TrimLoop apart{TrimLoop::Kind::Hole, {circle({0.8, 0.5}, 0.19)}};
+    const TrimLoop inner{TrimLoop::Kind::Outer, {circle({0.4, 0.5}, 0.1)}};
+    EXPECT_FALSE(core::findTrimCrossing({a, apart, inner}));
+    // A many-cornered polygon and a circle passing close to each other (1e-6) without touching.
+    std::vector<glm::dvec2> square = {{0.1, 0.1}, {0.3, 0.1}, {0.3, 0.3}, {0.1, 0.3}, {0.1, 0.1}};
+    const TrimLoop box{TrimLoop::Kind::Hole, {polyline(square)}};
+    const TrimLoop near{TrimLoop::Kind::Hole, {circle({0.5, 0.2}, 0.2 - 1e-6)}};
+    EXPECT_FALSE(core::findTrimCrossing({box, near}));
+}
+
 } // namespace

@@ -1,6 +1,7 @@
 #include "patchwork/ui/DisplayMeshCache.h"
 
 #include "patchwork/editor/Document.h"
+#include "patchwork/tessellation/PatchTessellation.h"
 
 #include <algorithm>
 
@@ -47,7 +48,7 @@ DisplayMeshCache::meshes(const editor::Document& document) {
     for (core::ObjectId id : m_dirty) {
         const core::PatchObject* p = document.patch(id);
         if (p && document.isVisible(id)) {
-            m_meshes[id] = core::tessellateUniform(p->surface, m_steps);
+            m_meshes[id] = tessellation::tessellatePatch(*p, m_steps);
             m_versions[id] = m_nextVersion++;
         } else {
             m_meshes.erase(id);

@@ -52,6 +52,16 @@ struct TrimLoopProblem {
 std::optional<TrimLoopProblem> trimLoopProblem(const TrimLoop& loop, double u0, double u1,
                                                double v0, double v1);
 
+// Where trim loops cross themselves or each other: found on the curves sampled by 32 chords per
+// knot span (consecutive chords of a loop share their joint and do not count), so a crossing is
+// reported unless it is a tangency finer than the sampling. Loops that cross make the region
+// rule's answer depend on the crossing's details: the reader warns, naming the loop's line.
+struct TrimCrossing {
+    size_t loopA, loopB; // equal: the loop crosses itself
+    glm::dvec2 at;
+};
+std::optional<TrimCrossing> findTrimCrossing(const std::vector<TrimLoop>& loops);
+
 // Point-in-region for one patch, built once: the loops cut into pieces monotone in v, indexed
 // by v; a query counts the crossings of the ray from (u, v) towards +u. Exact for points away
 // from the curves (the crossing is found on the curve itself, by bisection in its parameter),

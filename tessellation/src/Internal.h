@@ -1,0 +1,27 @@
+#pragma once
+// What the tessellation's sources share and nobody else needs.
+#include "patchwork/core/BSplineSurface.h"
+
+#include <glm/vec2.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace tessellation {
+
+// The diagonal of the control net's bounding box.
+double patchSize(const core::BSplineSurface& surface);
+
+// The part of the plane an odd number of the closed polylines `loops` enclose, triangulated
+// with `points` inside it as further vertices: a constrained Delaunay triangulation (CGAL),
+// its faces told inside from outside by how many constraints a walk from infinity crosses.
+// Loops may touch and cross each other (crossings become vertices). Triangles are
+// counter-clockwise.
+struct PlaneTriangulation {
+    std::vector<glm::dvec2> vertices;
+    std::vector<uint32_t> indices;
+};
+PlaneTriangulation triangulateRegion(const std::vector<glm::dvec2>& points,
+                                     const std::vector<std::vector<glm::dvec2>>& loops);
+
+} // namespace tessellation
