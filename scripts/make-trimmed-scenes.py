@@ -79,14 +79,14 @@ def sphere_scene():
     out += sphere(1.2, (0, 0, 1.2))
     # u = 0.75 looks along -y, towards the camera; u = 0.25 is the far side.
     out += polyline_loop(1, [(0.66, 0.3), (0.66, 0.7), (0.84, 0.7), (0.84, 0.3)])
-    out += circle_loop(1, 0.25, 0.55, 0.07, True)
+    out += circle_loop(1, 0.25, 0.4, 0.1, True)
     out.append("E 0 0 0")
     return "\n".join(out) + "\n" + FLOOR
 
 
 def blob_scene():
     out = ["# Patchwork s3d: a bicubic hill whose outer loop is a closed cubic B-spline curve (a",
-           "# flower of eight petals, uniform unclamped knots) with a triangular hole; generated",
+           "# flower of six petals, uniform unclamped knots) with a triangular hole; generated",
            "# by scripts/make-trimmed-scenes.py.",
            HEADER.format(eye="2.5 -6 6", target="0 0 0.6").rstrip(),
            "d 0.35 0.7 0.4", "s 0.5 0.5 0.5", "g 50 0 0", "#@name Flower"]
@@ -98,11 +98,11 @@ def blob_scene():
             x, y = -3 + 6 * i / (n - 1), -3 + 6 * j / (n - 1)
             z = 0.4 + 1.2 * math.exp(-(x * x + y * y) / 4) + 0.3 * math.sin(x) * math.cos(y)
             out.append(f"v {num(round(x, 6))} {num(round(y, 6))} {num(round(z, 6))}")
-    petals = 8
+    petals = 6
     points = []
-    for k in range(petals):
-        a = 2 * math.pi * k / petals
-        r = 0.44 if k % 2 == 0 else 0.3
+    for k in range(2 * petals):
+        a = 2 * math.pi * k / (2 * petals)
+        r = 0.46 if k % 2 == 0 else 0.22
         points.append((round(0.5 + r * math.cos(a), 6), round(0.5 + r * math.sin(a), 6)))
     wrapped = points + points[:3]
     out += ["U 0 1 0", f"Q 3 {len(wrapped)} 0",

@@ -64,6 +64,7 @@ ReferenceIntersector::ReferenceIntersector(const core::Scene& scene, double tole
         const core::BSplineSurface& surface = m_surfaces.back();
         const auto [u0, u1] = surface.domain(core::ParamDir::U);
         const auto [v0, v1] = surface.domain(core::ParamDir::V);
+        m_regions.emplace_back(scene.patches[index].trims, u0, u1, v0, v1);
         for (BezierNet& net : bezierNets(surface, u0, u1, v0, v1)) {
             Piece piece{int(index), std::move(net), {}};
             for (const glm::dvec4& h : piece.net.points)
@@ -115,8 +116,21 @@ std::optional<ReferenceHit> ReferenceIntersector::nearest(const core::Ray& ray, 
     const double tolerance = std::max(
         m_tolerance, 64 * std::numeric_limits<double>::epsilon() * std::max({a.x, a.y, a.z, m_magnitude}));
     size_t boxes = 0;
-    if (const auto hit = nearestRoot(nets, PlaneRay(ray), tMin, tMax, tolerance, &boxes))
-        best = ReferenceHit{hit->t, patches[hit->net], -1, hit->u, hit->v, hit->certain, {}};
+    const PlaneRay planes(ray);
+    // A root in a trimmed-out part is no hit: look again beyond it (a few tolerances on, so
+    // the same root is not found twice).
+    double from = tMin;
+    for (int attempt = 0; attempt < 256; ++attempt) {
+        const auto hit = nearestRoot(nets, planes, from, tMax, tolerance, &boxes);
+        if (!hit)
+            break;
+        const int patch = patches[hit->net];
+        if (m_regions[size_t(patch)].contains(hit->u, hit->v)) {
+            best = ReferenceHit{hit->t, patch, -1, hit->u, hit->v, hit->certain, {}};
+            break;
+        }
+        from = hit->t + 4 * tolerance;
+    }
     if (stats)
         stats->boxes += boxes;
     return best;

@@ -53,7 +53,9 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Audit,
                          ::testing::Values("two-patches.s3d", "32-patches.s3d", "mixed-degrees.s3d",
                                            "nonuniform-knots.s3d", "rational-sphere.s3d",
                                            "rational-torus.s3d", "stress-degenerate.s3d",
-                                           "stress-folds.s3d", "stress-saddle.s3d", "bezier-vase.s3d"),
+                                           "stress-folds.s3d", "stress-saddle.s3d", "bezier-vase.s3d",
+                                           "trimmed-plate.s3d", "trimmed-sphere.s3d",
+                                           "trimmed-blob.s3d"),
                          [](const auto& info) {
                              std::string n = std::filesystem::path(info.param).stem().string();
                              for (char& c : n)

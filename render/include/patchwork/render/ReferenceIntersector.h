@@ -7,8 +7,12 @@
 // dropped only when its control points' convex hull provably excludes the ray or the
 // distance range: so no root is missed, and the first box small enough to stop on is the
 // nearest root, to within the tolerance (its certificate). Slow by design; use it in tests and
-// as the comparison's reference.
+// as the comparison's reference. On a trimmed patch a root outside the region is passed over
+// and the search goes on beyond it (the region test is core::TrimRegion, itself checked
+// against analytic curves).
 #include "patchwork/render/BezierClip.h"
+
+#include "patchwork/core/Trim.h"
 
 #include "patchwork/core/Camera.h"
 #include "patchwork/core/Scene.h"
@@ -58,6 +62,7 @@ public:
 
 private:
     std::vector<core::BSplineSurface> m_surfaces; // clamped patches, for the final polish
+    std::vector<core::TrimRegion> m_regions;      // one per patch
     std::vector<Piece> m_pieces;
     std::vector<Triangle> m_triangles;
     core::Bounds m_triangleBounds;
