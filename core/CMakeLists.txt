@@ -20,6 +20,7 @@ patchwork_add_library(core
     src/Tessellator.cpp
     src/Trim.cpp
     src/TrimCrossings.cpp
+    src/TrimShapes.cpp
   PUBLIC glm::glm)
 target_compile_definitions(patchwork_core PUBLIC GLM_FORCE_XYZW_ONLY)
 set_target_properties(patchwork_core PROPERTIES AUTOMOC OFF)

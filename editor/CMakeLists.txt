@@ -11,4 +11,5 @@ patchwork_add_library(editor
     src/Picking.cpp
     src/Recovery.cpp
     src/SetSurfaceCommand.cpp
+    src/TrimEdits.cpp
   PUBLIC patchwork_render Qt6::Gui)

@@ -12,6 +12,7 @@ patchwork_add_library(ui
     src/KnotDock.cpp
     src/PropertiesDock.cpp
     src/SceneDock.cpp
+    src/TrimDock.cpp
     src/ExportMeshDialog.cpp
     src/FileController.cpp
     src/KnotModel.cpp

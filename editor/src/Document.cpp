@@ -134,6 +134,14 @@ void Document::setViewCamera(const core::Camera& camera) {
     emit viewCameraChanged();
 }
 
+void Document::setTrims(core::ObjectId id, const std::vector<core::TrimLoop>& loops) {
+    if (auto* p = m_scene.findPatch(id)) {
+        p->trims = loops;
+        touched();
+        emit patchChanged(id); // the visible surface changed: re-tessellate, re-render
+    }
+}
+
 void Document::setSurface(core::ObjectId id, const core::BSplineSurface& surface) {
     if (auto* p = m_scene.findPatch(id)) {
         p->surface = surface;

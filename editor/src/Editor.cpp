@@ -37,6 +37,10 @@ core::Result<const core::PatchObject*> Editor::requirePatch(core::ObjectId patch
 
 core::Status Editor::replaceSurface(core::ObjectId patch, core::BSplineSurface surface,
                                     const QString& text) {
+    // A knot edit may shrink the domain under the trim loops: the loops stay where they are.
+    if (const auto* p = m_document->patch(patch); p && !p->trims.empty())
+        if (const QString problem = trimProblem(p->trims, surface); !problem.isEmpty())
+            return refuse(tr("Refused: %1").arg(problem), "trims");
     m_document->push(new SetSurfaceCommand(m_document, patch, std::move(surface), text));
     return {};
 }

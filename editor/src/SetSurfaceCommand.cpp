@@ -24,6 +24,13 @@ SetMaterialCommand::SetMaterialCommand(Document* document, core::ObjectId patch,
     setText(text);
 }
 
+SetTrimsCommand::SetTrimsCommand(Document* document, core::ObjectId patch,
+                                 std::vector<core::TrimLoop> after, const QString& text)
+    : m_document(document), m_patch(patch), m_before(document->patch(patch)->trims),
+      m_after(std::move(after)) {
+    setText(text);
+}
+
 AddPatchCommand::AddPatchCommand(Document* document, int index, core::PatchObject patch,
                                  const QString& text)
     : m_document(document), m_index(index), m_patch(std::move(patch)) {

@@ -6,6 +6,7 @@
 #include "patchwork/ui/HistoryDock.h"
 #include "patchwork/ui/KnotDock.h"
 #include "patchwork/ui/PropertiesDock.h"
+#include "patchwork/ui/TrimDock.h"
 #include "patchwork/ui/SceneDock.h"
 #include "patchwork/editor/Document.h"
 #include "patchwork/ui/ExportMeshDialog.h"
@@ -47,9 +48,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     m_pointDock = new ControlPointDock(m_editor, this);
     m_knotDock = new KnotDock(m_editor, this);
     m_propertiesDock = new PropertiesDock(m_editor, this);
+    m_trimDock = new TrimDock(m_editor, this);
     auto* history = new HistoryDock(m_document, this);
     addDockWidget(Qt::LeftDockWidgetArea, m_sceneDock);
     addDockWidget(Qt::LeftDockWidgetArea, m_propertiesDock);
+    addDockWidget(Qt::LeftDockWidgetArea, m_trimDock);
+    tabifyDockWidget(m_propertiesDock, m_trimDock);
+    m_propertiesDock->raise();
     addDockWidget(Qt::RightDockWidgetArea, m_pointDock);
     addDockWidget(Qt::RightDockWidgetArea, m_knotDock);
     addDockWidget(Qt::RightDockWidgetArea, history);
@@ -176,6 +181,9 @@ void MainWindow::createActions() {
            [this](bool on) { m_viewport->setShowGrid(on); });
     toggle(tr("&Knot Isolines"), false, tr("Draw the surface curves at every knot"),
            [this](bool on) { m_viewport->setShowIsolines(on); });
+    toggle(tr("&Trim Curves"), true, tr("Draw the trim loops on their surfaces"),
+           [this](bool on) { m_viewport->setShowTrimCurves(on); })
+        ->setShortcut(QKeySequence(Qt::Key_T));
     toggle(tr("&Bounding Boxes"), false,
            tr("Show the direct method's subdivision boxes, coloured by depth"),
            [this](bool on) { m_viewport->setShowBoxes(on); })

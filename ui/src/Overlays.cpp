@@ -102,6 +102,30 @@ void addBoxes(LineList& lines, const render::PatchPieces& pieces) {
     }
 }
 
+void addTrimCurves(LineList& lines, const core::PatchObject& patch, const glm::vec3& colour) {
+    for (const core::TrimLoop& loop : patch.trims)
+        for (const core::TrimCurve& c : loop.curves) {
+            const auto [t0, t1] = c.domain();
+            std::vector<double> breaks{t0};
+            for (double k : c.knots)
+                if (k > breaks.back() && k < t1)
+                    breaks.push_back(k);
+            breaks.push_back(t1);
+            auto onSurface = [&](double t) {
+                const glm::dvec2 uv = c.evaluate(t);
+                return core::evaluateDeBoor(patch.surface, uv.x, uv.y).position;
+            };
+            glm::dvec3 previous = onSurface(t0);
+            for (size_t i = 0; i + 1 < breaks.size(); ++i)
+                for (int s = 1; s <= kIsolineSamples; ++s) {
+                    const glm::dvec3 next =
+                        onSurface(breaks[i] + (breaks[i + 1] - breaks[i]) * s / kIsolineSamples);
+                    addSegment(lines, previous, next, colour);
+                    previous = next;
+                }
+        }
+}
+
 OverlayGeometry buildOverlays(const editor::Document& document, DisplayMeshCache& cache,
                               const OverlayOptions& options, const core::Bounds& bounds,
                               double radius) {
@@ -119,6 +143,8 @@ OverlayGeometry buildOverlays(const editor::Document& document, DisplayMeshCache
             continue;
         if (options.isolines)
             addKnotIsolines(out.lines, p.surface);
+        if (options.trimCurves)
+            addTrimCurves(out.lines, p, colours::kTrimCurve);
         if (options.controlNet)
             addControlNet(out.lines, out.points, p.surface,
                           p.id == document.currentPatch() ? colours::kCurrentNet : colours::kNet);

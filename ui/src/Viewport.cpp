@@ -92,6 +92,10 @@ void Viewport::setShowBoxes(bool show) {
     m_showBoxes = show;
     update();
 }
+void Viewport::setShowTrimCurves(bool show) {
+    m_showTrimCurves = show;
+    update();
+}
 void Viewport::setShowWireframe(bool show) {
     m_showWireframe = show;
     update();
@@ -179,7 +183,7 @@ void Viewport::paintGL() {
 
     // --- lines and points, rebuilt every frame (a few thousand vertices at most)
     const OverlayGeometry overlays = buildOverlays(
-        *m_document, m_cache, {m_showGrid, m_showNet, m_showIsolines, m_showBoxes, m_showWireframe},
+        *m_document, m_cache, {m_showGrid, m_showNet, m_showIsolines, m_showBoxes, m_showWireframe, m_showTrimCurves},
         bounds, radius);
     m_gl->drawLines(viewProjection, overlays.lines, overlays.points, overlays.selected);
 

@@ -52,6 +52,13 @@ struct TrimLoopProblem {
 std::optional<TrimLoopProblem> trimLoopProblem(const TrimLoop& loop, double u0, double u1,
                                                double v0, double v1);
 
+// Loops the editor makes: the exact rational circle (four quadratic arcs) and an axis-aligned
+// rectangle (a closed polyline), clockwise for holes, counter-clockwise for outer loops.
+TrimCurve trimCircle(glm::dvec2 centre, double radius, bool clockwise);
+TrimCurve trimRectangle(glm::dvec2 lo, glm::dvec2 hi, bool clockwise);
+// The loop's signed area in (u, v) (positive: counter-clockwise), from 32 chords per span.
+double trimLoopSignedArea(const TrimLoop& loop);
+
 // Where trim loops cross themselves or each other: found on the curves sampled by 32 chords per
 // knot span (consecutive chords of a loop share their joint and do not count), so a crossing is
 // reported unless it is a tangency finer than the sampling. Loops that cross make the region

@@ -103,6 +103,7 @@ private:
     friend class AddPatchCommand;
     friend class RemovePatchCommand;
     friend class RenamePatchCommand;
+    friend class SetTrimsCommand;
 
     void push(QUndoCommand* command) { m_undo.push(command); }
     bool lastCommandIsDrag(int dragId) const;
@@ -112,6 +113,7 @@ private:
     void setControlPoints(core::ObjectId id, const std::vector<std::pair<int, int>>& indices,
                           const std::vector<glm::dvec3>& positions);
     void setMaterial(core::ObjectId id, const core::Material& material);
+    void setTrims(core::ObjectId id, const std::vector<core::TrimLoop>& loops);
     void setPatchName(core::ObjectId id, const QString& name);
     core::ObjectId insertPatch(int index, core::PatchObject patch); // keeps patch.id if set
     core::PatchObject removePatch(core::ObjectId id);               // returns what was removed

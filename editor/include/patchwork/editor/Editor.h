@@ -36,6 +36,15 @@ public:
     // Not exact: new degrees with clamped uniform knots on the same net.
     core::Status setDegrees(core::ObjectId patch, int du, int dv);
 
+    // --- trim loops, in the patch's (u, v): control-point drags and exact edits keep them
+    // where they are on the surface. Each refused when a loop is malformed, leaves the domain
+    // or crosses another (the region rule is then undefined there).
+    core::Status setTrimLoops(core::ObjectId patch, std::vector<core::TrimLoop> loops,
+                              const QString& text);
+    core::Status removeTrimLoop(core::ObjectId patch, int loop);
+    core::Status addCircularHole(core::ObjectId patch, glm::dvec2 centre, double radius);
+    core::Status addRectangularHole(core::ObjectId patch, glm::dvec2 corner, glm::dvec2 opposite);
+
     // --- patches
     core::Result<core::ObjectId> addPatch(const core::BSplineSurface& surface,
                                           const QString& name);
@@ -55,6 +64,9 @@ private:
     core::Status refuse(const QString& reason, const std::string& field = {}) const;
     core::Status replaceSurface(core::ObjectId patch, core::BSplineSurface surface,
                                 const QString& text);
+    // What is wrong with `loops` on `surface`'s domain, or an empty string.
+    static QString trimProblem(const std::vector<core::TrimLoop>& loops,
+                               const core::BSplineSurface& surface);
 
     Document* m_document;
 };

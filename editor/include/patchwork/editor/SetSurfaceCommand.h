@@ -61,6 +61,20 @@ private:
     core::PatchObject m_patch;
 };
 
+// Trim loops of one patch, before and after.
+class SetTrimsCommand : public QUndoCommand {
+public:
+    SetTrimsCommand(Document* document, core::ObjectId patch, std::vector<core::TrimLoop> after,
+                    const QString& text);
+    void undo() override { m_document->setTrims(m_patch, m_before); }
+    void redo() override { m_document->setTrims(m_patch, m_after); }
+
+private:
+    Document* m_document;
+    core::ObjectId m_patch;
+    std::vector<core::TrimLoop> m_before, m_after;
+};
+
 class RenamePatchCommand : public QUndoCommand {
 public:
     RenamePatchCommand(Document* document, core::ObjectId patch, const QString& name);

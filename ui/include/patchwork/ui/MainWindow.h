@@ -20,6 +20,7 @@ class RenderWindow;
 class SceneDock;
 class ControlPointDock;
 class KnotDock;
+class TrimDock;
 class PropertiesDock;
 
 class MainWindow : public QMainWindow {
@@ -35,6 +36,7 @@ public:
     RenderWindow* renderWindow();
     ControlPointDock* controlPointDock() const { return m_pointDock; }
     KnotDock* knotDock() const { return m_knotDock; }
+    TrimDock* trimDock() const { return m_trimDock; }
     PropertiesDock* propertiesDock() const { return m_propertiesDock; }
     SceneDock* sceneDock() const { return m_sceneDock; }
 
@@ -73,6 +75,7 @@ private:
     SceneDock* m_sceneDock;
     ControlPointDock* m_pointDock;
     KnotDock* m_knotDock;
+    TrimDock* m_trimDock;
     PropertiesDock* m_propertiesDock;
     editor::Editor* m_editor;
     FileController* m_files;

@@ -30,6 +30,7 @@ inline constexpr glm::vec3 kCurrentNet{1.0f, 0.62f, 0.15f};
 inline constexpr glm::vec3 kSelectedPoint{1.0f, 0.95f, 0.3f};
 inline constexpr glm::vec3 kIsoline{0.12f, 0.12f, 0.14f};
 inline constexpr glm::vec3 kGrid{0.16f, 0.17f, 0.19f};
+inline constexpr glm::vec3 kTrimCurve{0.1f, 0.85f, 0.95f};
 } // namespace colours
 
 inline constexpr int kIsolineSamples = 64; // segments per knot isoline
@@ -47,12 +48,15 @@ void addKnotIsolines(LineList& lines, const core::BSplineSurface& surface);
 void addControlNet(LineList& lines, std::vector<ColoredVertex>& points,
                    const core::BSplineSurface& surface, const glm::vec3& colour);
 void addWireframe(LineList& lines, const core::TriangleMesh& mesh);
+// The patch's trim curves on the surface, kIsolineSamples segments per knot span.
+void addTrimCurves(LineList& lines, const core::PatchObject& patch, const glm::vec3& colour);
 // The twelve edges of each piece's box, coloured by depth (green shallow, red deep).
 void addBoxes(LineList& lines, const render::PatchPieces& pieces);
 glm::vec3 depthColour(int depth);
 
 struct OverlayOptions {
     bool grid = true, controlNet = true, isolines = false, boxes = false, wireframe = false;
+    bool trimCurves = true;
 };
 
 struct OverlayGeometry {

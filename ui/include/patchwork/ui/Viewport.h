@@ -40,6 +40,7 @@ public:
     // Overlays: the direct method's bounding boxes (coloured by depth), the display mesh.
     void setShowBoxes(bool show);
     void setShowWireframe(bool show);
+    void setShowTrimCurves(bool show);
     void setSubdivision(const render::SubdivisionSettings& settings);
     const render::SubdivisionSettings& subdivision() const { return m_cache.subdivision(); }
     size_t boxCount(); // boxes of the visible patches under the current subdivision
@@ -48,6 +49,7 @@ public:
     bool showGrid() const { return m_showGrid; }
     bool showIsolines() const { return m_showIsolines; }
     bool showBoxes() const { return m_showBoxes; }
+    bool showTrimCurves() const { return m_showTrimCurves; }
 
     void frameAll();
     void frameSelection();
@@ -89,7 +91,7 @@ private:
     QMetaObject::Connection m_contextConnection;
     DisplayMeshCache m_cache;
     bool m_showNet = true, m_showGrid = true, m_showIsolines = false;
-    bool m_showBoxes = false, m_showWireframe = false;
+    bool m_showBoxes = false, m_showWireframe = false, m_showTrimCurves = true;
 
     Mode m_mode = Mode::None;
     QPointF m_pressPosition, m_lastPosition;

@@ -1,0 +1,54 @@
+#include "patchwork/core/Trim.h"
+
+#include <cmath>
+
+namespace core {
+
+TrimCurve trimCircle(glm::dvec2 centre, double radius, bool clockwise) {
+    const double diagonal = std::sqrt(0.5);
+    const glm::dvec2 corners[9] = {{1, 0},  {1, 1},   {0, 1},  {-1, 1}, {-1, 0},
+                                   {-1, -1}, {0, -1}, {1, -1}, {1, 0}};
+    TrimCurve c;
+    c.degree = 2;
+    c.knots = {0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1};
+    for (int i = 0; i < 9; ++i) {
+        glm::dvec2 o = corners[i];
+        if (clockwise)
+            o.y = -o.y;
+        c.points.push_back(centre + radius * o);
+        c.weights.push_back(i % 2 ? diagonal : 1.0);
+    }
+    return c;
+}
+
+TrimCurve trimRectangle(glm::dvec2 lo, glm::dvec2 hi, bool clockwise) {
+    TrimCurve c;
+    c.degree = 1;
+    c.points = clockwise ? std::vector<glm::dvec2>{lo, {lo.x, hi.y}, hi, {hi.x, lo.y}, lo}
+                         : std::vector<glm::dvec2>{lo, {hi.x, lo.y}, hi, {lo.x, hi.y}, lo};
+    c.knots = clampedUniformTrimKnots(1, 5);
+    return c;
+}
+
+double trimLoopSignedArea(const TrimLoop& loop) {
+    std::vector<glm::dvec2> p;
+    for (const TrimCurve& c : loop.curves) {
+        const auto [t0, t1] = c.domain();
+        std::vector<double> breaks{t0};
+        for (double k : c.knots)
+            if (k > breaks.back() && k < t1)
+                breaks.push_back(k);
+        breaks.push_back(t1);
+        for (size_t i = 0; i + 1 < breaks.size(); ++i)
+            for (int s = 0; s < 32; ++s)
+                p.push_back(c.evaluate(breaks[i] + (breaks[i + 1] - breaks[i]) * s / 32));
+    }
+    double twice = 0;
+    for (size_t i = 0; i < p.size(); ++i) {
+        const glm::dvec2 a = p[i], b = p[(i + 1) % p.size()];
+        twice += a.x * b.y - b.x * a.y;
+    }
+    return 0.5 * twice;
+}
+
+} // namespace core
