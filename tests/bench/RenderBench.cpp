@@ -10,7 +10,9 @@
 #include <malloc.h>
 #include <sys/resource.h>
 
+#include <chrono>
 #include <map>
+#include <memory>
 
 namespace {
 
@@ -91,8 +93,107 @@ void BM_Render(benchmark::State& state) {
     state.SetLabel(label(index, method));
 }
 
+// The trimmed scenes with their trims and without them, both methods: what the trim test costs
+// the direct method in rays/s, and the trimmed tessellation's build against the grid's.
+const char* const kTrimmedScenes[] = {"trimmed-plate.s3d", "trimmed-sphere.s3d", "trimmed-blob.s3d"};
+
+std::shared_ptr<const core::Scene> trimmedScene(int index, bool trimmed) {
+    static std::map<int, std::shared_ptr<const core::Scene>> made;
+    auto& s = made[index * 2 + trimmed];
+    if (!s) {
+        auto scene = std::make_shared<core::Scene>(*bench::bundled(kTrimmedScenes[index]));
+        if (!trimmed)
+            for (core::PatchObject& p : scene->patches)
+                p.trims.clear();
+        s = scene;
+    }
+    return s;
+}
+
+void BM_Trims(benchmark::State& state) {
+    const int index = int(state.range(0)), method = int(state.range(1));
+    const bool trimmed = state.range(2) != 0;
+    const auto s = trimmedScene(index, trimmed);
+    double buildSeconds = 0;
+    int builds = 0;
+    auto build = [&] {
+        const auto t0 = std::chrono::steady_clock::now();
+        auto rs = std::make_unique<render::RenderScene>(s, geometryFor(method));
+        buildSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        ++builds;
+        return rs;
+    };
+    const auto rs = build();
+    for (int i = 0; i < 4; ++i)
+        build();
+    render::RenderJob job;
+    job.width = 800;
+    job.height = 600;
+    job.settings.threads = 2;
+    job.camera = s->effectiveCamera(800.0 / 600.0);
+    render::renderBlocking(*rs, job);
+    double rays = 0, seconds = 0;
+    for (auto _ : state) {
+        const render::RenderResult r = render::renderBlocking(*rs, job);
+        rays += double(r.stats.rays.rays);
+        seconds += r.stats.seconds;
+        state.SetIterationTime(r.stats.seconds);
+    }
+    state.counters["Mrays_per_s"] = rays / seconds * 1e-6;
+    state.counters["build_ms"] = buildSeconds / builds * 1e3;
+    state.counters["triangles"] = double(rs->triangleCount());
+    state.SetLabel(std::string(kTrimmedScenes[index]) + (method == 0 ? " direct" : " tessellated-16") +
+                   (trimmed ? " trimmed" : " untrimmed"));
+}
+
+// The trim test's own cost: the same rays, those with the same hit on a trimmed patch in both
+// scenes (not those through a hole, which must search on), so the trimmed scene's extra work is
+// the region test on boundary pieces. Single rays, one thread.
+void BM_TrimTest(benchmark::State& state) {
+    const int index = int(state.range(0));
+    const bool trimmed = state.range(1) != 0;
+    const auto withTrims = trimmedScene(index, true);
+    const render::RenderScene reference(withTrims, geometryFor(0));
+    const render::RenderScene plain(trimmedScene(index, false), geometryFor(0));
+    const core::Camera camera = withTrims->effectiveCamera(800.0 / 600.0);
+    static std::map<int, std::vector<core::Ray>> chosen;
+    auto& rays = chosen[index];
+    if (rays.empty()) {
+        render::RayStats stats;
+        for (int y = 0; y < 600; ++y)
+            for (int x = 0; x < 800; ++x) {
+                const core::Ray ray = camera.ray(x + 0.5, y + 0.5, 800, 600);
+                const auto hit = reference.intersect(ray, 0, 1e30, stats);
+                const auto same = plain.intersect(ray, 0, 1e30, stats);
+                if (hit && same && hit->patchIndex >= 0 && hit->patchIndex == same->patchIndex &&
+                    std::abs(hit->t - same->t) < 1e-9 &&
+                    !withTrims->patches[size_t(hit->patchIndex)].trims.empty())
+                    rays.push_back(ray);
+            }
+    }
+    const render::RenderScene rs(trimmedScene(index, trimmed), geometryFor(0));
+    render::RayStats stats;
+    for (const core::Ray& ray : rays) // the untimed pass makes the lazy refinement
+        benchmark::DoNotOptimize(rs.intersect(ray, 0, 1e30, stats));
+    for (auto _ : state)
+        for (const core::Ray& ray : rays)
+            benchmark::DoNotOptimize(rs.intersect(ray, 0, 1e30, stats));
+    state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(rays.size()));
+    state.counters["rays"] = double(rays.size());
+    state.SetLabel(std::string(kTrimmedScenes[index]) + (trimmed ? " trimmed" : " untrimmed"));
+}
+
 } // namespace
 
+BENCHMARK(BM_TrimTest)
+    ->ArgNames({"scene", "trimmed"})
+    ->ArgsProduct({{0, 1, 2}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Trims)
+    ->ArgNames({"scene", "method", "trimmed"})
+    ->ArgsProduct({{0, 1, 2}, {0, 1}, {0, 1}})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Build)
     ->ArgNames({"scene", "method"})
     ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})
