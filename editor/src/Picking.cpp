@@ -77,36 +77,42 @@ std::vector<ControlPointRef> pointsInRectangle(const Document& document, const g
     return out;
 }
 
+std::optional<SurfacePick> pickSurface(core::ObjectId id, const core::TriangleMesh& mesh,
+                                       const core::Ray& ray) {
+    std::optional<SurfacePick> best;
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
+        const glm::dvec3 &p0 = mesh.positions[i0], &p1 = mesh.positions[i1], &p2 = mesh.positions[i2];
+        // Moller-Trumbore.
+        const glm::dvec3 e1 = p1 - p0, e2 = p2 - p0;
+        const glm::dvec3 pv = glm::cross(ray.direction, e2);
+        const double det = glm::dot(e1, pv);
+        if (std::abs(det) < 1e-300)
+            continue;
+        const double inv = 1.0 / det;
+        const glm::dvec3 tv = ray.origin - p0;
+        const double b1 = glm::dot(tv, pv) * inv;
+        if (b1 < 0 || b1 > 1)
+            continue;
+        const glm::dvec3 qv = glm::cross(tv, e1);
+        const double b2 = glm::dot(ray.direction, qv) * inv;
+        if (b2 < 0 || b1 + b2 > 1)
+            continue;
+        const double dist = glm::dot(e2, qv) * inv;
+        if (dist <= 0 || (best && dist >= best->t))
+            continue;
+        const glm::dvec2 uv = (1 - b1 - b2) * mesh.uvs[i0] + b1 * mesh.uvs[i1] + b2 * mesh.uvs[i2];
+        best = SurfacePick{id, dist, uv.x, uv.y};
+    }
+    return best;
+}
+
 std::optional<SurfacePick> pickSurface(const std::map<core::ObjectId, core::TriangleMesh>& meshes,
                                        const core::Ray& ray) {
     std::optional<SurfacePick> best;
     for (const auto& [id, mesh] : meshes)
-        for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-            const uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
-            const glm::dvec3 &p0 = mesh.positions[i0], &p1 = mesh.positions[i1],
-                             &p2 = mesh.positions[i2];
-            // Moller-Trumbore.
-            const glm::dvec3 e1 = p1 - p0, e2 = p2 - p0;
-            const glm::dvec3 pv = glm::cross(ray.direction, e2);
-            const double det = glm::dot(e1, pv);
-            if (std::abs(det) < 1e-300)
-                continue;
-            const double inv = 1.0 / det;
-            const glm::dvec3 tv = ray.origin - p0;
-            const double b1 = glm::dot(tv, pv) * inv;
-            if (b1 < 0 || b1 > 1)
-                continue;
-            const glm::dvec3 qv = glm::cross(tv, e1);
-            const double b2 = glm::dot(ray.direction, qv) * inv;
-            if (b2 < 0 || b1 + b2 > 1)
-                continue;
-            const double dist = glm::dot(e2, qv) * inv;
-            if (dist <= 0 || (best && dist >= best->t))
-                continue;
-            const glm::dvec2 uv =
-                (1 - b1 - b2) * mesh.uvs[i0] + b1 * mesh.uvs[i1] + b2 * mesh.uvs[i2];
-            best = SurfacePick{id, dist, uv.x, uv.y};
-        }
+        if (const auto pick = pickSurface(id, mesh, ray); pick && (!best || pick->t < best->t))
+            best = pick;
     return best;
 }
 

@@ -120,3 +120,32 @@ TEST(MeshExport, PatchesThatMeetExportWatertight) {
     }
     EXPECT_EQ(cracks, 0u) << cracks << " of " << open.size() << " open edges run along another";
 }
+
+TEST(MeshExport, TrimmedPatchesExportTrimmedInEveryFormat) {
+    // trimmed-plate.s3d's plate: 4 x 4 with a round hole of radius 1, a 1 x 1 square hole and
+    // an island of radius 0.25 in it.
+    const auto scene = loadScene("trimmed-plate.s3d");
+    const double pi = 3.14159265358979323846;
+    const double exact = 16 - pi - 1 + pi * 0.0625;
+    const double perimeter = 16 + 2 * pi + 4 + 2 * pi * 0.25;
+    const TempDir dir;
+    for (double tolerance : {1e-3, 1e-4})
+        for (const char* ext : {".obj", ".ply", ".stl", ".off"}) {
+            ExportOptions options;
+            options.tolerance = tolerance;
+            options.patches = {0};
+            const auto path = dir.file(std::string("plate") + ext);
+            exportMesh(scene, options, path);
+            ReadMesh mesh;
+            ASSERT_TRUE(OpenMesh::IO::read_mesh(mesh, path)) << path;
+            double area = 0;
+            for (auto f : mesh.faces()) {
+                std::vector<OpenMesh::Vec3f> p;
+                for (auto v : mesh.fv_range(f))
+                    p.push_back(mesh.point(v));
+                area += 0.5 * double(OpenMesh::cross(p[1] - p[0], p[2] - p[0]).norm());
+            }
+            EXPECT_NEAR(area, exact, perimeter * tolerance + 1e-4) << ext << " " << tolerance;
+            EXPECT_GT(std::abs(area - 16), 3.0) << "the holes are cut";
+        }
+}

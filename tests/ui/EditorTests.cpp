@@ -628,6 +628,30 @@ private slots:
         QVERIFY(edits()->setControlPoint({plate, 1, 1}, {2, 2, 2}).ok());
         QVERIFY(doc()->scene().patches[0].trims == before.trims);
         doc()->undo();
+        // A round hole drawn by dragging on the plate from its centre out: one undo step.
+        view()->setHoleTool(Viewport::HoleTool::Round);
+        const int loopsBefore = int(doc()->scene().patches[0].trims.size());
+        const QPointF from = windowPosition({-2 + 4 * 0.5, -2 + 4 * 0.15, 1});
+        const QPointF to = windowPosition({-2 + 4 * 0.56, -2 + 4 * 0.15, 1});
+        QTest::mousePress(view(), Qt::LeftButton, {}, from.toPoint());
+        QTest::mouseMove(view(), ((from + to) / 2).toPoint());
+        QTest::mouseMove(view(), to.toPoint());
+        QTest::mouseRelease(view(), Qt::LeftButton, {}, to.toPoint());
+        QCOMPARE(int(doc()->scene().patches[0].trims.size()), loopsBefore + 1);
+        QCOMPARE(view()->holeTool(), Viewport::HoleTool::None); // one hole per use
+        const core::TrimCurve& drawn = doc()->scene().patches[0].trims.back().curves[0];
+        const glm::dvec2 rightmost = drawn.evaluate(0); // the circle starts at centre + (r, 0)
+        // Pixel-rounded cursor positions: the drawn circle is within a pixel's worth in (u, v).
+        const double pixelUv = 1.5 / std::abs(to.x() - from.x()) * 0.06;
+        QVERIFY2(std::abs(rightmost.y - 0.15) < pixelUv, qPrintable(QString::number(rightmost.y)));
+        QVERIFY2(std::abs(rightmost.x - 0.56) < 2 * pixelUv, qPrintable(QString::number(rightmost.x)));
+        QVERIFY(!shown(0.5, 0.15));
+        doc()->undo();
+        QVERIFY(shown(0.5, 0.15));
+        // Esc leaves the tool without cutting anything.
+        view()->setHoleTool(Viewport::HoleTool::Rectangle);
+        QTest::keyClick(view(), Qt::Key_Escape);
+        QCOMPARE(view()->holeTool(), Viewport::HoleTool::None);
         // Saved and opened again: the same loops.
         QTemporaryDir dir;
         const QString path = dir.filePath("trimmed.s3d");

@@ -54,6 +54,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     addDockWidget(Qt::LeftDockWidgetArea, m_propertiesDock);
     addDockWidget(Qt::LeftDockWidgetArea, m_trimDock);
     tabifyDockWidget(m_propertiesDock, m_trimDock);
+    connect(m_trimDock, &TrimDock::drawHoleRequested, this, [this](bool round) {
+        m_viewport->setHoleTool(round ? Viewport::HoleTool::Round : Viewport::HoleTool::Rectangle);
+        m_viewport->setFocus();
+    });
     m_propertiesDock->raise();
     addDockWidget(Qt::RightDockWidgetArea, m_pointDock);
     addDockWidget(Qt::RightDockWidgetArea, m_knotDock);

@@ -182,9 +182,15 @@ void Viewport::paintGL() {
     m_gl->endSurfaces();
 
     // --- lines and points, rebuilt every frame (a few thousand vertices at most)
-    const OverlayGeometry overlays = buildOverlays(
+    OverlayGeometry overlays = buildOverlays(
         *m_document, m_cache, {m_showGrid, m_showNet, m_showIsolines, m_showBoxes, m_showWireframe, m_showTrimCurves},
         bounds, radius);
+    if (m_mode == Mode::DrawHole)
+        if (const auto* p = m_document->patch(m_holePatch)) {
+            core::PatchObject preview = *p;
+            preview.trims = holePreview();
+            addTrimCurves(overlays.lines, preview, colours::kSelectedPoint);
+        }
     m_gl->drawLines(viewProjection, overlays.lines, overlays.points, overlays.selected);
 
     if (m_showBoxes) { // the count, in the corner
@@ -228,6 +234,11 @@ void Viewport::mousePressEvent(QMouseEvent* event) {
     }
     if (event->button() != Qt::LeftButton)
         return;
+    if (m_holeTool != HoleTool::None) {
+        if (beginHole(event->position()))
+            m_mode = Mode::DrawHole;
+        return;
+    }
     if (const auto hit = pointUnder(event->position())) {
         auto selection = m_document->selectedPoints();
         const auto found = std::find(selection.begin(), selection.end(), *hit);
@@ -285,6 +296,9 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
     case Mode::RubberBand:
         m_rubberBand->setGeometry(QRect(m_pressPosition.toPoint(), p.toPoint()).normalized());
         return;
+    case Mode::DrawHole:
+        dragHole(p);
+        return;
     case Mode::None:
         updateHover(p);
         return;
@@ -294,6 +308,10 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
 void Viewport::mouseReleaseEvent(QMouseEvent* event) {
     if (m_mode == Mode::Drag)
         endDrag();
+    if (m_mode == Mode::DrawHole) {
+        dragHole(event->position());
+        finishHole();
+    }
     if (m_mode == Mode::RubberBand) {
         m_rubberBand->hide();
         const glm::dvec2 a(m_pressPosition.x(), m_pressPosition.y());
@@ -343,6 +361,13 @@ void Viewport::keyPressEvent(QKeyEvent* event) {
     if (const char axis = axisOfKey(event->key())) {
         m_drag.setAxis(axis);
     } else if (event->key() == Qt::Key_Escape) {
+        if (m_holeTool != HoleTool::None) {
+            setHoleTool(HoleTool::None);
+            if (m_mode == Mode::DrawHole)
+                m_mode = Mode::None;
+            emit statusMessage(tr("Hole cancelled"));
+            update();
+        }
         if (m_mode == Mode::Drag) { // put everything back where it was
             if (m_dragPushed)
                 m_editor->cancelDrag(m_drag.id());

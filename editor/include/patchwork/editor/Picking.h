@@ -31,5 +31,8 @@ struct SurfacePick {
 // Nearest display triangle along the ray, over the given tessellations (by patch id).
 std::optional<SurfacePick> pickSurface(const std::map<core::ObjectId, core::TriangleMesh>& meshes,
                                        const core::Ray& ray);
+// The same over one patch's tessellation.
+std::optional<SurfacePick> pickSurface(core::ObjectId patch, const core::TriangleMesh& mesh,
+                                       const core::Ray& ray);
 
 } // namespace editor

@@ -1,6 +1,6 @@
 #pragma once
 // The current patch's trim loops: kind, curves and orientation of each; delete one; add a round
-// or rectangular hole given in (u, v). Every change goes through the Editor: one undo step.
+// or rectangular hole given in (u, v) or drawn on the surface. Every change goes through the Editor: one undo step.
 #include "patchwork/core/Trim.h"
 
 #include <QDockWidget>
@@ -24,6 +24,10 @@ public:
     void askForRoundHole();
     void askForRectangularHole();
 
+signals:
+    // The user wants to draw a hole on the surface in the viewport (round or rectangular).
+    void drawHoleRequested(bool round);
+
 private:
     void refresh();
     editor::Editor* m_editor;
@@ -32,6 +36,8 @@ private:
     QPushButton* m_delete;
     QPushButton* m_round;
     QPushButton* m_rectangle;
+    QPushButton* m_drawRound;
+    QPushButton* m_drawRectangle;
 };
 
 // One line describing a loop, as the dock lists it ("2. Hole: 1 curve (degree 2, rational),

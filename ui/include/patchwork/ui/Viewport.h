@@ -54,6 +54,12 @@ public:
     void frameAll();
     void frameSelection();
 
+    // Cut a hole by dragging on a patch: a round one from its centre out, or a rectangle from
+    // corner to corner, in the patch's (u, v); one undo step; Esc cancels. One hole per use.
+    enum class HoleTool { None, Round, Rectangle };
+    void setHoleTool(HoleTool tool);
+    HoleTool holeTool() const { return m_holeTool; }
+
     // The display tessellation of every visible patch, brought up to date.
     const std::map<core::ObjectId, core::TriangleMesh>& displayMeshes();
     core::Ray cursorRay(const QPointF& position) const;
@@ -74,7 +80,7 @@ protected:
     void keyReleaseEvent(QKeyEvent* event) override;
 
 private:
-    enum class Mode { None, Orbit, Pan, PendingDrag, Drag, RubberBand };
+    enum class Mode { None, Orbit, Pan, PendingDrag, Drag, RubberBand, DrawHole };
 
     void releaseGl();
     void markAllDirty();
@@ -83,6 +89,10 @@ private:
     void dragTo(const QPointF& position);
     void endDrag();
     double aspect() const;
+    bool beginHole(const QPointF& position);
+    void dragHole(const QPointF& position);
+    void finishHole();
+    std::vector<core::TrimLoop> holePreview() const; // the loop being drawn, on its patch
     std::optional<editor::ControlPointRef> pointUnder(const QPointF& position) const;
 
     editor::Editor* m_editor;
@@ -94,6 +104,9 @@ private:
     bool m_showBoxes = false, m_showWireframe = false, m_showTrimCurves = true;
 
     Mode m_mode = Mode::None;
+    HoleTool m_holeTool = HoleTool::None;
+    core::ObjectId m_holePatch = 0;
+    glm::dvec2 m_holeFrom{0.0}, m_holeTo{0.0}; // (u, v) under the press and the cursor
     QPointF m_pressPosition, m_lastPosition;
     QRubberBand* m_rubberBand = nullptr;
     DragController m_drag;
