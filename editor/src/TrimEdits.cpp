@@ -23,13 +23,7 @@ QString Editor::trimProblem(const std::vector<core::TrimLoop>& loops,
                     .arg(c + 1)
                     .arg(QString::fromStdString(*problem));
         if (const auto problem = core::trimLoopProblem(loops[i], u0, u1, v0, v1))
-            return tr("trim loop %1 (domain [%2, %3] x [%4, %5]): %6")
-                .arg(i + 1)
-                .arg(u0)
-                .arg(u1)
-                .arg(v0)
-                .arg(v1)
-                .arg(QString::fromStdString(problem->message));
+            return tr("trim loop %1: %2").arg(i + 1).arg(QString::fromStdString(problem->message));
     }
     if (const auto crossing = core::findTrimCrossing(loops))
         return crossing->loopA == crossing->loopB

@@ -29,12 +29,14 @@ QString describeTrimLoop(int index, const core::TrimLoop& loop) {
     for (int degree : degrees)
         d << QString::number(degree);
     const double area = core::trimLoopSignedArea(loop);
-    return QDockWidget::tr("%1. %2: %n curve(s) (degree %3%4), %5", nullptr, int(loop.curves.size()))
+    const int curves = int(loop.curves.size());
+    return QDockWidget::tr("%1. %2, %3, degree %4%5, %6")
         .arg(index + 1)
         .arg(loop.kind == core::TrimLoop::Kind::Outer ? QDockWidget::tr("Outer")
                                                       : QDockWidget::tr("Hole"))
+        .arg(curves == 1 ? QDockWidget::tr("1 curve") : QDockWidget::tr("%1 curves").arg(curves))
         .arg(d.join(", "))
-        .arg(rational ? QDockWidget::tr(", rational") : QString())
+        .arg(rational ? QDockWidget::tr(" rational") : QString())
         .arg(area >= 0 ? QDockWidget::tr("counter-clockwise") : QDockWidget::tr("clockwise"));
 }
 

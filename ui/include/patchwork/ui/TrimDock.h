@@ -40,7 +40,7 @@ private:
     QPushButton* m_drawRectangle;
 };
 
-// One line describing a loop, as the dock lists it ("2. Hole: 1 curve (degree 2, rational),
+// One line describing a loop, as the dock lists it ("2. Hole, 1 curve, degree 2 rational,
 // clockwise").
 QString describeTrimLoop(int index, const core::TrimLoop& loop);
 
