@@ -57,32 +57,40 @@ TEST(Trims, APlateWithARoundAndASquareHoleAndAnIslandIsRightOnEveryPixel) {
         {core::TrimLoop::Kind::Hole, {square(0.625, 0.375, 0.875, 0.625)}},
         {core::TrimLoop::Kind::Outer, {circle({0.75, 0.5}, 0.0625)}},
         {core::TrimLoop::Kind::Outer, {square(0.0, 0.0, 1.0, 1.0)}}};
-    const RenderScene rs(scene, GeometrySettings{});
-    const int W = 320, H = 320;
-    size_t wrong = 0, checked = 0;
-    for (int y = 0; y < H; ++y)
-        for (int x = 0; x < W; ++x) {
-            // Straight down onto the plate: the pixel centre is the point (px, py).
-            const double px = -2.2 + 4.4 * (x + 0.5) / W, py = -2.2 + 4.4 * (y + 0.5) / H;
-            const core::Ray ray{{px, py, 5.0}, {0, 0, -1}};
-            RayStats stats;
-            const bool hit = rs.intersect(ray, 0, 100, stats).has_value();
-            const double round = std::hypot(px + 1, py), island = std::hypot(px - 1, py);
-            const bool inPlate = std::abs(px) < 2 && std::abs(py) < 2;
-            const bool inSquare = std::abs(px - 1) < 0.5 && std::abs(py) < 0.5;
-            const bool expected = inPlate && round > 1 && (!inSquare || island < 0.25);
-            // Pixel centres within 1e-9 of a curve are ties: either answer is right.
-            const double nearest = std::min({std::abs(round - 1), std::abs(island - 0.25),
-                                             std::abs(std::abs(px) - 2), std::abs(std::abs(py) - 2),
-                                             std::abs(std::abs(px - 1) - 0.5),
-                                             std::abs(std::abs(py) - 0.5)});
-            if (nearest < 1e-9)
-                continue;
-            ++checked;
-            wrong += hit != expected;
-        }
-    EXPECT_EQ(wrong, 0u) << "of " << checked;
-    EXPECT_GT(checked, size_t(W * H) * 99 / 100);
+    // The direct method exactly; the tessellated method outside a band of its curve tolerance
+    // (1e-4 of the patch's size, a chord's sagitta) around the curves.
+    for (Method method : {Method::Direct, Method::Tessellated}) {
+        GeometrySettings g;
+        g.method = method;
+        g.tessellationLevel = 16;
+        const double band = method == Method::Direct ? 1e-9 : 1e-4 * std::sqrt(32.0) + 1e-9;
+        const RenderScene rs(scene, g);
+        const int W = 320, H = 320;
+        size_t wrong = 0, checked = 0;
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) {
+                // Straight down onto the plate: the pixel centre is the point (px, py).
+                const double px = -2.2 + 4.4 * (x + 0.5) / W, py = -2.2 + 4.4 * (y + 0.5) / H;
+                const core::Ray ray{{px, py, 5.0}, {0, 0, -1}};
+                RayStats stats;
+                const bool hit = rs.intersect(ray, 0, 100, stats).has_value();
+                const double round = std::hypot(px + 1, py), island = std::hypot(px - 1, py);
+                const bool inPlate = std::abs(px) < 2 && std::abs(py) < 2;
+                const bool inSquare = std::abs(px - 1) < 0.5 && std::abs(py) < 0.5;
+                const bool expected = inPlate && round > 1 && (!inSquare || island < 0.25);
+                // Pixel centres within the band of a curve are ties: either answer is right.
+                const double nearest = std::min({std::abs(round - 1), std::abs(island - 0.25),
+                                                 std::abs(std::abs(px) - 2), std::abs(std::abs(py) - 2),
+                                                 std::abs(std::abs(px - 1) - 0.5),
+                                                 std::abs(std::abs(py) - 0.5)});
+                if (nearest < band)
+                    continue;
+                ++checked;
+                wrong += hit != expected;
+            }
+        EXPECT_EQ(wrong, 0u) << "of " << checked << " by " << toString(method);
+        EXPECT_GT(checked, size_t(W * H) * 98 / 100);
+    }
 }
 
 TEST(Trims, ThroughAHoleTheRayFindsTheSamePatchAgain) {
