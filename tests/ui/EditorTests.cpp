@@ -514,6 +514,8 @@ private slots:
         scene.lights.push_back({{0, -4, 0}, glm::dvec3(0.5)});
         doc()->reset(scene);
         doc()->setCurrentPatch(0); // no highlight tint on the patch
+        view()->setShowGrid(false); // the axes cross the centre pixel in some window sizes
+        view()->setShowControlNet(false);
         QTest::qWait(50);
         view()->update();
         QTest::qWait(50);

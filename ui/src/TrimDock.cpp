@@ -74,10 +74,10 @@ TrimDock::TrimDock(editor::Editor* editor, QWidget* parent)
     buttons->addWidget(m_rectangle);
     layout->addLayout(buttons);
     auto* drawing = new QHBoxLayout;
-    m_drawRound = new QPushButton(tr("Draw Round Hole"), body);
-    m_drawRound->setToolTip(tr("Drag on the patch in the viewport from the hole's centre out"));
-    m_drawRectangle = new QPushButton(tr("Draw Rectangular Hole"), body);
-    m_drawRectangle->setToolTip(tr("Drag on the patch in the viewport from corner to corner"));
+    m_drawRound = new QPushButton(tr("Draw Circle"), body);
+    m_drawRound->setToolTip(tr("Cut a round hole: drag on the patch in the viewport from its centre out"));
+    m_drawRectangle = new QPushButton(tr("Draw Rectangle"), body);
+    m_drawRectangle->setToolTip(tr("Cut a rectangular hole: drag on the patch in the viewport from corner to corner"));
     drawing->addWidget(m_drawRound);
     drawing->addWidget(m_drawRectangle);
     layout->addLayout(drawing);
