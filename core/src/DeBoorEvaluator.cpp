@@ -130,7 +130,83 @@ template <int Q, bool Rational> struct ColumnStage {
     }
 };
 
-// One instance per degree and stage (28 in all, rather than one per degree pair: that was as
+// The same two stages for a degree only known at run time (above kMaxUnrolledDegree): the
+// arithmetic of levelWeights and reduce, operation for operation, in loops.
+struct RuntimeWeights {
+    double alpha[kMaxOrder][kMaxOrder];
+    double last;
+    double derivativeFactor;
+};
+
+void runtimeLevelWeights(const double* knots, const double* recip, size_t m, int P, int k,
+                         double t, RuntimeWeights& w) {
+    for (int r = 1; r < P; ++r)
+        for (int c = r; c <= P; ++c) {
+            const int i = k - P + c;
+            w.alpha[r][c] = (t - knots[i]) * recip[(P - r) * m + i];
+        }
+    w.last = (t - knots[k]) * recip[k];
+    w.derivativeFactor = P * recip[k];
+}
+
+template <class Vec> void runtimeReduce(Vec* pts, int P, const RuntimeWeights& w) {
+    for (int r = 1; r < P; ++r)
+        for (int c = P; c >= r; --c)
+            pts[c] = lerp(pts[c - 1], pts[c], w.alpha[r][c]);
+}
+
+template <bool Rational> struct RuntimeRowStage {
+    using Vec = typename Net<Rational>::Vec;
+    static void run(const BSplineSurface& s, double u, int q, int kv, Vec* colA, Vec* colB,
+                    double& last, double& factor) {
+        const int P = s.degree(ParamDir::U), nu = s.count(ParamDir::U);
+        const double* uk = s.knots(ParamDir::U).data();
+        u = std::clamp(u, uk[P], uk[nu]);
+        const int ku = findSpan(s.knots(ParamDir::U), P, nu, u);
+        RuntimeWeights w;
+        runtimeLevelWeights(uk, s.knotReciprocals(ParamDir::U).data(), s.knots(ParamDir::U).size(),
+                            P, ku, u, w);
+        const glm::dvec3* points = s.points().data();
+        const double* weights = s.weights().data();
+        for (int j = 0; j <= q; ++j) {
+            Vec row[kMaxOrder];
+            const int base = (ku - P) + (kv - q + j) * nu;
+            for (int c = 0; c <= P; ++c)
+                row[c] = Net<Rational>::get(points, weights, base + c);
+            runtimeReduce(row, P, w);
+            colA[j] = row[P - 1];
+            colB[j] = row[P];
+        }
+        last = w.last;
+        factor = w.derivativeFactor;
+    }
+};
+
+template <bool Rational> struct RuntimeColumnStage {
+    using Vec = typename Net<Rational>::Vec;
+    static void run(const BSplineSurface& s, double v, int kv, Vec* colA, Vec* colB, double& last,
+                    double& factor) {
+        const int Q = s.degree(ParamDir::V);
+        RuntimeWeights w;
+        runtimeLevelWeights(s.knots(ParamDir::V).data(), s.knotReciprocals(ParamDir::V).data(),
+                            s.knots(ParamDir::V).size(), Q, kv, v, w);
+        Vec a[kMaxOrder], b[kMaxOrder];
+        for (int j = 0; j <= Q; ++j) {
+            a[j] = colA[j];
+            b[j] = colB[j];
+        }
+        runtimeReduce(a, Q, w);
+        runtimeReduce(b, Q, w);
+        colA[0] = a[Q - 1];
+        colA[1] = a[Q];
+        colB[0] = b[Q - 1];
+        colB[1] = b[Q];
+        last = w.last;
+        factor = w.derivativeFactor;
+    }
+};
+
+// One instance per unrolled degree and stage (28 in all, rather than one per degree pair: that was as
 // fast but took minutes to compile with sanitizers).
 template <template <int, bool> class Stage, bool Rational, int... Is>
 constexpr auto stageTable(std::integer_sequence<int, Is...>) {
@@ -184,9 +260,9 @@ template <bool Rational> Homogeneous<Rational> deBoor(const BSplineSurface& s, d
     if (s.degree(ParamDir::U) == 3 && s.degree(ParamDir::V) == 3)
         return fused<3, 3, Rational>(s, u, v);
     static constexpr auto rows =
-        stageTable<RowStage, Rational>(std::make_integer_sequence<int, kMaxDegree>{});
+        stageTable<RowStage, Rational>(std::make_integer_sequence<int, kMaxUnrolledDegree>{});
     static constexpr auto columns =
-        stageTable<ColumnStage, Rational>(std::make_integer_sequence<int, kMaxDegree>{});
+        stageTable<ColumnStage, Rational>(std::make_integer_sequence<int, kMaxUnrolledDegree>{});
     const int p = s.degree(ParamDir::U), q = s.degree(ParamDir::V);
     const int nv = s.count(ParamDir::V);
     const auto& vk = s.knots(ParamDir::V);
@@ -194,8 +270,10 @@ template <bool Rational> Homogeneous<Rational> deBoor(const BSplineSurface& s, d
     const int kv = findSpan(vk, q, nv, v);
     Vec colA[kMaxOrder], colB[kMaxOrder];
     double a, du, b, dv;
-    rows[p - 1](s, u, q, kv, colA, colB, a, du);
-    columns[q - 1](s, v, kv, colA, colB, b, dv);
+    (p <= kMaxUnrolledDegree ? rows[p - 1] : &RuntimeRowStage<Rational>::run)(s, u, q, kv, colA,
+                                                                              colB, a, du);
+    (q <= kMaxUnrolledDegree ? columns[q - 1] : &RuntimeColumnStage<Rational>::run)(s, v, kv, colA,
+                                                                                   colB, b, dv);
     const Vec &A0 = colA[0], &A1 = colA[1], &B0 = colB[0], &B1 = colB[1];
     const Vec A = lerp(A0, A1, b);
     const Vec B = lerp(B0, B1, b);

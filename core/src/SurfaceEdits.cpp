@@ -64,125 +64,68 @@ Curve extract(Curve c, double a, double b) {
     return out;
 }
 
-double binomial(int n, int k) {
-    double r = 1.0;
-    for (int i = 1; i <= k; ++i)
-        r = r * (n - k + i) / i;
-    return r;
+// The blossom of the curve's polynomial piece on the non-empty span k (U[k] <= t < U[k+1]) at
+// the p arguments x: de Boor's algorithm with argument x[r - 1] at level r.
+glm::dvec4 blossom(const Curve& c, int k, const double* x) {
+    const int p = c.degree;
+    const auto& U = c.knots;
+    glm::dvec4 d[kMaxDegree + 2];
+    for (int j = 0; j <= p; ++j)
+        d[j] = c.points[k - p + j];
+    for (int r = 1; r <= p; ++r)
+        for (int j = p; j >= r; --j) {
+            const int i = k - p + j;
+            const double a = (x[r - 1] - U[i]) / (U[i + p + 1 - r] - U[i]);
+            d[j] = (1.0 - a) * d[j - 1] + a * d[j];
+        }
+    return d[p];
 }
 
-// Degree elevation by one of a clamped curve: Piegl & Tiller, The NURBS Book, A5.9 (t = 1).
+// Degree elevation by one of a clamped curve through blossoms (Prautzsch 1984): every distinct
+// knot gains one multiplicity, and each new control point, the elevated blossom at its p + 1
+// knots, is the mean of the old blossom at its p-subsets. Only de Boor steps between nearby
+// knots: stable at any degree, where The NURBS Book's A5.9 (Bezier split, elevate, knot
+// removal) lost up to 1e-2 to rounding at degree 20.
 Curve elevateClamped(const Curve& c) {
-    constexpr int t = 1;
-    const int p = c.degree;
-    const int n = c.count() - 1;
-    const int m = n + p + 1;
-    const int ph = p + t, ph2 = ph / 2;
+    const int p = c.degree, ph = p + 1, n = c.count();
     const auto& U = c.knots;
-    const auto& Pw = c.points;
-
-    std::vector<std::vector<double>> bezalfs(ph + 1, std::vector<double>(p + 1, 0.0));
-    bezalfs[0][0] = bezalfs[ph][p] = 1.0;
-    for (int i = 1; i <= ph2; ++i) {
-        const double inv = 1.0 / binomial(ph, i);
-        for (int j = std::max(0, i - t); j <= std::min(p, i); ++j)
-            bezalfs[i][j] = inv * binomial(p, j) * binomial(t, i - j);
-    }
-    for (int i = ph2 + 1; i <= ph - 1; ++i)
-        for (int j = std::max(0, i - t); j <= std::min(p, i); ++j)
-            bezalfs[i][j] = bezalfs[ph - i][p - j];
-
-    // Upper bounds on the output sizes: every distinct knot gains one multiplicity.
-    const size_t runs = knotRuns(U).size();
-    std::vector<glm::dvec4> Qw(Pw.size() + runs + 2);
-    std::vector<double> Uh(U.size() + 2 * runs + 2);
-    std::vector<glm::dvec4> bpts(p + 1), ebpts(ph + 1), nextbpts(std::max(p - 1, 1));
-    std::vector<double> alfs(std::max(p - 1, 1));
-
-    int mh = ph, kind = ph + 1, r = -1, a = p, b = p + 1, cind = 1;
-    double ua = U[0];
-    Qw[0] = Pw[0];
-    for (int i = 0; i <= ph; ++i)
-        Uh[i] = ua;
-    for (int i = 0; i <= p; ++i)
-        bpts[i] = Pw[i];
-    while (b < m) {
-        const int i0 = b;
-        while (b < m && U[b] == U[b + 1])
-            ++b;
-        const int mul = b - i0 + 1;
-        mh += mul + t;
-        const double ub = U[b];
-        const int oldr = r;
-        r = p - mul;
-        const int lbz = oldr > 0 ? (oldr + 2) / 2 : 1;
-        const int rbz = r > 0 ? ph - (r + 1) / 2 : ph;
-        if (r > 0) { // insert ub r times to split off a Bezier segment
-            const double numer = ub - ua;
-            for (int k = p; k > mul; --k)
-                alfs[k - mul - 1] = numer / (U[a + k] - ua);
-            for (int j = 1; j <= r; ++j) {
-                const int save = r - j, s = mul + j;
-                for (int k = p; k >= s; --k)
-                    bpts[k] = alfs[k - s] * bpts[k] + (1.0 - alfs[k - s]) * bpts[k - 1];
-                nextbpts[save] = bpts[p];
-            }
-        }
-        for (int i = lbz; i <= ph; ++i) { // elevate the Bezier segment
-            ebpts[i] = glm::dvec4(0.0);
-            for (int j = std::max(0, i - t); j <= std::min(p, i); ++j)
-                ebpts[i] += bezalfs[i][j] * bpts[j];
-        }
-        if (oldr > 1) { // remove knot ua oldr - 1 times
-            int first = kind - 2, last = kind;
-            const double den = ub - ua;
-            const double bet = (ub - Uh[kind - 1]) / den;
-            for (int tr = 1; tr < oldr; ++tr) {
-                int i = first, j = last, kj = j - kind + 1;
-                while (j - i > tr) {
-                    if (i < cind) {
-                        const double alf = (ub - Uh[i]) / (ua - Uh[i]);
-                        Qw[i] = alf * Qw[i] + (1.0 - alf) * Qw[i - 1];
-                    }
-                    if (j >= lbz) {
-                        if (j - tr <= kind - ph + oldr) {
-                            const double gam = (ub - Uh[j - tr]) / den;
-                            ebpts[kj] = gam * ebpts[kj] + (1.0 - gam) * ebpts[kj + 1];
-                        } else {
-                            ebpts[kj] = bet * ebpts[kj] + (1.0 - bet) * ebpts[kj + 1];
-                        }
-                    }
-                    ++i;
-                    --j;
-                    --kj;
-                }
-                --first;
-                ++last;
-            }
-        }
-        if (a != p)
-            for (int i = 0; i < ph - oldr; ++i)
-                Uh[kind++] = ua;
-        for (int j = lbz; j <= rbz; ++j)
-            Qw[cind++] = ebpts[j];
-        if (b < m) {
-            for (int j = 0; j < r; ++j)
-                bpts[j] = nextbpts[j];
-            for (int j = r; j <= p; ++j)
-                bpts[j] = Pw[b - p + j];
-            a = b;
-            ++b;
-            ua = ub;
-        } else {
-            for (int i = 0; i <= ph; ++i)
-                Uh[kind + i] = ub;
-        }
-    }
-    const int nh = mh - ph - 1;
     Curve out;
     out.degree = ph;
-    out.points.assign(Qw.begin(), Qw.begin() + nh + 1);
-    out.knots.assign(Uh.begin(), Uh.begin() + nh + ph + 2);
+    for (size_t i = 0; i < U.size(); ++i) {
+        out.knots.push_back(U[i]);
+        if (i + 1 == U.size() || U[i + 1] != U[i])
+            out.knots.push_back(U[i]);
+    }
+    const auto& Uh = out.knots;
+    const int nh = static_cast<int>(Uh.size()) - ph - 1;
+    out.points.resize(static_cast<size_t>(nh));
+    double others[kMaxDegree + 1];
+    for (int i = 0; i < nh; ++i) {
+        const double* args = &Uh[static_cast<size_t>(i) + 1]; // ph of them
+        // The piece to take the blossom of: any span inside the arguments (they agree there);
+        // at a clamped end, where they are all one value, the span next to it.
+        double at = args[0];
+        for (int j = 0; j + 1 < ph; ++j)
+            if (args[j] < args[j + 1]) {
+                at = args[j];
+                break;
+            }
+        const int k = findSpan(U, p, n, at);
+        glm::dvec4 sum(0.0);
+        // The arguments farthest from the span go to the early levels, whose weights span the
+        // widest knot intervals: the later levels then stay closest to convex combinations.
+        const double lo = U[static_cast<size_t>(k)], hi = U[static_cast<size_t>(k) + 1];
+        auto away = [&](double x) { return x < lo ? lo - x : (x > hi ? x - hi : 0.0); };
+        for (int skip = 0; skip < ph; ++skip) {
+            for (int j = 0, o = 0; j < ph; ++j)
+                if (j != skip)
+                    others[o++] = args[j];
+            std::stable_sort(others, others + p,
+                             [&](double a, double b) { return away(a) > away(b); });
+            sum += blossom(c, k, others);
+        }
+        out.points[static_cast<size_t>(i)] = sum / double(ph);
+    }
     return out;
 }
 

@@ -66,7 +66,7 @@ TEST(KnotInsertion, RefusesOutsideTheDomain) {
 
 TEST(DegreeElevation, LeavesTheSurfaceUnchanged) {
     std::mt19937 rng(14);
-    for (int k = 0; k < 60; ++k) {
+    for (int k = 0; k < 96; ++k) { // degrees 1..24 in each direction, all four variants
         const int du = 1 + k % (kMaxDegree - 1), dv = 1 + (k / 2) % (kMaxDegree - 1);
         const BSplineSurface s = randomSurface(rng, du, dv, variant(k));
         const ParamDir dir = k % 2 ? ParamDir::V : ParamDir::U;

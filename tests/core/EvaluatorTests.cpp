@@ -20,10 +20,20 @@ struct Case {
     RandomSurfaceOptions options;
 };
 
+// Every degree the evaluators unroll, and high ones (the run-time path) up to the maximum.
+std::vector<int> testedDegrees() {
+    std::vector<int> d;
+    for (int p = 1; p <= kMaxUnrolledDegree; ++p)
+        d.push_back(p);
+    for (int p : {kMaxUnrolledDegree + 1, 9, 12, 17, kMaxDegree})
+        d.push_back(p);
+    return d;
+}
+
 std::vector<Case> allCases() {
     std::vector<Case> cases;
-    for (int du = 1; du <= kMaxDegree; ++du)
-        for (int dv = 1; dv <= kMaxDegree; ++dv)
+    for (int du : testedDegrees())
+        for (int dv : testedDegrees())
             for (int variant = 0; variant < 4; ++variant)
                 cases.push_back({du, dv, {variant & 1 ? true : false, variant < 2, variant == 3}});
     return cases;
@@ -106,11 +116,13 @@ TEST(Evaluators, ClampedCornersInterpolateCornerPoints) {
         const auto [u0, u1] = s.domain(ParamDir::U);
         const auto [v0, v1] = s.domain(ParamDir::V);
         const int nu = s.count(ParamDir::U) - 1, nv = s.count(ParamDir::V) - 1;
+        // Rounding of the end weights grows with the number of de Boor levels.
+        const double tolerance = 1e-13 * std::max(1.0, (k.du + k.dv) / 8.0);
         for (EvaluatorKind kind : kBoth) {
-            EXPECT_LT(distance(evaluate(kind, s, u0, v0).position, s.point(0, 0)), 1e-13);
-            EXPECT_LT(distance(evaluate(kind, s, u1, v0).position, s.point(nu, 0)), 1e-13);
-            EXPECT_LT(distance(evaluate(kind, s, u0, v1).position, s.point(0, nv)), 1e-13);
-            EXPECT_LT(distance(evaluate(kind, s, u1, v1).position, s.point(nu, nv)), 1e-13);
+            EXPECT_LT(distance(evaluate(kind, s, u0, v0).position, s.point(0, 0)), tolerance);
+            EXPECT_LT(distance(evaluate(kind, s, u1, v0).position, s.point(nu, 0)), tolerance);
+            EXPECT_LT(distance(evaluate(kind, s, u0, v1).position, s.point(0, nv)), tolerance);
+            EXPECT_LT(distance(evaluate(kind, s, u1, v1).position, s.point(nu, nv)), tolerance);
         }
     }
 }

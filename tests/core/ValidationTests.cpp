@@ -38,8 +38,8 @@ TEST(Validation, DegreeOutOfRange) {
     SurfaceData d = bicubic();
     d.degree[0] = 0;
     expectError(d, SurfaceErrorCode::DegreeOutOfRange, "degree u = 0");
-    d.degree[0] = 8;
-    expectError(d, SurfaceErrorCode::DegreeOutOfRange, "out of range 1..7");
+    d.degree[0] = 26;
+    expectError(d, SurfaceErrorCode::DegreeOutOfRange, "out of range 1..25");
 }
 
 TEST(Validation, TooFewControlPointsForTheDegree) {

@@ -63,3 +63,20 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Audit,
                                      c = '_';
                              return n;
                          });
+
+TEST(Audit, HighDegreePatchesShowTheNearestSurfaceInEveryPixel) {
+    // Degrees 9 x 12 and 25 x 25 (the evaluators' run-time path, Open CASCADE's maximum): the
+    // reference is slow on them, so fewer pixels.
+    const auto scene = loadScene("high-degree.s3d");
+    const int W = 96, H = 72;
+    const core::Camera camera = scene->effectiveCamera(double(W) / H);
+    const RenderScene direct(scene, GeometrySettings{});
+    const ReferenceIntersector reference(*scene);
+    const test_support::PixelAudit a =
+        test_support::auditAgainstReference(direct, reference, camera, W, H);
+    std::printf("AUDIT high-degree.s3d %dx%d hits %zu misses %zu extras %zu wrong-depth %zu\n", W,
+                H, a.hits, a.misses, a.extras, a.wrongDepth);
+    EXPECT_GT(a.hits, size_t(W * H / 2));
+    EXPECT_EQ(a.wrong(), 0u) << a.misses << " misses, " << a.extras << " extras, " << a.wrongDepth
+                             << " wrong depths";
+}

@@ -9,7 +9,10 @@ namespace core {
 enum class ParamDir { U = 0, V = 1 };
 
 inline constexpr int kMinDegree = 1;
-inline constexpr int kMaxDegree = 7;
+inline constexpr int kMaxDegree = 25; // Open CASCADE's limit; IGES files carry 9 x 12 and more
+// The degrees the de Boor evaluator unrolls at compile time; above them it runs the same
+// arithmetic in loops.
+inline constexpr int kMaxUnrolledDegree = 7;
 
 inline constexpr int index(ParamDir dir) {
     return static_cast<int>(dir);
