@@ -42,6 +42,7 @@ find_package(embree 3 CONFIG REQUIRED)
 find_package(hwy CONFIG REQUIRED) # Google Highway: SIMD with run-time dispatch
 find_package(OpenImageIO CONFIG REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)
+find_package(OpenCASCADE CONFIG REQUIRED) # STEP and IGES (io)
 # Debian's OpenImageIO target lists /usr/include/opencv4, absent without OpenCV: drop it.
 foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
   get_target_property(dirs OpenImageIO::OpenImageIO ${prop})

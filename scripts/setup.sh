@@ -6,6 +6,8 @@ packages=(
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev
   libglm-dev libopenmesh-dev libopenimageio-dev openimageio-tools
   libembree-dev libtbb-dev libhwy-dev libcgal-dev
+  libocct-data-exchange-dev libocct-ocaf-dev libocct-modeling-algorithms-dev
+  libocct-modeling-data-dev libocct-foundation-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri libglx-mesa0 libegl-mesa0 libgl-dev imagemagick
   clang libclang-rt-14-dev

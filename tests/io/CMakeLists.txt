@@ -1,5 +1,9 @@
-add_executable(io_tests MeshExportTests.cpp AtomicFileTests.cpp)
+add_executable(io_tests MeshExportTests.cpp AtomicFileTests.cpp CadImportTests.cpp)
 target_link_libraries(io_tests PRIVATE patchwork_io patchwork_testsupport OpenMeshCore
-                      GTest::gtest_main patchwork_warnings)
+                      GTest::gtest_main patchwork_warnings
+                      # Open CASCADE as the peer: it builds, writes and measures the solids.
+                      TKBO TKPrim TKSTEP TKIGES TKXSBase TKBRep TKTopAlgo TKGeomAlgo TKGeomBase
+                      TKG3d TKG2d TKMath TKernel)
+target_include_directories(io_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_definitions(io_tests PRIVATE PATCHWORK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 gtest_discover_tests(io_tests)

@@ -1,0 +1,39 @@
+#pragma once
+// STEP (AP203/214/242) and IGES files in, through Open CASCADE: every face becomes a trimmed
+// B-spline patch (analytic surfaces converted exactly to NURBS), its wires' curves on the
+// surface its trim loops (outer wire kind 0, inner wires holes), reversed faces turned so their
+// normals point out of solids.
+#include "patchwork/core/Scene.h"
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace io {
+
+struct CadImportReport {
+    std::string format;     // "STEP" or "IGES"
+    std::string lengthUnit; // the file's, in which the scene's coordinates are given
+    size_t faces = 0;       // faces in the file
+    size_t patches = 0;     // faces that became patches
+    std::vector<std::string> warnings; // faces left out or changed, each saying which and why
+};
+
+struct CadImportResult {
+    core::Scene scene;
+    CadImportReport report;
+};
+
+// Whether `path` names a STEP or IGES file (by its extension: .step .stp .iges .igs).
+bool isCadFile(const std::string& path);
+
+// Reads the file. `progress` (0..1) may be called from this thread; `cancel` stops the import
+// between faces (the result is then a core::Error of kind Cancelled). A file Open CASCADE cannot
+// read is a BadInput error naming it; a face that cannot be converted is left out with a warning
+// naming the face.
+CadImportResult importCad(const std::string& path,
+                          const std::function<void(double)>& progress = {},
+                          const std::atomic<bool>* cancel = nullptr);
+
+} // namespace io

@@ -1,0 +1,192 @@
+// STEP and IGES import against Open CASCADE as the peer: solids it builds (a block with a
+// drilled hole, a sphere, a torus) written by its writers, read by Patchwork; areas of the
+// trimmed tessellation against Open CASCADE's own surface integrals, normals out of the solid
+// by its point classifier, units kept, bad files refused with their name.
+#include "TempDir.h"
+
+#include "patchwork/io/CadImport.h"
+#include "patchwork/tessellation/PatchTessellation.h"
+
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepClass3d_SolidClassifier.hxx>
+#include <BRepGProp.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepPrimAPI_MakeSphere.hxx>
+#include <BRepPrimAPI_MakeTorus.hxx>
+#include <GProp_GProps.hxx>
+#include <IGESControl_Controller.hxx>
+#include <IGESControl_Writer.hxx>
+#include <Interface_Static.hxx>
+#include <STEPControl_Controller.hxx>
+#include <STEPControl_Writer.hxx>
+#include <gp_Ax2.hxx>
+
+#include <glm/geometric.hpp>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+using test_support::TempDir;
+
+namespace {
+
+TopoDS_Shape drilledBlock() {
+    const TopoDS_Shape block = BRepPrimAPI_MakeBox(gp_Pnt(-20, -15, 0), 40, 30, 20).Shape();
+    const TopoDS_Shape drill =
+        BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(5, 0, -5), gp_Dir(0, 0, 1)), 6, 30).Shape();
+    return BRepAlgoAPI_Cut(block, drill).Shape();
+}
+
+TopoDS_Shape sphere() {
+    return BRepPrimAPI_MakeSphere(gp_Pnt(60, 0, 10), 8).Shape();
+}
+
+TopoDS_Shape torus() {
+    return BRepPrimAPI_MakeTorus(gp_Ax2(gp_Pnt(0, 60, 5), gp_Dir(0, 1, 1)), 10, 3).Shape();
+}
+
+double area(const TopoDS_Shape& shape) {
+    GProp_GProps props;
+    BRepGProp::SurfaceProperties(shape, props);
+    return props.Mass();
+}
+
+std::string writeStep(const TopoDS_Shape& shape, const std::string& path, const char* unit = "MM") {
+    STEPControl_Controller::Init(); // defines write.step.unit
+    EXPECT_TRUE(Interface_Static::SetCVal("write.step.unit", unit));
+    STEPControl_Writer writer;
+    EXPECT_EQ(writer.Transfer(shape, STEPControl_AsIs), IFSelect_RetDone);
+    EXPECT_EQ(writer.Write(path.c_str()), IFSelect_RetDone);
+    Interface_Static::SetCVal("write.step.unit", "MM");
+    return path;
+}
+
+std::string writeIges(const TopoDS_Shape& shape, const std::string& path) {
+    IGESControl_Controller::Init();
+    IGESControl_Writer writer("MM", 1); // faces as B-rep entities (186/510)
+    EXPECT_TRUE(writer.AddShape(shape));
+    writer.ComputeModel();
+    EXPECT_TRUE(writer.Write(path.c_str()));
+    return path;
+}
+
+// The area of every patch's trimmed region on the exact surface: |Su x Sv| integrated over the
+// trimmed tessellation's (u, v) triangles (three-point rule at the edge midpoints, exact for
+// quadratics), so only the region's chords along the curves (1e-5) are approximate.
+double importedArea(const core::Scene& scene) {
+    double sum = 0;
+    for (const core::PatchObject& p : scene.patches) {
+        const auto us = core::uniformParameters(p.surface, core::ParamDir::U, 24);
+        const auto vs = core::uniformParameters(p.surface, core::ParamDir::V, 24);
+        const core::TriangleMesh m =
+            tessellation::tessellateGridTrimmed(p.surface, p.trims, us, vs, 1e-5);
+        for (size_t t = 0; t < m.indices.size(); t += 3) {
+            const glm::dvec2 a = m.uvs[m.indices[t]], b = m.uvs[m.indices[t + 1]],
+                             c = m.uvs[m.indices[t + 2]];
+            const double uvArea = 0.5 * std::abs((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
+            double jacobians = 0;
+            for (const glm::dvec2 q : {0.5 * (a + b), 0.5 * (b + c), 0.5 * (c + a)}) {
+                const core::SurfacePoint sp =
+                    core::evaluate(core::EvaluatorKind::DeBoor, p.surface, q.x, q.y);
+                jacobians += glm::length(glm::cross(sp.du, sp.dv));
+            }
+            sum += uvArea * jacobians / 3;
+        }
+    }
+    return sum;
+}
+
+} // namespace
+
+TEST(CadImport, StepAndIgesSolidsKeepOpenCascadesAreas) {
+    const TempDir dir;
+    struct Solid {
+        const char* name;
+        TopoDS_Shape shape;
+        size_t faces;
+    };
+    const Solid solids[] = {{"block", drilledBlock(), 7}, {"sphere", sphere(), 1}, {"torus", torus(), 1}};
+    for (const Solid& solid : solids)
+        for (bool step : {true, false}) {
+            SCOPED_TRACE(std::string(solid.name) + (step ? " STEP" : " IGES"));
+            const std::string path =
+                step ? writeStep(solid.shape, dir.file(std::string(solid.name) + ".step"))
+                     : writeIges(solid.shape, dir.file(std::string(solid.name) + ".igs"));
+            const io::CadImportResult r = io::importCad(path);
+            for (const std::string& w : r.report.warnings)
+                ADD_FAILURE() << w;
+            EXPECT_EQ(r.report.faces, solid.faces);
+            EXPECT_EQ(r.scene.patches.size(), solid.faces);
+            const double exact = area(solid.shape);
+            const double ours = importedArea(r.scene);
+            std::printf("AREA %s %s Open CASCADE %.6f Patchwork %.6f relative %.2e\n", solid.name,
+                        step ? "STEP" : "IGES", exact, ours, std::abs(ours - exact) / exact);
+            EXPECT_NEAR(ours / exact, 1.0, 1e-6);
+        }
+}
+
+TEST(CadImport, NormalsPointOutOfTheSolid) {
+    const TempDir dir;
+    const TopoDS_Shape block = drilledBlock();
+    const io::CadImportResult r = io::importCad(writeStep(block, dir.file("block.stp")));
+    ASSERT_EQ(r.scene.patches.size(), 7u);
+    BRepClass3d_SolidClassifier classify(block);
+    for (const core::PatchObject& p : r.scene.patches) {
+        const core::TriangleMesh m = tessellation::tessellatePatch(p, 4);
+        ASSERT_FALSE(m.indices.empty()) << p.name;
+        size_t checked = 0;
+        for (size_t t = 0; t < m.indices.size(); t += 3 * 7) {
+            // On the exact surface (chords of the drilled hole lie inside it), at a point of the
+            // trimmed region: the parameters of a display triangle's centroid.
+            const glm::dvec2 uv = (m.uvs[m.indices[t]] + m.uvs[m.indices[t + 1]] +
+                                   m.uvs[m.indices[t + 2]]) / 3.0;
+            const core::SurfacePoint sp =
+                core::evaluate(core::EvaluatorKind::DeBoor, p.surface, uv.x, uv.y);
+            const glm::dvec3 c = sp.position, n = glm::normalize(glm::cross(sp.du, sp.dv));
+            const glm::dvec3 out = c + 0.05 * n, in = c - 0.05 * n;
+            classify.Perform(gp_Pnt(out.x, out.y, out.z), 1e-7);
+            EXPECT_EQ(classify.State(), TopAbs_OUT) << p.name;
+            classify.Perform(gp_Pnt(in.x, in.y, in.z), 1e-7);
+            EXPECT_EQ(classify.State(), TopAbs_IN) << p.name;
+            ++checked;
+        }
+        EXPECT_GT(checked, 0u);
+    }
+}
+
+TEST(CadImport, TheFilesLengthUnitIsKept) {
+    const TempDir dir;
+    const io::CadImportResult mm = io::importCad(writeStep(sphere(), dir.file("mm.step"), "MM"));
+    const io::CadImportResult inch =
+        io::importCad(writeStep(sphere(), dir.file("inch.step"), "INCH"));
+    EXPECT_EQ(mm.report.lengthUnit, "MM");
+    EXPECT_EQ(inch.report.lengthUnit, "INCH");
+    ASSERT_EQ(inch.scene.patches.size(), 1u);
+    ASSERT_EQ(mm.scene.patches.size(), 1u);
+    // The same sphere, its coordinates in inches in the second file.
+    const core::Bounds a = mm.scene.bounds(), b = inch.scene.bounds();
+    EXPECT_NEAR(b.lo.x * 25.4, a.lo.x, 1e-6 * 70);
+    EXPECT_NEAR(b.hi.z * 25.4, a.hi.z, 1e-6 * 70);
+    const auto point = [](const core::Scene& s) {
+        return core::evaluate(core::EvaluatorKind::DeBoor, s.patches[0].surface, 0.3, 0.4).position;
+    };
+    EXPECT_NEAR(glm::length(point(inch.scene) * 25.4 - point(mm.scene)), 0, 1e-6 * 70);
+}
+
+TEST(CadImport, AFileOpenCascadeCannotReadIsRefusedNamingIt) {
+    const TempDir dir;
+    const std::string path = dir.file("broken.step");
+    std::ofstream(path) << "ISO-10303-21;\nHEADER;\nthis is not STEP\n";
+    try {
+        io::importCad(path);
+        FAIL() << "no error";
+    } catch (const core::Error& e) {
+        EXPECT_EQ(e.kind(), core::ErrorKind::BadInput);
+        EXPECT_NE(e.what(), nullptr);
+        EXPECT_EQ(e.file(), path);
+    }
+    EXPECT_TRUE(io::isCadFile("a/B.STP"));
+    EXPECT_FALSE(io::isCadFile("a/b.s3d"));
+}
