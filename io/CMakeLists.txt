@@ -4,6 +4,7 @@ patchwork_add_library(io
   SOURCES
     src/AtomicFile.cpp
     src/CadImport.cpp
+    src/SceneFile.cpp
     src/ImageFile.cpp
     src/MeshExport.cpp
   PUBLIC patchwork_tessellation Qt6::Core

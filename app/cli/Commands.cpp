@@ -11,18 +11,26 @@
 namespace cli {
 
 core::Scene loadScene(const QString& path) {
-    core::S3dReadResult result = core::readS3dFile(path.toStdString());
-    for (const auto& warning : result.warnings)
+    return loadSceneFile(path).scene;
+}
+
+io::LoadedScene loadSceneFile(const QString& path) {
+    io::LoadedScene loaded = io::readSceneFile(path.toStdString());
+    for (const auto& warning : loaded.warnings)
         std::fprintf(stderr, "warning: %s\n", warning.c_str());
-    return std::move(result.scene);
+    return loaded;
 }
 
 int runConvert(const QStringList& args) {
-    Arguments arguments("convert", "Read an s3d scene and write it out again (normalised).");
-    arguments.positional("IN", "s3d file to read");
+    Arguments arguments("convert", "Read a scene (s3d, STEP or IGES) and write it as s3d.");
+    arguments.positional("IN", "scene to read: .s3d, .step/.stp or .iges/.igs");
     arguments.positional("OUT", "s3d file to write (replaced atomically)");
     if (!arguments.parse(args))
         return kSuccess;
+    if (!arguments.file(1).endsWith(".s3d", Qt::CaseInsensitive))
+        throw core::Error::usage("convert writes s3d files; STEP and IGES export are not "
+                                 "there yet",
+                                 "OUT");
     const core::Scene scene = loadScene(arguments.file(0));
     io::writeFileAtomically(arguments.file(1).toStdString(), core::writeS3d(scene));
     return kSuccess;

@@ -2,13 +2,11 @@
 // Subcommands of patchwork-cli. Each takes its own arguments (after the subcommand name) and
 // returns the process exit status. Every failure is a core::Error; main maps its kind to the
 // exit status and prints it, in one place.
+#include "patchwork/io/SceneFile.h"
+
 #include <QStringList>
 
 #include <string>
-
-namespace core {
-class Scene;
-}
 
 namespace cli {
 
@@ -21,7 +19,9 @@ int runRender(const QStringList& args);
 int runExport(const QStringList& args);
 int runCompare(const QStringList& args);
 
-// Reads a scene, printing the reader's warnings to stderr.
+// Reads a scene (s3d, STEP or IGES), printing the reader's warnings to stderr.
 core::Scene loadScene(const QString& path);
+// The same with what the file said (warnings printed), its format and length unit.
+io::LoadedScene loadSceneFile(const QString& path);
 
 } // namespace cli

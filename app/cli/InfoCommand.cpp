@@ -127,18 +127,29 @@ void printText(const core::Scene& scene, const QString& path) {
 } // namespace
 
 int runInfo(const QStringList& args) {
-    Arguments arguments("info", "Print a summary of an s3d scene.");
-    arguments.positional("FILE", "s3d file to summarise");
+    Arguments arguments("info", "Print a summary of a scene: s3d, STEP or IGES.");
+    arguments.positional("FILE", "scene to summarise: .s3d, .step/.stp or .iges/.igs");
     arguments.option({"json", "Print the summary as one JSON object."});
     if (!arguments.parse(args))
         return kSuccess;
     const QString path = arguments.file(0);
-    const core::Scene scene = loadScene(path);
-    if (arguments.isSet("json"))
-        std::fputs(QJsonDocument(toJson(scene, path)).toJson(QJsonDocument::Indented).constData(),
-                   stdout);
-    else
+    const io::LoadedScene loaded = loadSceneFile(path);
+    const core::Scene& scene = loaded.scene;
+    if (arguments.isSet("json")) {
+        QJsonObject root = toJson(scene, path);
+        root["format"] = QString::fromStdString(loaded.format);
+        if (!loaded.lengthUnit.empty()) {
+            root["lengthUnit"] = QString::fromStdString(loaded.lengthUnit);
+            root["sourceFaces"] = static_cast<qint64>(loaded.sourceFaces);
+        }
+        std::fputs(QJsonDocument(root).toJson(QJsonDocument::Indented).constData(), stdout);
+    } else {
+        if (!loaded.lengthUnit.empty())
+            std::printf("%s file, length unit %s, %zu face(s): %zu became patches\n",
+                        loaded.format.c_str(), loaded.lengthUnit.c_str(), loaded.sourceFaces,
+                        scene.patches.size());
         printText(scene, path);
+    }
     return kSuccess;
 }
 

@@ -3,6 +3,8 @@
 #include "RenderTestSupport.h"
 #include "ReferenceAudit.h"
 
+#include "patchwork/io/SceneFile.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -79,4 +81,46 @@ TEST(Audit, HighDegreePatchesShowTheNearestSurfaceInEveryPixel) {
     EXPECT_GT(a.hits, size_t(W * H / 2));
     EXPECT_EQ(a.wrong(), 0u) << a.misses << " misses, " << a.extras << " extras, " << a.wrongDepth
                              << " wrong depths";
+}
+
+TEST(Audit, AnImportedStepSolidIsClosedAndShowsTheNearestSurface) {
+    // scenes/bracket.step (Open CASCADE: planes, cylinders, tori and a sphere, 28 trimmed faces
+    // sharing edges): no ray slips through a seam between faces, and the direct method agrees
+    // with the reference and with the tessellation.
+    const auto scene = std::make_shared<const core::Scene>(
+        io::readSceneFile(std::string(PATCHWORK_SCENES_DIR) + "/bracket.step").scene);
+    ASSERT_EQ(scene->patches.size(), 28u);
+    const int W = 160, H = 120;
+    const core::Camera camera = scene->effectiveCamera(double(W) / H);
+    const RenderScene direct(scene, GeometrySettings{});
+    const ReferenceIntersector reference(*scene);
+    const test_support::PixelAudit a =
+        test_support::auditAgainstReference(direct, reference, camera, W, H);
+    std::printf("AUDIT bracket.step %dx%d hits %zu misses %zu extras %zu wrong-depth %zu\n", W, H,
+                a.hits, a.misses, a.extras, a.wrongDepth);
+    EXPECT_GT(a.hits, size_t(W * H / 8));
+    EXPECT_EQ(a.wrong(), 0u) << a.misses << " misses, " << a.extras << " extras, " << a.wrongDepth
+                             << " wrong depths";
+    GeometrySettings tessellated;
+    tessellated.method = Method::Tessellated;
+    tessellated.tessellationLevel = 16;
+    const double iou = intersectionOverUnion(coverage(direct, camera, W, H),
+                                             coverage(RenderScene(scene, tessellated), camera, W, H));
+    EXPECT_GE(iou, 0.995);
+    // Closed: a ray that enters the solid meets a face on its way out too (no seam lets it
+    // through), from below the scene looking up through every pixel of the camera.
+    size_t entered = 0, leaked = 0;
+    RayStats stats;
+    for (int y = 0; y < H; y += 2)
+        for (int x = 0; x < W; x += 2) {
+            const core::Ray ray = camera.ray(x + 0.5, y + 0.5, W, H);
+            const auto first = direct.intersect(ray, 0, 1e30, stats);
+            if (!first)
+                continue;
+            ++entered;
+            const auto second = direct.intersect(ray, first->t + 1e-6, 1e30, stats);
+            leaked += !second.has_value();
+        }
+    EXPECT_GT(entered, 1000u);
+    EXPECT_EQ(leaked, 0u) << "of " << entered;
 }
