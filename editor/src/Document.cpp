@@ -71,6 +71,13 @@ core::Status Document::load(const QString& path) {
     }
 }
 
+void Document::adoptImported(core::Scene scene, const QStringList& warnings) {
+    reset(std::move(scene));
+    m_warnings = warnings;
+    m_restored = true; // unsaved until saved
+    emit modifiedChanged(true);
+}
+
 core::Status Document::restore(const QString& recoveryPath, const QString& originalPath) {
     if (auto loaded = load(recoveryPath); !loaded)
         return loaded;

@@ -27,6 +27,10 @@
 
 #include <QAbstractItemModel>
 #include <QDoubleSpinBox>
+#include <QFile>
+#include <QFileInfo>
+#include <QTimer>
+#include <QApplication>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -662,6 +666,42 @@ private slots:
         QVERIFY(m_window->saveTo(path));
         QVERIFY(m_window->openFile(path, true));
         QVERIFY(doc()->scene().patches[0].trims == edited);
+    }
+
+    void stepAndIgesFilesOpenAsUntitledScenesAndBadOnesChangeNothing() {
+        for (const char* name : {"bracket.step", "bracket.igs"}) {
+            QVERIFY(m_window->openFile(kScenes + "/" + name, true));
+            QCOMPARE(doc()->scene().patches.size(), size_t(28));
+            QVERIFY(doc()->filePath().isEmpty()); // saved as s3d, never over the STEP file
+            QVERIFY(doc()->isModified());
+            view()->frameAll();
+            QTest::qWait(50);
+            const QImage frame = view()->grabFramebuffer();
+            QVERIFY(!isBackground(frame.pixel(frame.width() / 2, frame.height() / 2)));
+        }
+        // An unreadable STEP file: refused, naming it; the bracket stays.
+        QTemporaryDir dir;
+        const QString broken = dir.filePath("broken.stp");
+        {
+            QFile f(broken);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("ISO-10303-21;\nnot really\n");
+        }
+        QVERIFY(!m_window->openFile(broken, true));
+        QCOMPARE(doc()->scene().patches.size(), size_t(28));
+        // Saving over a STEP name is refused; as s3d it reads back with every trim.
+        QTimer::singleShot(300, [] { // the error dialog
+            if (QWidget* w = QApplication::activeModalWidget())
+                w->close();
+        });
+        QVERIFY(!m_window->saveTo(dir.filePath("out.step")));
+        QVERIFY(!QFileInfo::exists(dir.filePath("out.step")));
+        const auto before = doc()->scene().patches;
+        QVERIFY(m_window->saveTo(dir.filePath("bracket.s3d")));
+        QVERIFY(m_window->openFile(dir.filePath("bracket.s3d"), true));
+        QCOMPARE(doc()->scene().patches.size(), before.size());
+        for (size_t i = 0; i < before.size(); ++i)
+            QVERIFY(doc()->scene().patches[i].trims == before[i].trims);
     }
 };
 

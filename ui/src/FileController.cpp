@@ -1,8 +1,13 @@
 #include "patchwork/ui/FileController.h"
 
 #include "patchwork/editor/Document.h"
+#include "patchwork/io/SceneFile.h"
 
 #include <QAction>
+#include <QEventLoop>
+#include <QFutureWatcher>
+#include <QProgressDialog>
+#include <QtConcurrent/QtConcurrentRun>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLocale>
@@ -10,13 +15,19 @@
 #include <QMessageBox>
 #include <QSettings>
 
+#include <atomic>
+#include <optional>
+
 namespace ui {
 
 namespace {
 constexpr int kMaxRecentFiles = 8;
 constexpr int kAutosaveIntervalMs = 60 * 1000;
 constexpr int kLongMessageMs = 10000;
-const char* kFileFilter = QT_TRANSLATE_NOOP("FileController", "s3d scenes (*.s3d);;All files (*)");
+const char* kFileFilter = QT_TRANSLATE_NOOP(
+    "FileController", "Scenes and CAD files (*.s3d *.step *.stp *.iges *.igs);;s3d scenes (*.s3d);;"
+                      "STEP (*.step *.stp);;IGES (*.iges *.igs);;All files (*)");
+const char* kSaveFilter = QT_TRANSLATE_NOOP("FileController", "s3d scenes (*.s3d)");
 } // namespace
 
 FileController::FileController(editor::Document* document, QWidget* window)
@@ -67,7 +78,74 @@ void FileController::open() {
         openFile(path);
 }
 
+bool FileController::importFile(const QString& path, bool quiet) {
+    std::atomic<bool> cancel{false};
+    std::atomic<int> permille{0};
+    struct Outcome {
+        std::optional<io::LoadedScene> scene;
+        std::optional<core::Error> error;
+    };
+    QFutureWatcher<Outcome> watcher;
+    QEventLoop wait;
+    connect(&watcher, &QFutureWatcher<Outcome>::finished, &wait, &QEventLoop::quit);
+    const std::string file = path.toStdString();
+    watcher.setFuture(QtConcurrent::run([file, &cancel, &permille]() {
+        Outcome out;
+        try {
+            out.scene = io::readSceneFile(
+                file, [&](double f) { permille = int(f * 1000); }, &cancel);
+        } catch (const core::Error& e) {
+            out.error = e;
+        }
+        return out;
+    }));
+    std::unique_ptr<QProgressDialog> progress;
+    if (!quiet) {
+        progress = std::make_unique<QProgressDialog>(
+            tr("Importing %1...").arg(QFileInfo(path).fileName()), tr("Cancel"), 0, 1000, m_window);
+        progress->setWindowModality(Qt::WindowModal);
+        progress->setMinimumDuration(400);
+        connect(progress.get(), &QProgressDialog::canceled, this, [&cancel] { cancel = true; });
+    }
+    QTimer poll;
+    connect(&poll, &QTimer::timeout, this, [&] {
+        if (progress)
+            progress->setValue(permille);
+    });
+    poll.start(50);
+    wait.exec(); // the window keeps handling events (and Cancel) while the worker reads
+    poll.stop();
+    progress.reset();
+    Outcome out = watcher.result();
+    if (out.error) {
+        if (out.error->kind() == core::ErrorKind::Cancelled) {
+            emit message(tr("Import of %1 cancelled: nothing changed").arg(path), 5000);
+            return false;
+        }
+        fail(tr("Cannot import"), QString::fromStdString(out.error->what()), quiet);
+        return false;
+    }
+    QStringList warnings;
+    for (const std::string& w : out.scene->warnings)
+        warnings << QString::fromStdString(w);
+    const size_t patches = out.scene->scene.patches.size(), faces = out.scene->sourceFaces;
+    const QString unit = QString::fromStdString(out.scene->lengthUnit);
+    m_document->adoptImported(std::move(out.scene->scene), warnings);
+    QSettings().setValue("files/lastDir", QFileInfo(path).absolutePath());
+    addRecentFile(path);
+    emit message(tr("Imported %1: %2 of %3 faces as patches, lengths in %4%5")
+                     .arg(path)
+                     .arg(patches)
+                     .arg(faces)
+                     .arg(unit)
+                     .arg(warnings.isEmpty() ? QString() : "; " + warnings.join("; ")),
+                 kLongMessageMs);
+    return true;
+}
+
 bool FileController::openFile(const QString& path, bool quiet) {
+    if (io::isImportedFormat(path.toStdString()))
+        return importFile(path, quiet);
     if (const core::Status loaded = m_document->load(path); !loaded) {
         fail(tr("Cannot open scene"), QString::fromStdString(loaded.error().what()), quiet);
         return false;
@@ -83,6 +161,13 @@ bool FileController::openFile(const QString& path, bool quiet) {
 }
 
 bool FileController::saveTo(const QString& path) {
+    if (io::isImportedFormat(path.toStdString())) {
+        fail(tr("Cannot save scene"),
+             tr("%1: Patchwork saves scenes as s3d; STEP and IGES export are not there yet")
+                 .arg(path),
+             false);
+        return false;
+    }
     if (const core::Status saved = m_document->save(path); !saved) {
         fail(tr("Cannot save scene"), QString::fromStdString(saved.error().what()), false);
         return false;
@@ -103,7 +188,7 @@ bool FileController::saveAs() {
                                                 m_document->filePath().isEmpty()
                                                     ? QSettings().value("files/lastDir").toString()
                                                     : m_document->filePath(),
-                                                tr(kFileFilter));
+                                                tr(kSaveFilter));
     if (path.isEmpty())
         return false;
     if (QFileInfo(path).suffix().isEmpty())

@@ -7,6 +7,7 @@
 #include "patchwork/ui/KnotDock.h"
 #include "patchwork/ui/PropertiesDock.h"
 #include "patchwork/ui/TrimDock.h"
+#include "patchwork/io/SceneFile.h"
 #include "patchwork/ui/SceneDock.h"
 #include "patchwork/editor/Document.h"
 #include "patchwork/ui/ExportMeshDialog.h"
@@ -331,7 +332,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
     for (const QUrl& url : event->mimeData()->urls())
-        if (url.isLocalFile() && url.toLocalFile().endsWith(".s3d", Qt::CaseInsensitive)) {
+        if (url.isLocalFile() && io::isSceneFile(url.toLocalFile().toStdString())) {
             event->acceptProposedAction();
             return;
         }
@@ -339,7 +340,7 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
 
 void MainWindow::dropEvent(QDropEvent* event) {
     for (const QUrl& url : event->mimeData()->urls())
-        if (url.isLocalFile() && url.toLocalFile().endsWith(".s3d", Qt::CaseInsensitive)) {
+        if (url.isLocalFile() && io::isSceneFile(url.toLocalFile().toStdString())) {
             if (m_files->maybeSave())
                 m_files->openFile(url.toLocalFile());
             event->acceptProposedAction();

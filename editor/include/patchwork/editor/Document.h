@@ -55,6 +55,9 @@ public:
 
     // --- files (a failure names file and line, and leaves the open scene as it was)
     core::Status load(const QString& path);
+    // A scene imported from another format (STEP, IGES): untitled and unsaved, so saving asks
+    // for an s3d name and closing asks first; `warnings` as loadWarnings().
+    void adoptImported(core::Scene scene, const QStringList& warnings);
     core::Status save(const QString& path); // atomic (QSaveFile)
     void reset(core::Scene scene, const QString& path = {});
     const QString& filePath() const { return m_path; }

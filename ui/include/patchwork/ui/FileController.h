@@ -25,6 +25,8 @@ public:
     ~FileController() override;
 
     // Opens a file; on failure shows the error (a dialog unless quiet) and keeps what was open.
+    // STEP and IGES files are imported in a worker with a progress dialog and Cancel (the
+    // window keeps responding) and become an untitled, unsaved scene.
     bool openFile(const QString& path, bool quiet = false);
     bool saveTo(const QString& path);
     bool save();
@@ -52,6 +54,7 @@ signals:
     void message(const QString& text, int timeoutMs);
 
 private:
+    bool importFile(const QString& path, bool quiet);
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();
     void fail(const QString& title, const QString& error, bool quiet);
