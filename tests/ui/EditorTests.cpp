@@ -468,6 +468,9 @@ private slots:
     }
 
     void autosaveAndRecoveryAfterACrashLoseNothing() {
+        // Left by editor_tests runs that were killed (a crash too): not this test's.
+        for (const auto& entry : m_window->files()->recovery().orphans())
+            editor::Recovery::discard(entry);
         openDemo();
         const QString original = doc()->filePath();
         QVERIFY(!m_window->files()->autosave()); // nothing unsaved: nothing written
