@@ -29,6 +29,7 @@ deb=$(ls "$work"/pkg/*.deb | head -1)
 dpkg-deb -f "$deb" Depends | grep -q 'libembree3-3' || fail "Depends lacks Embree"
 dpkg-deb -f "$deb" Depends | grep -q 'libqt6widgets6' || fail "Depends lacks Qt Widgets"
 dpkg-deb -f "$deb" Depends | grep -q 'libhwy1' || fail "Depends lacks Highway"
+dpkg-deb -f "$deb" Depends | grep -q "libocct-data-exchange-7.6" || fail "Depends lacks Open CASCADE"
 dpkg-deb -c "$deb" >"$work/contents"
 grep -q './usr/bin/patchwork$' "$work/contents" || fail ".deb lacks usr/bin/patchwork"
 echo "install: all checks passed ($(basename "$deb"))"
