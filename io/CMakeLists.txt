@@ -9,7 +9,7 @@ patchwork_add_library(io
     src/MeshExport.cpp
   PUBLIC patchwork_tessellation Qt6::Core
   PRIVATE OpenMeshCore OpenImageIO::OpenImageIO
-          TKSTEP TKIGES TKXSBase TKBRep TKTopAlgo TKGeomAlgo TKGeomBase TKG3d TKG2d TKMath
+          TKXDESTEP TKXDEIGES TKXCAF TKVCAF TKLCAF TKCAF TKSTEP TKIGES TKXSBase TKBRep TKTopAlgo TKGeomAlgo TKGeomBase TKG3d TKG2d TKMath
           TKernel TKShHealing)
 target_include_directories(patchwork_io SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 set_target_properties(patchwork_io PROPERTIES AUTOMOC OFF)

@@ -14,18 +14,29 @@
 #include <Geom2d_TrimmedCurve.hxx>
 #include <GeomConvert.hxx>
 #include <Geom_BSplineSurface.hxx>
+#include <IGESCAFControl_Reader.hxx>
 #include <IGESControl_Reader.hxx>
 #include <IGESData_GlobalSection.hxx>
 #include <IGESData_IGESModel.hxx>
 #include <Interface_Static.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
+#include <Quantity_Color.hxx>
+#include <STEPCAFControl_Reader.hxx>
 #include <STEPControl_Reader.hxx>
+#include <TDF_LabelSequence.hxx>
+#include <TDataStd_Name.hxx>
+#include <TDocStd_Document.hxx>
+#include <XCAFApp_Application.hxx>
+#include <XCAFDoc_ColorTool.hxx>
+#include <XCAFDoc_DocumentTool.hxx>
+#include <XCAFDoc_ShapeTool.hxx>
 #include <Standard_Failure.hxx>
 #include <TColStd_Array1OfReal.hxx>
 #include <TColStd_SequenceOfAsciiString.hxx>
 #include <TCollection_HAsciiString.hxx>
 #include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Edge.hxx>
 #include <TopoDS_Face.hxx>
@@ -37,6 +48,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <optional>
 
 namespace io {
 namespace {
@@ -87,26 +99,89 @@ void keepUnit(CadImportReport& report, const std::string& named) {
                                         "' is not one Open CASCADE knows: coordinates in mm"));
 }
 
-TopoDS_Shape readStep(const std::string& path, CadImportReport& report) {
-    STEPControl_Reader reader;
+// A face to convert with what the file says of it (XDE: names and colours).
+struct StyledFace {
+    TopoDS_Face face;
+    std::string product; // the free shape's name, or empty
+    std::optional<glm::dvec3> colour;
+};
+
+std::optional<glm::dvec3> colourOf(const Handle(XCAFDoc_ColorTool)& colours, const TopoDS_Shape& s) {
+    Quantity_Color c;
+    for (XCAFDoc_ColorType type : {XCAFDoc_ColorSurf, XCAFDoc_ColorGen})
+        if (colours->GetColor(s, type, c))
+            return glm::dvec3(c.Red(), c.Green(), c.Blue());
+    return std::nullopt;
+}
+
+// Every face of the document's free shapes, with the colour of the face, else of its solid,
+// else of the shape, and the shape's name.
+std::vector<StyledFace> facesOf(const Handle(TDocStd_Document)& document) {
+    const Handle(XCAFDoc_ShapeTool) shapes = XCAFDoc_DocumentTool::ShapeTool(document->Main());
+    const Handle(XCAFDoc_ColorTool) colours = XCAFDoc_DocumentTool::ColorTool(document->Main());
+    TDF_LabelSequence free;
+    shapes->GetFreeShapes(free);
+    std::vector<StyledFace> faces;
+    for (int i = 1; i <= free.Length(); ++i) {
+        const TopoDS_Shape shape = shapes->GetShape(free.Value(i));
+        std::string product;
+        Handle(TDataStd_Name) name;
+        if (free.Value(i).FindAttribute(TDataStd_Name::GetID(), name))
+            product = TCollection_AsciiString(name->Get()).ToCString();
+        const std::optional<glm::dvec3> shapeColour = colourOf(colours, shape);
+        auto add = [&](const TopoDS_Face& face, const std::optional<glm::dvec3>& inherited) {
+            std::optional<glm::dvec3> c = colourOf(colours, face);
+            faces.push_back({face, product, c ? c : inherited});
+        };
+        TopTools_IndexedMapOfShape seen;
+        for (TopExp_Explorer solid(shape, TopAbs_SOLID); solid.More(); solid.Next()) {
+            const std::optional<glm::dvec3> solidColour = colourOf(colours, solid.Current());
+            for (TopExp_Explorer f(solid.Current(), TopAbs_FACE); f.More(); f.Next()) {
+                seen.Add(f.Current());
+                add(TopoDS::Face(f.Current()), solidColour ? solidColour : shapeColour);
+            }
+        }
+        for (TopExp_Explorer f(shape, TopAbs_FACE); f.More(); f.Next())
+            if (!seen.Contains(f.Current()))
+                add(TopoDS::Face(f.Current()), shapeColour);
+    }
+    return faces;
+}
+
+Handle(TDocStd_Document) newDocument() {
+    Handle(TDocStd_Document) document;
+    XCAFApp_Application::GetApplication()->NewDocument("MDTV-XCAF", document);
+    return document;
+}
+
+std::vector<StyledFace> readStep(const std::string& path, CadImportReport& report) {
+    STEPCAFControl_Reader reader;
+    reader.SetColorMode(true);
+    reader.SetNameMode(true);
     if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
         throw core::Error::badInput("Open CASCADE cannot read this STEP file", path);
     TColStd_SequenceOfAsciiString lengths, angles, solidAngles;
-    reader.FileUnits(lengths, angles, solidAngles);
+    reader.ChangeReader().FileUnits(lengths, angles, solidAngles);
     keepUnit(report, lengths.IsEmpty() ? "millimetre" : lengths.First().ToCString());
-    reader.TransferRoots();
-    return reader.OneShape();
+    Handle(TDocStd_Document) document = newDocument();
+    if (!reader.Transfer(document))
+        throw core::Error::badInput("Open CASCADE read the STEP file but could not transfer it", path);
+    return facesOf(document);
 }
 
-TopoDS_Shape readIges(const std::string& path, CadImportReport& report) {
-    IGESControl_Reader reader;
+std::vector<StyledFace> readIges(const std::string& path, CadImportReport& report) {
+    IGESCAFControl_Reader reader;
+    reader.SetColorMode(true);
+    reader.SetNameMode(true);
     if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
         throw core::Error::badInput("Open CASCADE cannot read this IGES file", path);
     const Handle(IGESData_IGESModel) model = reader.IGESModel();
     const Handle(TCollection_HAsciiString) unit = model->GlobalSection().UnitName();
     keepUnit(report, unit.IsNull() ? "MM" : unit->ToCString());
-    reader.TransferRoots();
-    return reader.OneShape();
+    Handle(TDocStd_Document) document = newDocument();
+    if (!reader.Transfer(document))
+        throw core::Error::badInput("Open CASCADE read the IGES file but could not transfer it", path);
+    return facesOf(document);
 }
 
 std::vector<double> flatKnots(const TColStd_Array1OfReal& sequence) {
@@ -316,28 +391,29 @@ CadImportResult importCad(const std::string& path, const std::function<void(doub
     const std::string ext = extensionOf(path);
     const bool step = ext == ".step" || ext == ".stp";
     report.format = step ? "STEP" : "IGES";
-    TopoDS_Shape shape;
+    std::vector<StyledFace> faces;
     try {
-        shape = step ? readStep(path, report) : readIges(path, report);
+        faces = step ? readStep(path, report) : readIges(path, report);
     } catch (const Standard_Failure& failure) {
         throw core::Error::badInput(core::cat("Open CASCADE failed to read it: ",
                                               failure.GetMessageString()),
                                     path);
     }
-    if (shape.IsNull())
-        throw core::Error::badInput("the file holds no shape Open CASCADE can transfer", path);
-    for (TopExp_Explorer f(shape, TopAbs_FACE); f.More(); f.Next())
-        ++report.faces;
-    size_t index = 0;
-    for (TopExp_Explorer f(shape, TopAbs_FACE); f.More(); f.Next(), ++index) {
+    if (faces.empty())
+        throw core::Error::badInput("the file holds no face Open CASCADE can transfer", path);
+    report.faces = faces.size();
+    for (size_t index = 0; index < faces.size(); ++index) {
         if (cancel && cancel->load())
             throw core::Error::cancelled();
         if (progress)
-            progress(double(index) / double(std::max<size_t>(report.faces, 1)));
-        const std::string name = core::cat("Face ", index + 1);
+            progress(double(index) / double(faces.size()));
+        const StyledFace& styled = faces[index];
+        const std::string name = styled.product.empty()
+                                     ? core::cat("Face ", index + 1)
+                                     : core::cat(styled.product, " face ", index + 1);
         try {
             std::vector<std::string> notes;
-            FacePatch patch = convertFace(TopoDS::Face(f.Current()), notes);
+            FacePatch patch = convertFace(styled.face, notes);
             const auto [u0, u1] = patch.surface.domain(core::ParamDir::U);
             const auto [v0, v1] = patch.surface.domain(core::ParamDir::V);
             bool usable = true;
@@ -355,7 +431,10 @@ CadImportResult importCad(const std::string& path, const std::function<void(doub
             }
             if (!usable)
                 continue;
-            const core::ObjectId id = result.scene.addPatch(std::move(patch.surface), {}, name);
+            core::Material material;
+            if (styled.colour)
+                material.diffuse = *styled.colour;
+            const core::ObjectId id = result.scene.addPatch(std::move(patch.surface), material, name);
             result.scene.findPatch(id)->trims = std::move(patch.trims);
             ++report.patches;
         } catch (const core::Error& e) {

@@ -2,7 +2,7 @@ add_executable(io_tests MeshExportTests.cpp AtomicFileTests.cpp CadImportTests.c
 target_link_libraries(io_tests PRIVATE patchwork_io patchwork_testsupport OpenMeshCore
                       GTest::gtest_main patchwork_warnings
                       # Open CASCADE as the peer: it builds, writes and measures the solids.
-                      TKBO TKPrim TKSTEP TKIGES TKXSBase TKBRep TKTopAlgo TKGeomAlgo TKGeomBase
+                      TKBO TKPrim TKXDESTEP TKXCAF TKVCAF TKLCAF TKCAF TKSTEP TKIGES TKXSBase TKBRep TKTopAlgo TKGeomAlgo TKGeomBase
                       TKG3d TKG2d TKMath TKernel)
 target_include_directories(io_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_definitions(io_tests PRIVATE PATCHWORK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

@@ -18,7 +18,15 @@
 #include <IGESControl_Controller.hxx>
 #include <IGESControl_Writer.hxx>
 #include <Interface_Static.hxx>
+#include <Quantity_Color.hxx>
+#include <STEPCAFControl_Writer.hxx>
 #include <STEPControl_Controller.hxx>
+#include <TDataStd_Name.hxx>
+#include <TDocStd_Document.hxx>
+#include <XCAFApp_Application.hxx>
+#include <XCAFDoc_ColorTool.hxx>
+#include <XCAFDoc_DocumentTool.hxx>
+#include <XCAFDoc_ShapeTool.hxx>
 #include <STEPControl_Writer.hxx>
 #include <gp_Ax2.hxx>
 
@@ -189,4 +197,29 @@ TEST(CadImport, AFileOpenCascadeCannotReadIsRefusedNamingIt) {
     }
     EXPECT_TRUE(io::isCadFile("a/B.STP"));
     EXPECT_FALSE(io::isCadFile("a/b.s3d"));
+}
+
+TEST(CadImport, NamesAndColoursComeFromTheDocument) {
+    // A STEP file with a named, coloured product, as CAD systems write them (XDE).
+    const TempDir dir;
+    Handle(TDocStd_Document) doc;
+    XCAFApp_Application::GetApplication()->NewDocument("MDTV-XCAF", doc);
+    const Handle(XCAFDoc_ShapeTool) shapes = XCAFDoc_DocumentTool::ShapeTool(doc->Main());
+    const Handle(XCAFDoc_ColorTool) colours = XCAFDoc_DocumentTool::ColorTool(doc->Main());
+    const TDF_Label ball = shapes->AddShape(sphere(), false);
+    TDataStd_Name::Set(ball, "Ball");
+    colours->SetColor(ball, Quantity_Color(0.8, 0.1, 0.1, Quantity_TOC_RGB), XCAFDoc_ColorSurf);
+    STEPCAFControl_Writer writer;
+    writer.SetColorMode(true);
+    writer.SetNameMode(true);
+    ASSERT_TRUE(writer.Transfer(doc, STEPControl_AsIs));
+    const std::string path = dir.file("ball.step");
+    ASSERT_EQ(writer.Write(path.c_str()), IFSelect_RetDone);
+    const io::CadImportResult r = io::importCad(path);
+    ASSERT_EQ(r.scene.patches.size(), 1u);
+    EXPECT_NE(r.scene.patches[0].name.find("Ball"), std::string::npos) << r.scene.patches[0].name;
+    const glm::dvec3 d = r.scene.patches[0].material.diffuse;
+    EXPECT_NEAR(d.x, 0.8, 1e-3);
+    EXPECT_NEAR(d.y, 0.1, 1e-3);
+    EXPECT_NEAR(d.z, 0.1, 1e-3);
 }
