@@ -216,6 +216,17 @@ core::Result<core::ObjectId> Editor::duplicatePatch(core::ObjectId patch) {
     return command->patchId();
 }
 
+core::Status Editor::importPatches(std::vector<core::PatchObject> patches, const QString& source) {
+    if (patches.empty())
+        return refuse(tr("Nothing to import: %1 has no patches").arg(source), "file");
+    for (core::PatchObject& p : patches)
+        p.id = 0; // new ids in this scene
+    const int count = int(patches.size());
+    m_document->push(new AddPatchesCommand(m_document, std::move(patches),
+                                           tr("Import %n patch(es) from %1", nullptr, count).arg(source)));
+    return {};
+}
+
 core::Status Editor::removePatch(core::ObjectId patch) {
     if (const auto found = requirePatch(patch, tr("Nothing to delete: select a patch first"));
         !found)

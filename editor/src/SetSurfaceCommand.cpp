@@ -47,6 +47,22 @@ void AddPatchCommand::undo() {
     m_document->removePatch(m_patch.id);
 }
 
+AddPatchesCommand::AddPatchesCommand(Document* document, std::vector<core::PatchObject> patches,
+                                     const QString& text)
+    : m_document(document), m_patches(std::move(patches)) {
+    setText(text);
+}
+
+void AddPatchesCommand::redo() {
+    for (core::PatchObject& p : m_patches) // ids assigned once, kept on redo
+        p.id = m_document->insertPatch(int(m_document->scene().patches.size()), p);
+}
+
+void AddPatchesCommand::undo() {
+    for (auto it = m_patches.rbegin(); it != m_patches.rend(); ++it)
+        m_document->removePatch(it->id);
+}
+
 RemovePatchCommand::RemovePatchCommand(Document* document, core::ObjectId patch)
     : m_document(document), m_id(patch) {
     const auto* p = document->patch(patch);

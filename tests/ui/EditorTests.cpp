@@ -44,6 +44,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -705,6 +706,20 @@ private slots:
         QCOMPARE(doc()->scene().patches.size(), before.size());
         for (size_t i = 0; i < before.size(); ++i)
             QVERIFY(doc()->scene().patches[i].trims == before[i].trims);
+        // File > Import adds a file's patches to the open scene as one undo step.
+        openDemo();
+        const QString path = doc()->filePath();
+        const size_t own = doc()->scene().patches.size();
+        QVERIFY(m_window->files()->importFile(kScenes + "/bracket.igs", true));
+        QCOMPARE(doc()->scene().patches.size(), own + 28);
+        QCOMPARE(doc()->filePath(), path);
+        QVERIFY(doc()->isModified());
+        doc()->undo();
+        QCOMPARE(doc()->scene().patches.size(), own);
+        doc()->redo();
+        QCOMPARE(doc()->scene().patches.size(), own + 28);
+        QVERIFY(std::any_of(doc()->scene().patches.begin() + long(own), doc()->scene().patches.end(),
+                            [](const core::PatchObject& p) { return !p.trims.empty(); }));
     }
 };
 

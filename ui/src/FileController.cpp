@@ -1,6 +1,7 @@
 #include "patchwork/ui/FileController.h"
 
 #include "patchwork/editor/Document.h"
+#include "patchwork/editor/Editor.h"
 #include "patchwork/io/SceneFile.h"
 
 #include <QAction>
@@ -30,8 +31,8 @@ const char* kFileFilter = QT_TRANSLATE_NOOP(
 const char* kSaveFilter = QT_TRANSLATE_NOOP("FileController", "s3d scenes (*.s3d)");
 } // namespace
 
-FileController::FileController(editor::Document* document, QWidget* window)
-    : QObject(window), m_document(document), m_window(window),
+FileController::FileController(editor::Editor* editor, QWidget* window)
+    : QObject(window), m_editor(editor), m_document(editor->document()), m_window(window),
       m_recovery(std::make_unique<editor::Recovery>()) {
     m_autosaveTimer.setInterval(kAutosaveIntervalMs);
     connect(&m_autosaveTimer, &QTimer::timeout, this, &FileController::autosave);
@@ -78,7 +79,7 @@ void FileController::open() {
         openFile(path);
 }
 
-bool FileController::importFile(const QString& path, bool quiet) {
+std::optional<io::LoadedScene> FileController::readInBackground(const QString& path, bool quiet) {
     std::atomic<bool> cancel{false};
     std::atomic<int> permille{0};
     struct Outcome {
@@ -102,7 +103,7 @@ bool FileController::importFile(const QString& path, bool quiet) {
     std::unique_ptr<QProgressDialog> progress;
     if (!quiet) {
         progress = std::make_unique<QProgressDialog>(
-            tr("Importing %1...").arg(QFileInfo(path).fileName()), tr("Cancel"), 0, 1000, m_window);
+            tr("Reading %1...").arg(QFileInfo(path).fileName()), tr("Cancel"), 0, 1000, m_window);
         progress->setWindowModality(Qt::WindowModal);
         progress->setMinimumDuration(400);
         connect(progress.get(), &QProgressDialog::canceled, this, [&cancel] { cancel = true; });
@@ -118,34 +119,69 @@ bool FileController::importFile(const QString& path, bool quiet) {
     progress.reset();
     Outcome out = watcher.result();
     if (out.error) {
-        if (out.error->kind() == core::ErrorKind::Cancelled) {
-            emit message(tr("Import of %1 cancelled: nothing changed").arg(path), 5000);
-            return false;
-        }
-        fail(tr("Cannot import"), QString::fromStdString(out.error->what()), quiet);
-        return false;
+        if (out.error->kind() == core::ErrorKind::Cancelled)
+            emit message(tr("Reading %1 cancelled: nothing changed").arg(path), 5000);
+        else
+            fail(tr("Cannot read"), QString::fromStdString(out.error->what()), quiet);
+        return std::nullopt;
     }
-    QStringList warnings;
-    for (const std::string& w : out.scene->warnings)
-        warnings << QString::fromStdString(w);
-    const size_t patches = out.scene->scene.patches.size(), faces = out.scene->sourceFaces;
-    const QString unit = QString::fromStdString(out.scene->lengthUnit);
-    m_document->adoptImported(std::move(out.scene->scene), warnings);
+    return std::move(out.scene);
+}
+
+namespace {
+QStringList qWarnings(const std::vector<std::string>& warnings) {
+    QStringList out;
+    for (const std::string& w : warnings)
+        out << QString::fromStdString(w);
+    return out;
+}
+} // namespace
+
+bool FileController::importFile(const QString& path, bool quiet) {
+    std::optional<io::LoadedScene> loaded = readInBackground(path, quiet);
+    if (!loaded)
+        return false;
+    const QStringList warnings = qWarnings(loaded->warnings);
+    const size_t count = loaded->scene.patches.size();
+    if (!m_editor->importPatches(std::move(loaded->scene.patches), QFileInfo(path).fileName()))
+        return false;
     QSettings().setValue("files/lastDir", QFileInfo(path).absolutePath());
-    addRecentFile(path);
-    emit message(tr("Imported %1: %2 of %3 faces as patches, lengths in %4%5")
+    emit message(tr("Imported %1 patch(es) from %2%3")
+                     .arg(count)
                      .arg(path)
-                     .arg(patches)
-                     .arg(faces)
-                     .arg(unit)
                      .arg(warnings.isEmpty() ? QString() : "; " + warnings.join("; ")),
                  kLongMessageMs);
     return true;
 }
 
+void FileController::import() {
+    const QString path = QFileDialog::getOpenFileName(m_window, tr("Import into the Scene"),
+                                                      QSettings().value("files/lastDir").toString(),
+                                                      tr(kFileFilter));
+    if (!path.isEmpty())
+        importFile(path);
+}
+
 bool FileController::openFile(const QString& path, bool quiet) {
-    if (io::isImportedFormat(path.toStdString()))
-        return importFile(path, quiet);
+    if (io::isImportedFormat(path.toStdString())) { // a new untitled scene, saved as s3d
+        std::optional<io::LoadedScene> loaded = readInBackground(path, quiet);
+        if (!loaded)
+            return false;
+        const QStringList warnings = qWarnings(loaded->warnings);
+        const size_t patches = loaded->scene.patches.size(), faces = loaded->sourceFaces;
+        const QString unit = QString::fromStdString(loaded->lengthUnit);
+        m_document->adoptImported(std::move(loaded->scene), warnings);
+        QSettings().setValue("files/lastDir", QFileInfo(path).absolutePath());
+        addRecentFile(path);
+        emit message(tr("Opened %1: %2 of %3 faces as patches, lengths in %4%5")
+                         .arg(path)
+                         .arg(patches)
+                         .arg(faces)
+                         .arg(unit)
+                         .arg(warnings.isEmpty() ? QString() : "; " + warnings.join("; ")),
+                     kLongMessageMs);
+        return true;
+    }
     if (const core::Status loaded = m_document->load(path); !loaded) {
         fail(tr("Cannot open scene"), QString::fromStdString(loaded.error().what()), quiet);
         return false;

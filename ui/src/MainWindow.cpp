@@ -92,7 +92,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(m_document, &editor::Document::modifiedChanged, this, &MainWindow::updateTitle);
     connect(m_document, &editor::Document::filePathChanged, this, &MainWindow::updateTitle);
 
-    m_files = new FileController(m_document, this);
+    m_files = new FileController(m_editor, this);
     connect(m_files, &FileController::message, this, &MainWindow::showMessage);
     createActions();
     updateTitle();
@@ -124,8 +124,11 @@ void MainWindow::createActions() {
     };
     add(file, tr("&New"), QKeySequence::New, tr("Start an empty scene"),
         [this] { m_files->newScene(); });
-    add(file, tr("&Open…"), QKeySequence::Open, tr("Open an s3d scene"),
+    add(file, tr("&Open…"), QKeySequence::Open, tr("Open a scene: s3d, STEP or IGES"),
         [this] { m_files->open(); });
+    add(file, tr("&Import…"), QKeySequence(Qt::CTRL | Qt::Key_I),
+        tr("Add the patches of an s3d, STEP or IGES file to this scene (one undo step)"),
+        [this] { m_files->import(); });
     m_files->setRecentMenu(file->addMenu(tr("Open &Recent")));
     add(file, tr("&Save"), QKeySequence::Save, tr("Save the scene with the current view"),
         [this] { m_files->save(); });

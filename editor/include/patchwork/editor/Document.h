@@ -105,6 +105,7 @@ private:
     friend class SetMaterialCommand;
     friend class AddPatchCommand;
     friend class RemovePatchCommand;
+    friend class AddPatchesCommand;
     friend class RenamePatchCommand;
     friend class SetTrimsCommand;
 

@@ -48,6 +48,19 @@ private:
     core::PatchObject m_patch;
 };
 
+// Adds several patches at the end (an import into the scene): one step.
+class AddPatchesCommand : public QUndoCommand {
+public:
+    AddPatchesCommand(Document* document, std::vector<core::PatchObject> patches,
+                      const QString& text);
+    void undo() override;
+    void redo() override;
+
+private:
+    Document* m_document;
+    std::vector<core::PatchObject> m_patches;
+};
+
 class RemovePatchCommand : public QUndoCommand {
 public:
     RemovePatchCommand(Document* document, core::ObjectId patch);

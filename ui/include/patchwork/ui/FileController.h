@@ -4,30 +4,37 @@
 // open on the given window; messages for the status bar come out as a signal.
 #include "patchwork/editor/Recovery.h"
 
+#include "patchwork/io/SceneFile.h"
+
 #include <QObject>
 #include <QTimer>
 
 #include <memory>
+#include <optional>
 
 class QMenu;
 class QWidget;
 
 namespace editor {
 class Document;
-}
+class Editor;
+} // namespace editor
 
 namespace ui {
 
 class FileController : public QObject {
     Q_OBJECT
 public:
-    FileController(editor::Document* document, QWidget* window);
+    FileController(editor::Editor* editor, QWidget* window);
     ~FileController() override;
 
     // Opens a file; on failure shows the error (a dialog unless quiet) and keeps what was open.
     // STEP and IGES files are imported in a worker with a progress dialog and Cancel (the
     // window keeps responding) and become an untitled, unsaved scene.
     bool openFile(const QString& path, bool quiet = false);
+    // File > Import: the file's patches (s3d, STEP or IGES) added to the scene as one undo step.
+    bool importFile(const QString& path, bool quiet = false);
+    void import();
     bool saveTo(const QString& path);
     bool save();
     bool saveAs();
@@ -54,11 +61,13 @@ signals:
     void message(const QString& text, int timeoutMs);
 
 private:
-    bool importFile(const QString& path, bool quiet);
+    // Reads in a worker with progress and Cancel; nullopt when it failed or was cancelled.
+    std::optional<io::LoadedScene> readInBackground(const QString& path, bool quiet);
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();
     void fail(const QString& title, const QString& error, bool quiet);
 
+    editor::Editor* m_editor;
     editor::Document* m_document;
     QWidget* m_window;
     QMenu* m_recentMenu = nullptr;
