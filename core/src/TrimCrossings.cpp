@@ -29,12 +29,7 @@ bool properlyCross(const Chord& c, const Chord& d) {
 std::vector<glm::dvec2> sampleLoop(const TrimLoop& loop) {
     std::vector<glm::dvec2> points;
     for (const TrimCurve& c : loop.curves) {
-        const auto [t0, t1] = c.domain();
-        std::vector<double> breaks{t0};
-        for (double k : c.knots)
-            if (k > breaks.back() && k < t1)
-                breaks.push_back(k);
-        breaks.push_back(t1);
+        const std::vector<double> breaks = c.spanBreaks();
         // The span's start, then points shifted by an irrational fraction of a step, so that
         // symmetric crossings (a figure of eight's middle) fall inside chords, not on their ends.
         constexpr double kShift = 0.3819660112501051;

@@ -4,6 +4,16 @@
 
 namespace core {
 
+std::vector<double> TrimCurve::spanBreaks() const {
+    const auto [t0, t1] = domain();
+    std::vector<double> breaks{t0};
+    for (double k : knots)
+        if (k > breaks.back() && k < t1)
+            breaks.push_back(k);
+    breaks.push_back(t1);
+    return breaks;
+}
+
 TrimCurve trimCircle(glm::dvec2 centre, double radius, bool clockwise) {
     const double diagonal = std::sqrt(0.5);
     const glm::dvec2 corners[9] = {{1, 0},  {1, 1},   {0, 1},  {-1, 1}, {-1, 0},
@@ -33,12 +43,7 @@ TrimCurve trimRectangle(glm::dvec2 lo, glm::dvec2 hi, bool clockwise) {
 double trimLoopSignedArea(const TrimLoop& loop) {
     std::vector<glm::dvec2> p;
     for (const TrimCurve& c : loop.curves) {
-        const auto [t0, t1] = c.domain();
-        std::vector<double> breaks{t0};
-        for (double k : c.knots)
-            if (k > breaks.back() && k < t1)
-                breaks.push_back(k);
-        breaks.push_back(t1);
+        const std::vector<double> breaks = c.spanBreaks();
         for (size_t i = 0; i + 1 < breaks.size(); ++i)
             for (int s = 0; s < 32; ++s)
                 p.push_back(c.evaluate(breaks[i] + (breaks[i + 1] - breaks[i]) * s / 32));

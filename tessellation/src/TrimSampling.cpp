@@ -91,13 +91,8 @@ SampledLoops sampleTrimLoops(const core::BSplineSurface& surface,
     for (const core::TrimLoop& loop : loops) {
         std::vector<glm::dvec2> polyline;
         for (const core::TrimCurve& c : loop.curves) {
-            const auto [t0, t1] = c.domain();
-            std::vector<double> breaks{t0};
-            for (double k : c.knots)
-                if (k > breaks.back() && k < t1)
-                    breaks.push_back(k);
-            breaks.push_back(t1);
-            glm::dvec2 a = c.evaluate(t0);
+            const std::vector<double> breaks = c.spanBreaks();
+            glm::dvec2 a = c.evaluate(breaks.front());
             if (polyline.empty())
                 polyline.push_back(a);
             else

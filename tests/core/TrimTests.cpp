@@ -226,4 +226,21 @@ TEST(TrimLoops, CrossingsOfALoopWithItselfOrAnotherAreFoundAndValidLoopsPass) {
     EXPECT_FALSE(core::findTrimCrossing({box, near}));
 }
 
+TEST(TrimShapes, CirclesAndRectanglesAreExactAndOrientedAsAsked) {
+    for (bool clockwise : {false, true}) {
+        const TrimCurve c = core::trimCircle({0.4, 0.6}, 0.2, clockwise);
+        EXPECT_FALSE(core::trimCurveProblem(c));
+        for (int k = 0; k <= 200; ++k)
+            EXPECT_NEAR(glm::length(c.evaluate(k / 200.0) - glm::dvec2(0.4, 0.6)), 0.2, 1e-15);
+        // 128 chords inscribed: area pi r^2 (1 - O(1e-3)), its sign the orientation.
+        const double area = core::trimLoopSignedArea({TrimLoop::Kind::Hole, {c}});
+        EXPECT_NEAR(std::abs(area), M_PI * 0.04, 2e-3 * M_PI * 0.04);
+        EXPECT_EQ(area < 0, clockwise);
+        const TrimCurve r = core::trimRectangle({0.1, 0.2}, {0.5, 0.3}, clockwise);
+        EXPECT_FALSE(core::trimCurveProblem(r));
+        EXPECT_NEAR(core::trimLoopSignedArea({TrimLoop::Kind::Hole, {r}}), clockwise ? -0.04 : 0.04,
+                    1e-15);
+    }
+}
+
 } // namespace

@@ -15,26 +15,14 @@ using namespace render;
 
 namespace {
 
+// Clockwise circles and rectangles, as holes are written (core::trimCircle is checked against
+// the analytic circle in core's tests).
 core::TrimCurve circle(glm::dvec2 c, double r) {
-    const double s = std::sqrt(0.5);
-    core::TrimCurve curve;
-    curve.degree = 2;
-    curve.knots = {0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1};
-    const glm::dvec2 offsets[9] = {{1, 0}, {1, -1}, {0, -1}, {-1, -1}, {-1, 0},
-                                   {-1, 1}, {0, 1},  {1, 1},  {1, 0}};
-    for (int i = 0; i < 9; ++i) {
-        curve.points.push_back(c + r * offsets[i]);
-        curve.weights.push_back(i % 2 ? s : 1.0);
-    }
-    return curve;
+    return core::trimCircle(c, r, true);
 }
 
 core::TrimCurve square(double u0, double v0, double u1, double v1) {
-    core::TrimCurve c;
-    c.degree = 1;
-    c.points = {{u0, v0}, {u0, v1}, {u1, v1}, {u1, v0}, {u0, v0}};
-    c.knots = core::clampedUniformTrimKnots(1, 5);
-    return c;
+    return core::trimRectangle({u0, v0}, {u1, v1}, true);
 }
 
 // z = 0 over [-2, 2]^2: (x, y) = (-2 + 4u, -2 + 4v).

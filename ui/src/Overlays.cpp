@@ -105,17 +105,12 @@ void addBoxes(LineList& lines, const render::PatchPieces& pieces) {
 void addTrimCurves(LineList& lines, const core::PatchObject& patch, const glm::vec3& colour) {
     for (const core::TrimLoop& loop : patch.trims)
         for (const core::TrimCurve& c : loop.curves) {
-            const auto [t0, t1] = c.domain();
-            std::vector<double> breaks{t0};
-            for (double k : c.knots)
-                if (k > breaks.back() && k < t1)
-                    breaks.push_back(k);
-            breaks.push_back(t1);
+            const std::vector<double> breaks = c.spanBreaks();
             auto onSurface = [&](double t) {
                 const glm::dvec2 uv = c.evaluate(t);
                 return core::evaluateDeBoor(patch.surface, uv.x, uv.y).position;
             };
-            glm::dvec3 previous = onSurface(t0);
+            glm::dvec3 previous = onSurface(breaks.front());
             for (size_t i = 0; i + 1 < breaks.size(); ++i)
                 for (int s = 1; s <= kIsolineSamples; ++s) {
                     const glm::dvec3 next =

@@ -24,6 +24,8 @@ struct TrimCurve {
 
     std::pair<double, double> domain() const;
     glm::dvec2 evaluate(double t) const;
+    // The domain's ends and the distinct knots between them: the curve's polynomial pieces.
+    std::vector<double> spanBreaks() const;
     glm::dvec2 start() const { return evaluate(domain().first); }
     glm::dvec2 end() const { return evaluate(domain().second); }
 };
