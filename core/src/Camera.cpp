@@ -40,11 +40,13 @@ Ray CameraRays::ray(double x, double y) const {
     return {m_eye, glm::normalize(m_forward + sx * m_right + sy * m_up)};
 }
 
+double Camera::viewHeightAt(double distance) const {
+    return orthographic() ? orthographicHeight
+                          : 2.0 * distance * std::tan(glm::radians(fovyDegrees) * 0.5);
+}
+
 double Camera::worldPerPixel(double distance, int viewHeight) const {
-    const double viewHeightInWorld =
-        orthographic() ? orthographicHeight
-                       : 2.0 * distance * std::tan(glm::radians(fovyDegrees) * 0.5);
-    return viewHeightInWorld / std::max(1, viewHeight);
+    return viewHeightAt(distance) / std::max(1, viewHeight);
 }
 
 glm::dmat4 Camera::viewMatrix() const {

@@ -82,7 +82,7 @@ core::Camera withOrthographic(const core::Camera& c, bool orthographic) {
     core::Camera out = c;
     const double distance = glm::length(c.target - c.eye);
     if (orthographic && !c.orthographic())
-        out.orthographicHeight = 2.0 * distance * std::tan(glm::radians(c.fovyDegrees) * 0.5);
+        out.orthographicHeight = c.viewHeightAt(distance);
     if (!orthographic && c.orthographic()) { // the fovy that shows the target plane as large
         out.orthographicHeight = 0;
         out.fovyDegrees = glm::degrees(2.0 * std::atan(0.5 * c.orthographicHeight / distance));

@@ -18,8 +18,7 @@ std::optional<glm::dvec2> projectToWindow(const core::Camera& camera, const glm:
         return std::nullopt;
     const double a = double(width) / height;
     // Perspective: divided by the distance; orthographic: the image plane's half height.
-    const double scale = camera.orthographic() ? 0.5 * camera.orthographicHeight
-                                               : z * std::tan(glm::radians(camera.fovyDegrees) * 0.5);
+    const double scale = 0.5 * camera.viewHeightAt(z);
     const double sx = glm::dot(d, camera.right()) / (a * scale);
     const double sy = glm::dot(d, camera.trueUp()) / scale;
     return glm::dvec2((sx + 1.0) * 0.5 * width, (1.0 - sy) * 0.5 * height);

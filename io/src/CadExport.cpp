@@ -1,5 +1,6 @@
 // Open CASCADE's writers for STEP and IGES (see CadExport.h).
 #include "patchwork/io/CadExport.h"
+#include "patchwork/io/CadImport.h"
 
 #include "CadFaces.h"
 
@@ -129,19 +130,13 @@ Handle(TDocStd_Document) documentOf(const TopoDS_Shape& shape,
 
 } // namespace
 
-bool isCadExportFile(const std::string& path) {
-    const std::string ext = lowercaseExtension(path);
-    return ext == ".step" || ext == ".stp" || ext == ".iges" || ext == ".igs";
-}
-
 CadExportReport exportCad(const core::Scene& scene, const std::string& path,
                           const CadExportOptions& options) {
-    if (!isCadExportFile(path))
+    if (!isCadFile(path))
         throw core::Error::badInput("STEP (.step, .stp) or IGES (.iges, .igs) expected", path);
     Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_Printer));
     CadExportReport report;
-    const std::string ext = lowercaseExtension(path);
-    const bool step = ext == ".step" || ext == ".stp";
+    const bool step = isStepFile(path);
     report.format = step ? "STEP" : "IGES";
     const double tolerance = options.sewingTolerance > 0 ? options.sewingTolerance
                                                           : 1e-6 * sceneDiagonal(scene);

@@ -216,11 +216,6 @@ bool hasOpenCascade() {
     return true;
 }
 
-bool isCadFile(const std::string& path) {
-    const std::string ext = lowercaseExtension(path);
-    return ext == ".step" || ext == ".stp" || ext == ".iges" || ext == ".igs";
-}
-
 CadImportResult importCad(const std::string& path, const std::function<void(double)>& progress,
                           const std::atomic<bool>* cancel) {
     silenceOpenCascade();
@@ -228,8 +223,7 @@ CadImportResult importCad(const std::string& path, const std::function<void(doub
         throw core::Error::io("no such file", path);
     CadImportResult result;
     CadImportReport& report = result.report;
-    const std::string ext = lowercaseExtension(path);
-    const bool step = ext == ".step" || ext == ".stp";
+    const bool step = isStepFile(path);
     report.format = step ? "STEP" : "IGES";
     std::vector<StyledFace> faces;
     try {

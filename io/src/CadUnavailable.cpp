@@ -3,8 +3,6 @@
 #include "patchwork/io/CadExport.h"
 #include "patchwork/io/CadImport.h"
 
-#include "patchwork/io/AtomicFile.h"
-
 #include "patchwork/core/Error.h"
 
 namespace io {
@@ -19,15 +17,6 @@ namespace {
 
 bool hasOpenCascade() {
     return false;
-}
-
-bool isCadFile(const std::string& path) {
-    const std::string ext = lowercaseExtension(path);
-    return ext == ".step" || ext == ".stp" || ext == ".iges" || ext == ".igs";
-}
-
-bool isCadExportFile(const std::string& path) {
-    return isCadFile(path);
 }
 
 CadImportResult importCad(const std::string& path, const std::function<void(double)>&,

@@ -12,6 +12,16 @@
 
 namespace io {
 
+bool isStepFile(const std::string& path) {
+    const std::string ext = lowercaseExtension(path);
+    return ext == ".step" || ext == ".stp";
+}
+
+bool isCadFile(const std::string& path) {
+    const std::string ext = lowercaseExtension(path);
+    return isStepFile(path) || ext == ".iges" || ext == ".igs";
+}
+
 bool isImportedFormat(const std::string& path) {
     return isCadFile(path) || lowercaseExtension(path) == ".obj";
 }
@@ -48,7 +58,7 @@ LoadedScene readSceneFile(const std::string& path, const std::function<void(doub
 
 bool isWritableSceneFile(const std::string& path) {
     const std::string ext = lowercaseExtension(path);
-    return ext == ".s3d" || ext == ".obj" || isCadExportFile(path);
+    return ext == ".s3d" || ext == ".obj" || isCadFile(path);
 }
 
 WrittenScene writeSceneFile(const core::Scene& scene, const std::string& path,
@@ -68,7 +78,7 @@ WrittenScene writeSceneFile(const core::Scene& scene, const std::string& path,
                                     scene.meshes.size(), " meshes");
         return written;
     }
-    if (!isCadExportFile(path))
+    if (!isCadFile(path))
         throw core::Error::badInput(
             "cannot write this kind of scene file (use .s3d, .obj, .step, .stp, .iges or .igs)",
             path);

@@ -28,6 +28,9 @@ struct Camera {
 
     bool operator==(const Camera&) const = default;
     bool orthographic() const { return orthographicHeight > 0; }
+    // The height in world units the view shows at `distance` along forward (the same at every
+    // distance when orthographic): 2 distance tan(fovy / 2), or orthographicHeight.
+    double viewHeightAt(double distance) const;
     // World units one pixel spans at distance `distance` (the same at every distance when
     // orthographic): for panning and picking tolerances.
     double worldPerPixel(double distance, int viewHeight) const;

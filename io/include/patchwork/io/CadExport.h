@@ -23,9 +23,6 @@ struct CadExportReport {
     std::vector<std::string> warnings; // patches left out, each saying which and why
 };
 
-// Whether `path` names a format exportCad writes (.step .stp .iges .igs).
-bool isCadExportFile(const std::string& path);
-
 // Writes atomically; throws core::Error naming the path (unwritable, nothing to write) or the
 // patch Open CASCADE refused when it refuses all of them.
 CadExportReport exportCad(const core::Scene& scene, const std::string& path,

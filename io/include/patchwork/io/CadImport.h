@@ -29,8 +29,10 @@ struct CadImportResult {
 // importCad and exportCad throw BadInput saying so.
 bool hasOpenCascade();
 
-// Whether `path` names a STEP or IGES file (by its extension: .step .stp .iges .igs).
+// Whether `path` names a STEP or IGES file (by its extension: .step .stp .iges .igs), and which
+// of the two; one list for reading and writing, with or without Open CASCADE (SceneFile.cpp).
 bool isCadFile(const std::string& path);
+bool isStepFile(const std::string& path); // .step .stp
 
 // Reads the file. `progress` (0..1) may be called from this thread; `cancel` stops the import
 // between faces (the result is then a core::Error of kind Cancelled). A file Open CASCADE cannot
