@@ -110,4 +110,54 @@ core::Bounds selectionBounds(const Document& document) {
     return b;
 }
 
+const char* viewName(StandardView view) {
+    switch (view) {
+    case StandardView::Top:
+        return "Top";
+    case StandardView::Front:
+        return "Front";
+    case StandardView::Right:
+        return "Right";
+    case StandardView::Perspective:
+        break;
+    }
+    return "Perspective";
+}
+
+core::Camera standardView(StandardView view, const core::Bounds& box, double aspect) {
+    core::Bounds bounds = box;
+    if (bounds.empty())
+        bounds.add(glm::dvec3(-1.0)), bounds.add(glm::dvec3(1.0));
+    if (view == StandardView::Perspective)
+        return core::frameBounds(bounds, 40.0, aspect);
+    core::Camera c;
+    glm::dvec3 forward;
+    switch (view) {
+    case StandardView::Top:
+        forward = {0, 0, -1}, c.up = {0, 1, 0};
+        break;
+    case StandardView::Front:
+        forward = {0, 1, 0}, c.up = {0, 0, 1};
+        break;
+    default:
+        forward = {-1, 0, 0}, c.up = {0, 0, 1};
+        break;
+    }
+    c.target = bounds.center();
+    c.eye = c.target - forward;
+    c.orthographicHeight = 1.0;
+    return keepInFront(frame(c, bounds, aspect), bounds);
+}
+
+core::Camera keepInFront(const core::Camera& c, const core::Bounds& box) {
+    if (!c.orthographic() || box.empty())
+        return c;
+    const double radius = std::max(0.5 * glm::length(box.extent()), 1e-6);
+    const glm::dvec3 f = c.forward();
+    core::Camera out = c;
+    out.target = c.target + f * glm::dot(box.center() - c.target, f);
+    out.eye = out.target - f * (2.0 * radius);
+    return out;
+}
+
 } // namespace editor

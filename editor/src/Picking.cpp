@@ -29,8 +29,8 @@ namespace {
 // Calls f(ref, windowPosition, worldPosition) for every control point of the visible patches
 // that lies in front of the eye.
 template <class F>
-void forEachVisiblePoint(const Document& document, int width, int height, F&& f) {
-    const core::Camera& camera = document.viewCamera();
+void forEachVisiblePoint(const Document& document, const core::Camera& camera, int width,
+                         int height, F&& f) {
     for (const auto& patch : document.scene().patches) {
         if (!document.isVisible(patch.id))
             continue;
@@ -44,17 +44,18 @@ void forEachVisiblePoint(const Document& document, int width, int height, F&& f)
 
 } // namespace
 
-std::optional<ControlPointRef> pickControlPoint(const Document& document, const glm::dvec2& cursor,
-                                                int width, int height, double radius) {
+std::optional<ControlPointRef> pickControlPoint(const Document& document,
+                                                const core::Camera& camera,
+                                                const glm::dvec2& cursor, int width, int height,
+                                                double radius) {
     std::optional<ControlPointRef> best;
     double bestDistance = radius;
     double bestDepth = std::numeric_limits<double>::infinity();
-    const glm::dvec3 eye = document.viewCamera().eye;
     forEachVisiblePoint(
-        document, width, height,
+        document, camera, width, height,
         [&](const ControlPointRef& ref, const glm::dvec2& w, const glm::dvec3& p) {
             const double distance = glm::length(w - cursor);
-            const double depth = glm::length(p - eye);
+            const double depth = glm::dot(p - camera.eye, camera.forward());
             // Nearest on screen; among (nearly) coincident ones, nearest the eye.
             if (distance < bestDistance - 0.5 ||
                 (distance <= bestDistance + 0.5 && depth < bestDepth && distance <= radius)) {
@@ -66,11 +67,12 @@ std::optional<ControlPointRef> pickControlPoint(const Document& document, const 
     return best;
 }
 
-std::vector<ControlPointRef> pointsInRectangle(const Document& document, const glm::dvec2& a,
+std::vector<ControlPointRef> pointsInRectangle(const Document& document,
+                                               const core::Camera& camera, const glm::dvec2& a,
                                                const glm::dvec2& b, int width, int height) {
     const glm::dvec2 lo = glm::min(a, b), hi = glm::max(a, b);
     std::vector<ControlPointRef> out;
-    forEachVisiblePoint(document, width, height,
+    forEachVisiblePoint(document, camera, width, height,
                         [&](const ControlPointRef& ref, const glm::dvec2& w, const glm::dvec3&) {
                             if (w.x >= lo.x && w.x <= hi.x && w.y >= lo.y && w.y <= hi.y)
                                 out.push_back(ref);

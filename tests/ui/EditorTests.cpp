@@ -13,6 +13,7 @@
 #include "patchwork/ui/MainWindow.h"
 #include "patchwork/editor/Picking.h"
 #include "patchwork/ui/RenderWindow.h"
+#include "patchwork/ui/ViewLayout.h"
 #include "patchwork/ui/Viewport.h"
 #include "patchwork/editor/Editor.h"
 
@@ -100,11 +101,13 @@ public:
 private:
     // The ray tracer's coverage against the viewport's silhouette, and the render window
     // showing exactly its film, for the current view.
-    void checkCoverageAgainstTheViewport() {
-        view()->setShowControlNet(false);
-        view()->setShowGrid(false);
-        view()->setDisplayTessellation(32);
-        const QImage frame = view()->grabFramebuffer();
+    void checkCoverageAgainstTheViewport(Viewport* shownView = nullptr) {
+        Viewport* v = shownView ? shownView : view();
+        v->setShowControlNet(false);
+        v->setShowGrid(false);
+        v->setShowTitle(false);
+        v->setDisplayTessellation(32);
+        const QImage frame = v->grabFramebuffer();
         // Ray-trace through the render window, at the viewport's size and camera.
         RenderWindow* rw = m_window->renderWindow();
         QSignalSpy done(rw, &RenderWindow::renderFinished);
@@ -112,11 +115,11 @@ private:
         QVERIFY(done.wait(60000));
         const render::Film* film = rw->renderer().film();
         QVERIFY(film);
-        QCOMPARE(film->width(), view()->width());
-        QCOMPARE(film->height(), view()->height());
+        QCOMPARE(film->width(), v->width());
+        QCOMPARE(film->height(), v->height());
         // Coverage of the ray tracer: a primary ray per pixel centre.
         const render::RenderScene scene(doc()->snapshot(), rw->settings().geometry);
-        const core::Camera& cam = doc()->viewCamera();
+        const core::Camera& cam = v->camera();
         size_t both = 0, either = 0;
         render::RayStats stats;
         for (int y = 0; y < film->height(); ++y)
@@ -133,7 +136,7 @@ private:
         const double iou = double(both) / double(either);
         QVERIFY2(iou >= 0.995, qPrintable(QString("IoU %1").arg(iou)));
         // And the render window shows exactly its film (sRGB, 8 bits), pixel for pixel.
-        QCOMPARE(rw->image().size(), view()->size());
+        QCOMPARE(rw->image().size(), v->size());
         const std::vector<uint8_t> expected = io::toSrgb8(render::toImage(*film));
         const QImage shown = rw->image().convertToFormat(QImage::Format_RGB888);
         size_t wrong = 0;
@@ -177,7 +180,7 @@ private slots:
         openDemo();
         const auto& patch = doc()->scene().patches[1];
         const QPointF p = windowPosition(patch.surface.point(3, 2));
-        const auto hit = pickControlPoint(*doc(), {p.x() + 2, p.y() - 1}, view()->width(),
+        const auto hit = pickControlPoint(*doc(), view()->camera(), {p.x() + 2, p.y() - 1}, view()->width(),
                                           view()->height(), 7.0);
         QVERIFY(hit.has_value());
         QCOMPARE(hit->patch, patch.id);
@@ -361,6 +364,7 @@ private slots:
         openDemo("rational-sphere.s3d");
         view()->setShowControlNet(false);
         view()->setShowGrid(false);
+        view()->setShowTitle(false);
         view()->setDisplayTessellation(32);
         const QImage frame = view()->grabFramebuffer();
         QCOMPARE(frame.size(), view()->size() * view()->devicePixelRatio());
@@ -427,6 +431,78 @@ private slots:
         ortho->trigger();
         QVERIFY(!doc()->viewCamera().orthographic());
         QVERIFY(std::abs(doc()->viewCamera().fovyDegrees - perspective.fovyDegrees) < 1e-9);
+    }
+
+    QAction* actionNamed(const QString& text) {
+        for (QAction* a : m_window->findChildren<QAction*>())
+            if (a->text().remove('&') == text)
+                return a;
+        return nullptr;
+    }
+
+    void fourViewsEachWithItsCameraOneMaximisedAndBack() {
+        openDemo("32-patches.s3d");
+        ViewLayout* layout = m_window->views();
+        Viewport* top = layout->view(StandardView::Top);
+        Viewport* front = layout->view(StandardView::Front);
+        Viewport* right = layout->view(StandardView::Right);
+        QCOMPARE(layout->activeView(), view()); // perspective first
+        for (Viewport* v : layout->views())
+            QVERIFY(v->isVisible() && v->width() > 200 && v->height() > 150);
+        // Each orthographic view looks along its axis: screen right and up are world axes.
+        auto screenAxes = [](const core::Camera& c) { return std::pair{c.right(), c.trueUp()}; };
+        QVERIFY(top->camera().orthographic() && front->camera().orthographic() &&
+                right->camera().orthographic());
+        QCOMPARE(screenAxes(top->camera()), std::pair(glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0)));
+        QCOMPARE(screenAxes(front->camera()), std::pair(glm::dvec3(1, 0, 0), glm::dvec3(0, 0, 1)));
+        QCOMPARE(screenAxes(right->camera()), std::pair(glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1)));
+        // ... and shows the whole scene: every control point projects inside it.
+        for (const auto& p : doc()->scene().patches)
+            for (const glm::dvec3& q : p.surface.points()) {
+                const auto w = projectToWindow(top->camera(), q, top->width(), top->height());
+                QVERIFY(w && w->x > 0 && w->x < top->width() && w->y > 0 && w->y < top->height());
+            }
+        // A middle drag pans an orthographic view (no orbit): it still looks straight down, and
+        // a point under the cursor moves with it by the drag, pixel for pixel.
+        const glm::dvec3 corner = doc()->scene().patches[0].surface.point(0, 0);
+        const auto before = *projectToWindow(top->camera(), corner, top->width(), top->height());
+        const QPoint from(top->width() / 2, top->height() / 2);
+        QTest::mousePress(top, Qt::MiddleButton, {}, from);
+        QMouseEvent move(QEvent::MouseMove, QPointF(from + QPoint(40, -25)),
+                         top->mapToGlobal(QPointF(from + QPoint(40, -25))), Qt::NoButton,
+                         Qt::MiddleButton, Qt::NoModifier);
+        QApplication::sendEvent(top, &move);
+        QTest::mouseRelease(top, Qt::MiddleButton, {}, from + QPoint(40, -25));
+        QCOMPARE(top->camera().forward(), glm::dvec3(0, 0, -1));
+        const auto after = *projectToWindow(top->camera(), corner, top->width(), top->height());
+        QVERIFY(std::abs(after.x - before.x - 40) < 1e-6 && std::abs(after.y - before.y + 25) < 1e-6);
+        QCOMPARE(layout->activeView(), top); // pressed: now active
+        // The perspective view's camera did not move (each view has its own).
+        const core::Camera perspective = doc()->viewCamera();
+        QCOMPARE(view()->camera(), perspective);
+        // Space maximises the active view and brings the four back.
+        QAction* maximize = actionNamed("Maximize View");
+        QVERIFY(maximize);
+        QCOMPARE(maximize->shortcut(), QKeySequence(Qt::Key_Space));
+        maximize->trigger();
+        QTest::qWait(50);
+        QVERIFY(layout->isMaximized() && top->isVisible());
+        QVERIFY(!front->isVisible() && !right->isVisible() && !view()->isVisible());
+        QVERIFY(top->width() > layout->width() - 4 && top->height() > layout->height() - 4);
+        // The render window traces the active (orthographic, maximised) view as it shows it.
+        checkCoverageAgainstTheViewport(top);
+        maximize->trigger();
+        QTest::qWait(50);
+        QVERIFY(!layout->isMaximized());
+        for (Viewport* v : layout->views())
+            QVERIFY(v->isVisible() && v->width() < layout->width() / 2 + 2);
+        // Opening a scene frames the orthographic views on it again.
+        openDemo("rational-sphere.s3d");
+        const core::Bounds b = doc()->scene().bounds();
+        for (Viewport* v : {top, front, right}) {
+            const auto c = projectToWindow(v->camera(), b.center(), v->width(), v->height());
+            QVERIFY(c && std::abs(c->x - v->width() / 2.0) < 1 && std::abs(c->y - v->height() / 2.0) < 1);
+        }
     }
 
     void boxOverlayShowsTheRayTracersBoxesAndFollowsTheSettings() {
@@ -610,6 +686,7 @@ private slots:
         doc()->setCurrentPatch(plate);
         view()->setShowControlNet(false);
         view()->setShowGrid(false);
+        view()->setShowTitle(false);
         view()->setShowTrimCurves(false);
         view()->setDisplayTessellation(16);
         auto shown = [&](double u, double v) {

@@ -37,6 +37,28 @@ glm::dvec3 at(const ColoredVertex& v) {
 
 } // namespace
 
+TEST(Overlays, EachViewsGridLiesInItsPlaneBehindTheScene) {
+    core::Bounds b;
+    b.add({-1.0, 0.5, 0.2}), b.add({3.0, 2.5, 1.7});
+    const double radius = 0.5 * glm::length(b.extent());
+    EXPECT_EQ(gridStep(radius), 1.0);
+    EXPECT_EQ(gridStep(0.03), 0.01);
+    struct Case {
+        GridPlane plane;
+        double expected; // the plane's coordinate
+    };
+    // Ground at 0 (the scene is above it); front: beyond y's highest; right: x below 0.
+    for (const Case& c : {Case{{2, -1}, 0.0}, Case{{1, +1}, 2.5}, Case{{0, -1}, -1.0}}) {
+        LineList lines;
+        addGrid(lines, b, radius, c.plane);
+        ASSERT_GT(lines.size(), 40u);
+        size_t inPlane = 0;
+        for (size_t k = 0; k + 6 < lines.size(); ++k) // the last six vertices: the axes
+            inPlane += std::abs(double(at(lines[k])[c.plane.normalAxis]) - c.expected) < 1e-6;
+        EXPECT_EQ(inPlane, lines.size() - 6) << "axis " << c.plane.normalAxis;
+    }
+}
+
 TEST(Overlays, ControlNetJoinsNeighboursAndMarksEveryPoint) {
     const core::BSplineSurface s = net(5, 4);
     LineList lines;

@@ -13,6 +13,7 @@
 #include "patchwork/ui/ExportMeshDialog.h"
 #include "patchwork/ui/NewPatchDialog.h"
 #include "patchwork/ui/RenderWindow.h"
+#include "patchwork/ui/ViewLayout.h"
 #include "patchwork/ui/Viewport.h"
 #include "patchwork/editor/Editor.h"
 
@@ -41,8 +42,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setObjectName("MainWindow");
     m_document = new editor::Document(this);
     m_editor = new editor::Editor(m_document, this);
-    m_viewport = new Viewport(m_editor, this);
-    setCentralWidget(m_viewport);
+    m_views = new ViewLayout(m_editor, this);
+    setCentralWidget(m_views);
     setAcceptDrops(true);
 
     m_sceneDock = new SceneDock(m_editor, this);
@@ -56,8 +57,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     addDockWidget(Qt::LeftDockWidgetArea, m_trimDock);
     tabifyDockWidget(m_propertiesDock, m_trimDock);
     connect(m_trimDock, &TrimDock::drawHoleRequested, this, [this](bool round) {
-        m_viewport->setHoleTool(round ? Viewport::HoleTool::Round : Viewport::HoleTool::Rectangle);
-        m_viewport->setFocus();
+        Viewport* view = m_views->activeView();
+        view->setHoleTool(round ? Viewport::HoleTool::Round : Viewport::HoleTool::Rectangle);
+        view->setFocus();
     });
     m_propertiesDock->raise();
     addDockWidget(Qt::RightDockWidgetArea, m_pointDock);
@@ -73,9 +75,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     m_selectionLabel = new QLabel(this);
     statusBar()->addWidget(m_hoverLabel, 1);
     statusBar()->addPermanentWidget(m_selectionLabel);
-    connect(m_viewport, &Viewport::hoverInfo, m_hoverLabel, &QLabel::setText);
-    connect(m_viewport, &Viewport::statusMessage, this,
-            [this](const QString& t) { showMessage(t); });
+    m_views->forEachView([this](Viewport& v) {
+        connect(&v, &Viewport::hoverInfo, m_hoverLabel, &QLabel::setText);
+        connect(&v, &Viewport::statusMessage, this, [this](const QString& t) { showMessage(t); });
+    });
     connect(m_document, &editor::Document::editRefused, this, [this](const QString& reason) {
         m_lastError = reason;
         showMessage(reason, 8000);
@@ -103,6 +106,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     resize(1280, 800);
     restoreGeometry(settings.value("window/geometry").toByteArray());
     restoreState(settings.value("window/state").toByteArray());
+}
+
+Viewport* MainWindow::viewport() const {
+    return m_views->view(editor::StandardView::Perspective);
 }
 
 MainWindow::~MainWindow() {
@@ -171,10 +178,28 @@ void MainWindow::createActions() {
         tr("Add a flat patch at the view centre"), &MainWindow::newPatch);
 
     auto* view = menuBar()->addMenu(tr("&View"));
-    add(view, tr("Frame &All"), QKeySequence(Qt::Key_Home), tr("Fit the whole scene in view"),
-        [this] { m_viewport->frameAll(); });
+    add(view, tr("Frame &All"), QKeySequence(Qt::Key_Home), tr("Fit the whole scene in every view"),
+        [this] { m_views->forEachView([](Viewport& v) { v.frameAll(); }); });
     add(view, tr("&Frame Selection"), QKeySequence(Qt::Key_F),
-        tr("Fit the selected points (or patch) in view"), [this] { m_viewport->frameSelection(); });
+        tr("Fit the selected points (or patch) in the active view"),
+        [this] { m_views->activeView()->frameSelection(); });
+    QAction* maximize = add(view, tr("&Maximize View"), QKeySequence(Qt::Key_Space),
+                            tr("Show only the active view, or all four again"),
+                            [this] { m_views->toggleMaximized(); });
+    maximize->setCheckable(true);
+    connect(m_views, &ViewLayout::maximizedChanged, maximize, &QAction::setChecked);
+    // Space belongs to the views: in a dock it still presses buttons and ticks boxes.
+    maximize->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    m_views->addAction(maximize);
+    for (auto kind : {editor::StandardView::Perspective, editor::StandardView::Top,
+                      editor::StandardView::Front, editor::StandardView::Right}) {
+        const int key = Qt::Key_F1 + int(kind) + 1; // F2..F5: make a view active
+        add(view, tr("%1 View").arg(QString::fromLatin1(editor::viewName(kind))),
+            QKeySequence(key), tr("Make this view the active one"), [this, kind] {
+                m_views->setActiveView(m_views->view(kind));
+                m_views->activeView()->setFocus();
+            });
+    }
     view->addSeparator();
     auto toggle = [&](const QString& text, bool on, const QString& tip, auto apply) {
         QAction* a = view->addAction(text);
@@ -188,7 +213,7 @@ void MainWindow::createActions() {
     m_orthographicAction =
         toggle(tr("&Orthographic"), false,
                tr("Parallel projection (the render window traces it orthographically too)"),
-               [this](bool on) { m_viewport->setOrthographic(on); });
+               [this](bool on) { viewport()->setOrthographic(on); });
     m_orthographicAction->setShortcut(QKeySequence(Qt::Key_5));
     // A scene opened with an orthographic camera shows the toggle on.
     connect(m_document, &editor::Document::viewCameraChanged, this, [this] {
@@ -196,30 +221,34 @@ void MainWindow::createActions() {
         m_orthographicAction->setChecked(m_document->viewCamera().orthographic());
     });
     toggle(tr("Control &Net"), true, tr("Show control points and net lines"),
-           [this](bool on) { m_viewport->setShowControlNet(on); });
+           [this](bool on) { m_views->forEachView([on](Viewport& v) { v.setShowControlNet(on); }); });
     toggle(tr("&Grid and Axes"), true, tr("Show the ground grid and the axes"),
-           [this](bool on) { m_viewport->setShowGrid(on); });
+           [this](bool on) { m_views->forEachView([on](Viewport& v) { v.setShowGrid(on); }); });
+    toggle(tr("View T&itles"), true, tr("Each view's name, and the active view's outline"),
+           [this](bool on) { m_views->forEachView([on](Viewport& v) { v.setShowTitle(on); }); });
     toggle(tr("&Knot Isolines"), false, tr("Draw the surface curves at every knot"),
-           [this](bool on) { m_viewport->setShowIsolines(on); });
+           [this](bool on) { m_views->forEachView([on](Viewport& v) { v.setShowIsolines(on); }); });
     toggle(tr("&Trim Curves"), true, tr("Draw the trim loops on their surfaces"),
-           [this](bool on) { m_viewport->setShowTrimCurves(on); })
+           [this](bool on) { m_views->forEachView([on](Viewport& v) { v.setShowTrimCurves(on); }); })
         ->setShortcut(QKeySequence(Qt::Key_T));
     toggle(tr("&Bounding Boxes"), false,
            tr("Show the direct method's subdivision boxes, coloured by depth"),
-           [this](bool on) { m_viewport->setShowBoxes(on); })
+           [this](bool on) { m_views->forEachView([on](Viewport& v) { v.setShowBoxes(on); }); })
         ->setShortcut(QKeySequence(Qt::Key_B));
     toggle(tr("Tessellation &Wireframe"), false, tr("Show the display mesh's triangles"),
-           [this](bool on) { m_viewport->setShowWireframe(on); })
+           [this](bool on) { m_views->forEachView([on](Viewport& v) { v.setShowWireframe(on); }); })
         ->setShortcut(QKeySequence(Qt::Key_W));
     auto* quality = view->addMenu(tr("Display &Tessellation"));
     auto* group = new QActionGroup(this);
     for (int steps : {2, 4, 8, 16, 32}) {
         QAction* a = quality->addAction(tr("%1 steps per span").arg(steps));
         a->setCheckable(true);
-        a->setChecked(steps == m_viewport->displayTessellation());
+        a->setChecked(steps == viewport()->displayTessellation());
         group->addAction(a);
         connect(a, &QAction::triggered, this,
-                [this, steps] { m_viewport->setDisplayTessellation(steps); });
+                [this, steps] {
+                    m_views->forEachView([steps](Viewport& v) { v.setDisplayTessellation(steps); });
+                });
     }
     view->addSeparator();
     for (QDockWidget* dock : findChildren<QDockWidget*>())
@@ -227,7 +256,7 @@ void MainWindow::createActions() {
 
     auto* renderMenu = menuBar()->addMenu(tr("&Render"));
     add(renderMenu, tr("&Render…"), QKeySequence(Qt::Key_F12),
-        tr("Ray-trace the scene from the viewport's camera"), &MainWindow::showRenderWindow);
+        tr("Ray-trace the active view from its camera"), &MainWindow::showRenderWindow);
     add(renderMenu, tr("&Compare Methods…"), QKeySequence(Qt::SHIFT | Qt::Key_F12),
         tr("Render with every method and evaluator and compare them with a reference"),
         &MainWindow::compareMethods);
@@ -248,7 +277,7 @@ void MainWindow::createActions() {
 
 RenderWindow* MainWindow::renderWindow() {
     if (!m_renderWindow)
-        m_renderWindow = new RenderWindow(m_document, m_viewport, this);
+        m_renderWindow = new RenderWindow(m_document, m_views, this);
     return m_renderWindow;
 }
 
@@ -292,8 +321,9 @@ void MainWindow::exportMesh() {
 }
 
 void MainWindow::compareMethods() {
-    auto* dialog = new CompareDialog(m_document->snapshot(), m_document->viewCamera(),
-                                     m_viewport->width(), m_viewport->height(), this);
+    const Viewport* active = m_views->activeView();
+    auto* dialog = new CompareDialog(m_document->snapshot(), active->camera(), active->width(),
+                                     active->height(), this);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     dialog->show();
 }
@@ -311,7 +341,7 @@ void MainWindow::newPatch() {
     NewPatchDialog dialog(this);
     if (dialog.exec() != QDialog::Accepted)
         return;
-    (void)m_editor->addPatch(dialog.surface(m_document->viewCamera().target),
+    (void)m_editor->addPatch(dialog.surface(m_views->activeView()->camera().target),
                              QStringLiteral("Patch %1").arg(m_document->scene().patches.size() + 1));
 }
 

@@ -19,21 +19,29 @@ void addSegment(LineList& out, const glm::dvec3& a, const glm::dvec3& b, const g
     addPoint(out, b, c);
 }
 
-void addGrid(LineList& lines, const core::Bounds& bounds, double radius) {
-    const double step = std::pow(10.0, std::floor(std::log10(radius)));
+double gridStep(double radius) {
+    return std::pow(10.0, std::floor(std::log10(std::max(radius, 1e-12))));
+}
+
+void addGrid(LineList& lines, const core::Bounds& bounds, double radius, GridPlane plane) {
+    const double step = gridStep(radius);
     const int n = int(std::ceil(2.0 * radius / step)) + 1;
-    // At z = 0, or under the scene when it reaches below, so no line cuts a surface.
-    const double ground = std::min(0.0, bounds.lo.z);
-    const glm::dvec3 c(std::round(bounds.center().x / step) * step,
-                       std::round(bounds.center().y / step) * step, ground);
+    const int k0 = plane.normalAxis, a = (k0 + 1) % 3, b = (k0 + 2) % 3; // in-plane axes
+    glm::dvec3 c(0.0);
+    c[a] = std::round(bounds.center()[a] / step) * step;
+    c[b] = std::round(bounds.center()[b] / step) * step;
+    c[k0] = plane.side < 0 ? std::min(0.0, bounds.lo[k0]) : std::max(0.0, bounds.hi[k0]);
+    glm::dvec3 ea(0.0), eb(0.0);
+    ea[a] = step, eb[b] = step;
     for (int k = -n; k <= n; ++k) {
-        addSegment(lines, c + glm::dvec3(k * step, -n * step, 0),
-                   c + glm::dvec3(k * step, n * step, 0), colours::kGrid);
-        addSegment(lines, c + glm::dvec3(-n * step, k * step, 0),
-                   c + glm::dvec3(n * step, k * step, 0), colours::kGrid);
+        addSegment(lines, c + double(k) * ea - double(n) * eb, c + double(k) * ea + double(n) * eb,
+                   colours::kGrid);
+        addSegment(lines, c + double(k) * eb - double(n) * ea, c + double(k) * eb + double(n) * ea,
+                   colours::kGrid);
     }
     const double axis = n * step;
-    const glm::dvec3 o(0, 0, ground);
+    glm::dvec3 o(0.0);
+    o[k0] = c[k0];
     addSegment(lines, o, o + glm::dvec3(axis, 0, 0), {0.8f, 0.25f, 0.25f});
     addSegment(lines, o, o + glm::dvec3(0, axis, 0), {0.3f, 0.75f, 0.3f});
     addSegment(lines, o, o + glm::dvec3(0, 0, axis), {0.3f, 0.45f, 0.9f});
@@ -127,7 +135,7 @@ OverlayGeometry buildOverlays(const editor::Document& document, DisplayMeshCache
     OverlayGeometry out;
     const core::Scene& scene = document.scene();
     if (options.grid)
-        addGrid(out.lines, bounds, radius);
+        addGrid(out.lines, bounds, radius, options.gridPlane);
     for (const auto& m : scene.meshes)
         if (m.mesh.kind == core::Mesh::Kind::Polyline && document.isVisible(m.id))
             for (size_t k = 0; k + 1 < m.mesh.positions.size(); ++k)

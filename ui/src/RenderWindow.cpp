@@ -1,5 +1,6 @@
 #include "patchwork/ui/RenderWindow.h"
 
+#include "patchwork/ui/ViewLayout.h"
 #include "patchwork/ui/Viewport.h"
 
 #include "patchwork/io/ImageFile.h"
@@ -45,8 +46,8 @@ void ImageView::paintEvent(QPaintEvent*) {
     painter.drawImage(target, m_image);
 }
 
-RenderWindow::RenderWindow(editor::Document* document, Viewport* viewport, QWidget* parent)
-    : QWidget(parent, Qt::Window), m_document(document), m_viewport(viewport) {
+RenderWindow::RenderWindow(editor::Document* document, ViewLayout* views, QWidget* parent)
+    : QWidget(parent, Qt::Window), m_document(document), m_views(views) {
     const render::RenderSettings defaults; // every default comes from render::RenderSettings
     setWindowTitle(tr("Render — Patchwork"));
     auto* layout = new QHBoxLayout(this);
@@ -101,7 +102,7 @@ RenderWindow::RenderWindow(editor::Document* document, Viewport* viewport, QWidg
     side->addWidget(m_live);
     auto* buttons = new QHBoxLayout;
     m_renderButton = new QPushButton(tr("Render"), this);
-    m_renderButton->setToolTip(tr("Render from the viewport's camera (F12)"));
+    m_renderButton->setToolTip(tr("Render the active view from its camera (F12)"));
     m_stopButton = new QPushButton(tr("Stop"), this);
     m_stopButton->setToolTip(tr("Cancel the render"));
     buttons->addWidget(m_renderButton);
@@ -145,7 +146,9 @@ RenderWindow::RenderWindow(editor::Document* document, Viewport* viewport, QWidg
 
     // The viewport's box overlay follows the subdivision settings as they change.
     auto subdivisionChanged = [this] {
-        m_viewport->setSubdivision({m_flatness->value(), m_depth->value()});
+        m_views->forEachView([this](Viewport& v) {
+            v.setSubdivision({m_flatness->value(), m_depth->value()});
+        });
         if (m_live->isChecked())
             m_liveTimer.start();
     };
@@ -165,7 +168,7 @@ RenderWindow::RenderWindow(editor::Document* document, Viewport* viewport, QWidg
     connect(m_document, &editor::Document::materialChanged, this, edited);
     connect(m_document, &editor::Document::structureChanged, this, edited);
     connect(m_document, &editor::Document::sceneReset, this, edited);
-    connect(m_document, &editor::Document::viewCameraChanged, this, edited);
+    connect(m_views, &ViewLayout::activeCameraChanged, this, edited);
 
     m_displayTimer.setSingleShot(true);
     m_displayTimer.setInterval(40);
@@ -212,9 +215,10 @@ void RenderWindow::setLive(bool live) {
 
 void RenderWindow::startRender() {
     render::RenderJob job;
-    job.camera = m_document->viewCamera();
-    job.width = std::max(1, m_viewport->width());
-    job.height = std::max(1, m_viewport->height());
+    const Viewport* view = m_views->activeView(); // what the user looks at, as it shows it
+    job.camera = view->camera();
+    job.width = std::max(1, view->width());
+    job.height = std::max(1, view->height());
     job.settings = settings();
     if (m_image.size() != QSize(job.width, job.height)) {
         m_image = QImage(job.width, job.height, QImage::Format_RGB888);

@@ -30,10 +30,29 @@ constexpr double kZoomPerWheelStep = 0.85; // < 1: one notch forward zooms in
 constexpr int kDragThresholdPixels = 3;    // a press moves this far before it is a drag
 constexpr double kWheelStepDegrees = 120.0; // angleDelta units of one wheel notch
 
+// Each view's grid lies in the plane it looks at, behind the scene.
+GridPlane gridPlane(editor::StandardView kind) {
+    switch (kind) {
+    case editor::StandardView::Front:
+        return {1, +1};
+    case editor::StandardView::Right:
+        return {0, -1};
+    default:
+        return {2, -1};
+    }
+}
+
 } // namespace
 
 Viewport::Viewport(editor::Editor* editor, QWidget* parent)
-    : QOpenGLWidget(parent), m_editor(editor), m_document(editor->document()) {
+    : Viewport(editor, std::make_shared<DisplayMeshCache>(), editor::StandardView::Perspective,
+               parent) {}
+
+Viewport::Viewport(editor::Editor* editor, std::shared_ptr<DisplayMeshCache> cache,
+                   editor::StandardView kind, QWidget* parent)
+    : QOpenGLWidget(parent), m_editor(editor), m_document(editor->document()),
+      m_sharedCache(std::move(cache)), m_cache(*m_sharedCache), m_kind(kind) {
+    setObjectName(QString::fromLatin1(editor::viewName(kind)));
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(true);
     setMinimumSize(320, 240);
@@ -44,6 +63,11 @@ Viewport::Viewport(editor::Editor* editor, QWidget* parent)
             m_gl->forgetMeshes();
     };
     connect(m_document, &editor::Document::sceneReset, this, everything);
+    // A new scene: the orthographic views look at all of it.
+    connect(m_document, &editor::Document::sceneReset, this, [this] {
+        if (m_kind != editor::StandardView::Perspective)
+            m_framed = false, frameAll();
+    });
     connect(m_document, &editor::Document::structureChanged, this, everything);
     connect(m_document, &editor::Document::patchChanged, this, [this](core::ObjectId id) {
         m_cache.invalidate(id);
@@ -51,8 +75,40 @@ Viewport::Viewport(editor::Editor* editor, QWidget* parent)
     });
     connect(m_document, &editor::Document::materialChanged, this, qOverload<>(&Viewport::update));
     connect(m_document, &editor::Document::selectionChanged, this, qOverload<>(&Viewport::update));
-    connect(m_document, &editor::Document::viewCameraChanged, this,
-            qOverload<>(&Viewport::update));
+    connect(m_document, &editor::Document::viewCameraChanged, this, [this] {
+        if (m_kind == editor::StandardView::Perspective) {
+            update();
+            emit cameraChanged();
+        }
+    });
+    if (m_kind != editor::StandardView::Perspective)
+        m_ownCamera = editor::standardView(m_kind, m_document->scene().bounds(), 4.0 / 3.0);
+}
+
+const core::Camera& Viewport::camera() const {
+    return m_kind == editor::StandardView::Perspective ? m_document->viewCamera() : m_ownCamera;
+}
+
+void Viewport::setCamera(const core::Camera& camera) {
+    if (m_kind == editor::StandardView::Perspective) {
+        m_document->setViewCamera(camera);
+        return;
+    }
+    m_ownCamera = editor::keepInFront(camera, m_document->scene().bounds());
+    update();
+    emit cameraChanged();
+}
+
+void Viewport::setActive(bool active) {
+    if (m_active == active)
+        return;
+    m_active = active;
+    update();
+}
+
+void Viewport::focusInEvent(QFocusEvent* event) {
+    emit activated();
+    QOpenGLWidget::focusInEvent(event);
 }
 
 Viewport::~Viewport() {
@@ -96,6 +152,10 @@ void Viewport::setShowTrimCurves(bool show) {
     m_showTrimCurves = show;
     update();
 }
+void Viewport::setShowTitle(bool show) {
+    m_showTitle = show;
+    update();
+}
 void Viewport::setShowWireframe(bool show) {
     m_showWireframe = show;
     update();
@@ -122,7 +182,7 @@ const std::map<core::ObjectId, core::TriangleMesh>& Viewport::displayMeshes() {
 }
 
 core::Ray Viewport::cursorRay(const QPointF& p) const {
-    return m_document->viewCamera().ray(p.x(), p.y(), std::max(1, width()), std::max(1, height()));
+    return camera().ray(p.x(), p.y(), std::max(1, width()), std::max(1, height()));
 }
 
 void Viewport::initializeGL() {
@@ -146,6 +206,10 @@ void Viewport::initializeGL() {
 }
 
 void Viewport::resizeGL(int, int) {
+    if (!m_framed && m_kind != editor::StandardView::Perspective) { // now the aspect is known
+        m_framed = true;
+        m_ownCamera = editor::standardView(m_kind, m_document->scene().bounds(), aspect());
+    }
     update();
 }
 
@@ -161,8 +225,10 @@ void Viewport::paintGL() {
     glEnable(GL_PROGRAM_POINT_SIZE);
 
     const core::Scene& scene = m_document->scene();
-    const core::Camera& camera = m_document->viewCamera();
     core::Bounds bounds = scene.bounds();
+    if (m_kind != editor::StandardView::Perspective) // edits since the last pan or zoom
+        m_ownCamera = editor::keepInFront(m_ownCamera, bounds);
+    const core::Camera& camera = this->camera();
     if (bounds.empty())
         bounds.add(glm::dvec3(-1.0)), bounds.add(glm::dvec3(1.0));
     const double radius = std::max(0.5 * glm::length(bounds.extent()), 1e-3);
@@ -183,7 +249,9 @@ void Viewport::paintGL() {
 
     // --- lines and points, rebuilt every frame (a few thousand vertices at most)
     OverlayGeometry overlays = buildOverlays(
-        *m_document, m_cache, {m_showGrid, m_showNet, m_showIsolines, m_showBoxes, m_showWireframe, m_showTrimCurves},
+        *m_document, m_cache,
+        {m_showGrid, m_showNet, m_showIsolines, m_showBoxes, m_showWireframe, m_showTrimCurves,
+         gridPlane(m_kind)},
         bounds, radius);
     if (m_mode == Mode::DrawHole)
         if (const auto* p = m_document->patch(m_holePatch)) {
@@ -193,43 +261,52 @@ void Viewport::paintGL() {
         }
     m_gl->drawLines(viewProjection, overlays.lines, overlays.points, overlays.selected);
 
-    if (m_showBoxes) { // the count, in the corner
-        QPainter painter(this);
-        painter.setPen(QColor(230, 230, 230));
-        painter.drawText(QRect(8, 6, width() - 16, 20), Qt::AlignLeft,
-                         tr("%n box(es), flatness %1, depth %2", nullptr, int(overlays.boxes))
-                             .arg(subdivision().flatness)
-                             .arg(subdivision().maxDepth));
+    if (!m_showTitle && !m_showBoxes)
+        return;
+    QPainter painter(this);
+    painter.setPen(QColor(230, 230, 230));
+    const QString title = m_showTitle ? QString::fromLatin1(editor::viewName(m_kind)) : QString();
+    painter.drawText(QRect(8, 6, width() - 16, 20), Qt::AlignLeft,
+                     title + (m_showBoxes ? tr(" · %n box(es), flatness %1, depth %2", nullptr,
+                                               int(overlays.boxes))
+                                                .arg(subdivision().flatness)
+                                                .arg(subdivision().maxDepth)
+                                          : QString()));
+    if (m_active && m_showTitle) {
+        painter.setPen(QPen(QColor(255, 158, 38), 2));
+        painter.drawRect(QRectF(1, 1, width() - 2, height() - 2));
     }
 }
 
 std::optional<editor::ControlPointRef> Viewport::pointUnder(const QPointF& position) const {
-    return editor::pickControlPoint(*m_document, {position.x(), position.y()}, width(), height(),
+    return editor::pickControlPoint(*m_document, camera(), {position.x(), position.y()}, width(),
+                                    height(),
                                     kPickRadiusPixels);
 }
 
 // ---------------------------------------------------------------- interaction
 
 void Viewport::frameAll() {
-    m_document->setViewCamera(
-        editor::frame(m_document->viewCamera(), m_document->scene().bounds(), aspect()));
+    setCamera(editor::frame(camera(), m_document->scene().bounds(), aspect()));
 }
 
 void Viewport::setOrthographic(bool on) {
-    m_document->setViewCamera(editor::withOrthographic(m_document->viewCamera(), on));
+    if (m_kind == editor::StandardView::Perspective) // the others are orthographic by nature
+        setCamera(editor::withOrthographic(camera(), on));
 }
 
 void Viewport::frameSelection() {
-    m_document->setViewCamera(
-        editor::frame(m_document->viewCamera(), editor::selectionBounds(*m_document), aspect()));
+    setCamera(editor::frame(camera(), editor::selectionBounds(*m_document), aspect()));
 }
 
 void Viewport::mousePressEvent(QMouseEvent* event) {
+    emit activated();
     m_pressPosition = m_lastPosition = event->position();
     const bool alt = event->modifiers() & Qt::AltModifier;
     const bool shift = event->modifiers() & Qt::ShiftModifier;
     if (event->button() == Qt::MiddleButton || (event->button() == Qt::LeftButton && alt)) {
-        m_mode = shift ? Mode::Pan : Mode::Orbit;
+        // Orthographic views show the world along an axis: they pan instead of orbiting.
+        m_mode = shift || m_kind != editor::StandardView::Perspective ? Mode::Pan : Mode::Orbit;
         return;
     }
     if (event->button() == Qt::RightButton) {
@@ -282,12 +359,11 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
     m_lastPosition = p;
     switch (m_mode) {
     case Mode::Orbit:
-        m_document->setViewCamera(
-            editor::orbit(m_document->viewCamera(), -kOrbitRadiansPerPixel * delta.x(),
-                          -kOrbitRadiansPerPixel * delta.y()));
+        setCamera(editor::orbit(camera(), -kOrbitRadiansPerPixel * delta.x(),
+                                -kOrbitRadiansPerPixel * delta.y()));
         return;
     case Mode::Pan:
-        m_document->setViewCamera(editor::pan(m_document->viewCamera(), delta.x(), delta.y(), height()));
+        setCamera(editor::pan(camera(), delta.x(), delta.y(), height()));
         return;
     case Mode::PendingDrag:
         if ((p - m_pressPosition).manhattanLength() < kDragThresholdPixels)
@@ -322,7 +398,8 @@ void Viewport::mouseReleaseEvent(QMouseEvent* event) {
         const glm::dvec2 b(event->position().x(), event->position().y());
         auto selection = (event->modifiers() & Qt::ShiftModifier) ? m_document->selectedPoints()
                                                                   : std::vector<editor::ControlPointRef>{};
-        for (const auto& ref : editor::pointsInRectangle(*m_document, a, b, width(), height()))
+        for (const auto& ref : editor::pointsInRectangle(*m_document, camera(), a, b, width(),
+                                                               height()))
             if (std::find(selection.begin(), selection.end(), ref) == selection.end())
                 selection.push_back(ref);
         m_document->setSelectedPoints(selection);
@@ -334,12 +411,12 @@ void Viewport::wheelEvent(QWheelEvent* event) {
     const double steps = event->angleDelta().y() / kWheelStepDegrees;
     if (steps == 0)
         return;
-    const core::Camera& camera = m_document->viewCamera();
+    const core::Camera& camera = this->camera();
     const core::Ray ray = cursorRay(event->position());
     glm::dvec3 focus = ray.origin + ray.direction * glm::length(camera.target - camera.eye);
     if (const auto pick = editor::pickSurface(displayMeshes(), ray))
         focus = ray.origin + ray.direction * pick->t;
-    m_document->setViewCamera(editor::zoomToward(camera, focus, std::pow(kZoomPerWheelStep, steps)));
+    setCamera(editor::zoomToward(camera, focus, std::pow(kZoomPerWheelStep, steps)));
 }
 
 namespace {
@@ -407,7 +484,7 @@ void Viewport::beginDrag() {
 }
 
 void Viewport::dragTo(const QPointF& position) {
-    const auto delta = m_drag.delta(m_document->viewCamera(), cursorRay(position));
+    const auto delta = m_drag.delta(camera(), cursorRay(position));
     if (!delta)
         return;
     if (!m_editor->moveControlPoints(m_drag.points(), m_drag.start(), m_drag.positions(*delta),

@@ -30,4 +30,18 @@ core::Camera frame(const core::Camera& camera, const core::Bounds& bounds, doubl
 // size either way (h = 2 |target - eye| tan(fovy / 2)); the eye and target stay.
 core::Camera withOrthographic(const core::Camera& camera, bool orthographic);
 
+// The four views of the modelling workspace: perspective (the document's camera, saved with
+// the file) and three orthographic ones, each looking along a world axis.
+enum class StandardView { Perspective, Top, Front, Right };
+const char* viewName(StandardView view);
+
+// The view's camera fitting the box: top looks down -z (y up on screen), front along +y and
+// right along -x (z up); perspective: frameBounds from the front-right.
+core::Camera standardView(StandardView view, const core::Bounds& bounds, double aspect);
+
+// An orthographic camera with its eye moved along its view line so the whole box lies in
+// front of it (two radii from the box's centre plane), the view itself unchanged; pans and
+// zooms never lose geometry behind the eye. Perspective cameras come back as they are.
+core::Camera keepInFront(const core::Camera& camera, const core::Bounds& bounds);
+
 } // namespace editor

@@ -15,12 +15,16 @@ namespace editor {
 std::optional<glm::dvec2> projectToWindow(const core::Camera& camera, const glm::dvec3& p,
                                           int width, int height);
 
-// The visible control point nearest to `cursor` within `radius` pixels.
-std::optional<ControlPointRef> pickControlPoint(const Document& document, const glm::dvec2& cursor,
-                                                int width, int height, double radius);
+// The visible control point nearest to `cursor` within `radius` pixels, seen through `camera`
+// (each view of the workspace has its own); among coincident ones the nearest the eye.
+std::optional<ControlPointRef> pickControlPoint(const Document& document,
+                                                const core::Camera& camera,
+                                                const glm::dvec2& cursor, int width, int height,
+                                                double radius);
 
 // All visible control points of visible patches inside a window rectangle.
-std::vector<ControlPointRef> pointsInRectangle(const Document& document, const glm::dvec2& a,
+std::vector<ControlPointRef> pointsInRectangle(const Document& document,
+                                               const core::Camera& camera, const glm::dvec2& a,
                                                const glm::dvec2& b, int width, int height);
 
 struct SurfacePick {

@@ -1,5 +1,5 @@
 #pragma once
-// The editor window: viewport in the centre, docks around it, menus, status bar, files.
+// The editor window: four views in the centre, docks around it, menus, status bar, files.
 #include "patchwork/ui/FileController.h"
 
 #include <QMainWindow>
@@ -16,6 +16,7 @@ class Editor;
 namespace ui {
 
 class Viewport;
+class ViewLayout;
 class RenderWindow;
 class SceneDock;
 class ControlPointDock;
@@ -32,7 +33,9 @@ public:
     editor::Document* document() const { return m_document; }
     editor::Editor* editor() const { return m_editor; }
     FileController* files() const { return m_files; }
-    Viewport* viewport() const { return m_viewport; }
+    // The perspective view (the document's camera); views() holds all four.
+    Viewport* viewport() const;
+    ViewLayout* views() const { return m_views; }
     RenderWindow* renderWindow();
     ControlPointDock* controlPointDock() const { return m_pointDock; }
     KnotDock* knotDock() const { return m_knotDock; }
@@ -70,7 +73,7 @@ private:
     void showMessage(const QString& text, int timeout = 5000);
 
     editor::Document* m_document;
-    Viewport* m_viewport;
+    ViewLayout* m_views;
     QAction* m_orthographicAction = nullptr;
     RenderWindow* m_renderWindow = nullptr;
     SceneDock* m_sceneDock;

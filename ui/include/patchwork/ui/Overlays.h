@@ -39,9 +39,18 @@ inline constexpr int kMaxDepthColours = 5; // boxes at this depth and deeper sha
 void addPoint(std::vector<ColoredVertex>& out, const glm::dvec3& p, const glm::vec3& colour);
 void addSegment(LineList& out, const glm::dvec3& a, const glm::dvec3& b, const glm::vec3& colour);
 
-// A ground grid at z = 0 (or under the scene when it reaches below) around `bounds`, with
-// decimal spacing from `radius`, and the x, y, z axes in red, green, blue.
-void addGrid(LineList& lines, const core::Bounds& bounds, double radius);
+// The grid's spacing for a scene of this radius: a power of ten (what grid snapping uses).
+double gridStep(double radius);
+// Where a view's grid lies: perpendicular to world axis `normalAxis` (2: the ground), at 0 or
+// just behind the scene as the view sees it (side -1: below its lowest point, +1: beyond its
+// highest), so no grid line cuts a surface.
+struct GridPlane {
+    int normalAxis = 2;
+    int side = -1;
+};
+// A grid in that plane around `bounds`, spaced gridStep(radius), and the x, y, z axes in red,
+// green, blue.
+void addGrid(LineList& lines, const core::Bounds& bounds, double radius, GridPlane plane = {});
 // The curves of the surface at every interior and end knot, in both directions.
 void addKnotIsolines(LineList& lines, const core::BSplineSurface& surface);
 // Net lines between neighbouring control points, and the points themselves.
@@ -57,6 +66,7 @@ glm::vec3 depthColour(int depth);
 struct OverlayOptions {
     bool grid = true, controlNet = true, isolines = false, boxes = false, wireframe = false;
     bool trimCurves = true;
+    GridPlane gridPlane;
 };
 
 struct OverlayGeometry {

@@ -1,5 +1,5 @@
 #pragma once
-// Ray-traces the document from the viewport's camera at the viewport's size: tiles fill in as
+// Ray-traces the document from the active view's camera at its size: tiles fill in as
 // they finish, with progress, timing and rays per second. "Live" re-renders on every edit.
 #include "patchwork/editor/Document.h"
 
@@ -19,7 +19,7 @@ class QSpinBox;
 
 namespace ui {
 
-class Viewport;
+class ViewLayout;
 
 class ImageView : public QWidget {
     Q_OBJECT
@@ -38,7 +38,7 @@ private:
 class RenderWindow : public QWidget {
     Q_OBJECT
 public:
-    RenderWindow(editor::Document* document, Viewport* viewport, QWidget* parent = nullptr);
+    RenderWindow(editor::Document* document, ViewLayout* views, QWidget* parent = nullptr);
 
     void startRender();
     void stopRender();
@@ -61,7 +61,7 @@ private:
     void saveImage();
 
     editor::Document* m_document;
-    Viewport* m_viewport;
+    ViewLayout* m_views;
     render::ProgressiveRenderer m_renderer;
     QImage m_image;
     QTimer m_liveTimer;    // coalesces edits into one restart

@@ -1,6 +1,9 @@
 #pragma once
-// The modelling view: shaded patches (tessellated through the core evaluator, exact normals),
-// control nets, selection, grid and axes, seen through the document's pinhole camera.
+// One modelling view: shaded patches (tessellated through the core evaluator, exact normals),
+// control nets, selection, grid and axes. The perspective view looks through the document's
+// camera (saved with the file); top, front and right keep an orthographic camera of their own,
+// pan and zoom but do not orbit. Views of one window share one display tessellation.
+#include "patchwork/editor/CameraControl.h"
 #include "patchwork/editor/Document.h"
 #include "patchwork/editor/Picking.h"
 
@@ -31,7 +34,17 @@ class Viewport : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
     Q_OBJECT
 public:
     explicit Viewport(editor::Editor* editor, QWidget* parent = nullptr);
+    Viewport(editor::Editor* editor, std::shared_ptr<DisplayMeshCache> cache,
+             editor::StandardView kind, QWidget* parent = nullptr);
     ~Viewport() override;
+
+    editor::StandardView kind() const { return m_kind; }
+    // What this view looks through, and moving it (the perspective view moves the document's).
+    const core::Camera& camera() const;
+    void setCamera(const core::Camera& camera);
+    // The active view (the render window traces it) is outlined.
+    void setActive(bool active);
+    bool isActive() const { return m_active; }
 
     void setShowControlNet(bool show);
     void setShowGrid(bool show);
@@ -41,6 +54,8 @@ public:
     void setShowBoxes(bool show);
     void setShowWireframe(bool show);
     void setShowTrimCurves(bool show);
+    // The view's name in its corner and the active view's outline (off for clean grabs).
+    void setShowTitle(bool show);
     void setSubdivision(const render::SubdivisionSettings& settings);
     const render::SubdivisionSettings& subdivision() const { return m_cache.subdivision(); }
     size_t boxCount(); // boxes of the visible patches under the current subdivision
@@ -67,6 +82,8 @@ public:
     core::Ray cursorRay(const QPointF& position) const;
 
 signals:
+    void activated(); // pressed or focused: becomes the active view
+    void cameraChanged();
     void hoverInfo(const QString& text);
     void statusMessage(const QString& text);
 
@@ -80,6 +97,7 @@ protected:
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void keyReleaseEvent(QKeyEvent* event) override;
+    void focusInEvent(QFocusEvent* event) override;
 
 private:
     enum class Mode { None, Orbit, Pan, PendingDrag, Drag, RubberBand, DrawHole };
@@ -101,9 +119,15 @@ private:
     editor::Document* m_document;
     std::unique_ptr<ViewportRenderer> m_gl;
     QMetaObject::Connection m_contextConnection;
-    DisplayMeshCache m_cache;
+    std::shared_ptr<DisplayMeshCache> m_sharedCache;
+    DisplayMeshCache& m_cache;
+    editor::StandardView m_kind = editor::StandardView::Perspective;
+    core::Camera m_ownCamera; // orthographic views
+    bool m_framed = false;    // an orthographic view framed the scene once it knew its size
+    bool m_active = false;
     bool m_showNet = true, m_showGrid = true, m_showIsolines = false;
     bool m_showBoxes = false, m_showWireframe = false, m_showTrimCurves = true;
+    bool m_showTitle = true;
 
     Mode m_mode = Mode::None;
     HoleTool m_holeTool = HoleTool::None;
