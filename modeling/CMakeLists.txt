@@ -4,7 +4,9 @@ patchwork_add_library(modeling
   SOURCES
     src/Arcs.cpp
     src/Coons.cpp
+    src/PatchOperations.cpp
     src/Primitives.cpp
+    src/Rebuild.cpp
     src/Revolve.cpp
     src/SurfaceTools.cpp
   PUBLIC patchwork_core)

@@ -2,6 +2,8 @@
 
 #include "CurveAlgorithms.h"
 
+#include <glm/geometric.hpp>
+
 #include <algorithm>
 
 namespace core::detail {
@@ -102,5 +104,52 @@ Curve elevateClamped(const Curve& c) {
 }
 
 // Applies `op` to every line of the net along `dir` and assembles the new surface.
+
+bool removeOnce(Curve& c, double u, double tolerance) {
+    const int p = c.degree, n = c.count() - 1;
+    auto& U = c.knots;
+    auto& P = c.points;
+    int r = -1; // the last index of u
+    for (int k = 0; k < static_cast<int>(U.size()); ++k)
+        if (U[static_cast<size_t>(k)] == u)
+            r = k;
+    if (r < 0)
+        return false;
+    const int s = multiplicity(U, u);
+    const int first = r - p, last = r - s, off = first - 1;
+    if (off < 0 || last + 1 > n || s > p) // not an interior knot of the domain
+        return false;
+    auto knot = [&](int k) { return U[static_cast<size_t>(k)]; };
+    auto point = [&](int k) -> glm::dvec4& { return P[static_cast<size_t>(k)]; };
+    std::vector<glm::dvec4> temp(static_cast<size_t>(last + 2 - off));
+    temp.front() = point(off);
+    temp.back() = point(last + 1);
+    // Solve the insertion equations for the removed curve's points from both ends inwards.
+    int i = first, j = last, ii = 1, jj = last - off;
+    while (j - i > 0) {
+        const double ai = (u - knot(i)) / (knot(i + p + 1) - knot(i));
+        const double aj = (u - knot(j)) / (knot(j + p + 1) - knot(j));
+        temp[static_cast<size_t>(ii)] = (point(i) - (1.0 - ai) * temp[static_cast<size_t>(ii - 1)]) / ai;
+        temp[static_cast<size_t>(jj)] = (point(j) - aj * temp[static_cast<size_t>(jj + 1)]) / (1.0 - aj);
+        ++i, ++ii, --j, --jj;
+    }
+    double gap;
+    if (j - i < 0) { // the two sweeps met: they must agree
+        gap = glm::distance(temp[static_cast<size_t>(ii - 1)], temp[static_cast<size_t>(jj + 1)]);
+    } else { // one point left over: reinserting must give it back
+        const double ai = (u - knot(i)) / (knot(i + p + 1) - knot(i));
+        gap = glm::distance(point(i), ai * temp[static_cast<size_t>(ii + 1)] +
+                                          (1.0 - ai) * temp[static_cast<size_t>(ii - 1)]);
+    }
+    if (!(gap <= tolerance))
+        return false;
+    for (i = first, j = last; j - i > 0; ++i, --j) {
+        point(i) = temp[static_cast<size_t>(i - off)];
+        point(j) = temp[static_cast<size_t>(j - off)];
+    }
+    U.erase(U.begin() + r);
+    P.erase(P.begin() + (2 * r - s - p) / 2);
+    return true;
+}
 
 } // namespace core::detail

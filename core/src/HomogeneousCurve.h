@@ -24,6 +24,11 @@ void insertOnce(Curve& c, double t);
 // The curve restricted to [a, b] within its domain, with clamped knots.
 Curve extract(Curve c, double a, double b);
 
+// Removes one occurrence of the interior knot t when the curve without it stays within
+// `tolerance` (homogeneous distance) of this one (Piegl & Tiller A5.8, one removal); false and
+// unchanged otherwise.
+bool removeOnce(Curve& c, double t, double tolerance);
+
 // Exact elevation by one of a clamped curve (Piegl & Tiller A5.9 through blossoms).
 Curve elevateClamped(const Curve& c);
 

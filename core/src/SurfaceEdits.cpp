@@ -19,6 +19,7 @@ using detail::Curve;
 using detail::elevateClamped;
 using detail::extract;
 using detail::insertOnce;
+using detail::removeOnce;
 
 template <class Op> BSplineSurface mapLines(const BSplineSurface& s, ParamDir dir, Op op) {
     const int nu = s.count(ParamDir::U), nv = s.count(ParamDir::V);
@@ -69,6 +70,28 @@ void requireInDomain(const BSplineSurface& s, ParamDir dir, double t) {
 }
 
 } // namespace
+
+KnotRemoval removeKnot(const BSplineSurface& s, ParamDir dir, double t, int times,
+                       double tolerance) {
+    KnotRemoval out{s, 0};
+    for (; out.removed < times; ++out.removed) {
+        // All lines share the knot vector: the knot goes only if every one of them lets it go,
+        // so look first (the net unchanged), then take it out of all.
+        bool everyLine = true;
+        (void)mapLines(out.surface, dir, [&](Curve c) {
+            Curve trial = c;
+            everyLine = everyLine && removeOnce(trial, t, tolerance);
+            return c;
+        });
+        if (!everyLine)
+            break;
+        out.surface = mapLines(out.surface, dir, [&](Curve c) {
+            (void)removeOnce(c, t, tolerance);
+            return c;
+        });
+    }
+    return out;
+}
 
 BSplineSurface insertKnot(const BSplineSurface& s, ParamDir dir, double t, int times) {
     requireInDomain(s, dir, t);

@@ -148,3 +148,35 @@ TEST(Clamping, UnclampedSurfaceBecomesClampedAndStaysTheSame) {
     }
     EXPECT_LT(maxDeviation(s, c, rng), 1e-12);
 }
+
+TEST(KnotRemoval, UndoesInsertionAndKeepsKnotsTheShapeNeeds) {
+    std::mt19937 rng(23);
+    for (int k = 0; k < 24; ++k) {
+        const BSplineSurface s = randomSurface(rng, 1 + k % 5, 1 + (k / 2) % 4, variant(k));
+        for (ParamDir dir : {ParamDir::U, ParamDir::V}) {
+            const auto [lo, hi] = s.domain(dir);
+            const double t = lo + 0.4137 * (hi - lo);
+            const int times = s.degree(dir) - multiplicity(s.knots(dir), t);
+            if (times < 1)
+                continue;
+            const BSplineSurface inserted = insertKnot(s, dir, t, times);
+            const KnotRemoval back = removeKnot(inserted, dir, t, times + 1, 1e-10 * netScale(s));
+            EXPECT_EQ(back.removed, times); // all inserted copies, and no more
+            EXPECT_EQ(back.surface.knots(dir), s.knots(dir));
+            ASSERT_EQ(back.surface.points().size(), s.points().size());
+            for (size_t i = 0; i < s.points().size(); ++i)
+                EXPECT_LT(distance(back.surface.points()[i], s.points()[i]), 1e-9 * netScale(s));
+        }
+    }
+    // A kink (a knot of full multiplicity with an off-line point) cannot go.
+    core::SurfaceData d;
+    d.degree[0] = d.degree[1] = 1;
+    d.count[0] = 3, d.count[1] = 2;
+    d.knots[0] = {0, 0, 0.5, 1, 1};
+    d.knots[1] = {0, 0, 1, 1};
+    d.points = {{0, 0, 0}, {1, 0, 1}, {2, 0, 0}, {0, 1, 0}, {1, 1, 1}, {2, 1, 0}};
+    const BSplineSurface kink(d);
+    EXPECT_EQ(removeKnot(kink, ParamDir::U, 0.5, 1, 1e-9).removed, 0);
+    d.points[1].z = d.points[4].z = 0; // straightened: now it can
+    EXPECT_EQ(removeKnot(BSplineSurface(d), ParamDir::U, 0.5, 1, 1e-9).removed, 1);
+}

@@ -14,6 +14,17 @@ namespace core {
 // or the resulting multiplicity would exceed the degree.
 BSplineSurface insertKnot(const BSplineSurface& surface, ParamDir dir, double t, int times = 1);
 
+// Removes the interior knot t along `dir` as many times (up to `times`) as the surface allows
+// without moving more than `tolerance` (in homogeneous coordinates, every row checked): the
+// inverse of insertKnot, so a split and rejoined patch gets its knots back. The count removed
+// is returned beside the surface (0: none, the surface unchanged).
+struct KnotRemoval {
+    BSplineSurface surface;
+    int removed = 0;
+};
+KnotRemoval removeKnot(const BSplineSurface& surface, ParamDir dir, double t, int times,
+                       double tolerance);
+
 // Exact degree elevation by one along `dir` (Piegl & Tiller A5.9). An unclamped knot vector is
 // first clamped to the domain, so the result is clamped along `dir`. Refused at kMaxDegree.
 BSplineSurface elevateDegree(const BSplineSurface& surface, ParamDir dir);
