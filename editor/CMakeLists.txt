@@ -8,8 +8,10 @@ patchwork_add_library(editor
     src/Editor.cpp
     src/HistoryModel.cpp
     src/MoveControlPointsCommand.cpp
+    src/PatchEditCommand.cpp
+    src/PatchOperations.cpp
     src/Picking.cpp
     src/Recovery.cpp
     src/SetSurfaceCommand.cpp
     src/TrimEdits.cpp
-  PUBLIC patchwork_render Qt6::Gui)
+  PUBLIC patchwork_render patchwork_modeling Qt6::Gui)

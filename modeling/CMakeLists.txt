@@ -9,5 +9,6 @@ patchwork_add_library(modeling
     src/Rebuild.cpp
     src/Revolve.cpp
     src/SurfaceTools.cpp
+    src/Transform.cpp
   PUBLIC patchwork_core)
 set_target_properties(patchwork_modeling PROPERTIES AUTOMOC OFF)

@@ -24,6 +24,10 @@ patchwork_add_library(ui
     src/ViewportRenderer.cpp
     src/ViewportHoleTool.cpp
     src/ViewLayout.cpp
+    src/TransformDialog.cpp
+    src/PrimitiveDialog.cpp
+    src/PatchOperationDialogs.cpp
+    src/ModelingController.cpp
   PUBLIC patchwork_editor Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent)
 # Shaders and the icon, compiled in.
 qt_add_resources(patchwork_ui "patchwork_resources"

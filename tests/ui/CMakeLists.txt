@@ -16,3 +16,14 @@ endif()
 add_executable(viewport_parts_tests ViewportPartsTests.cpp)
 target_link_libraries(viewport_parts_tests PRIVATE patchwork_ui GTest::gtest_main patchwork_warnings)
 gtest_discover_tests(viewport_parts_tests DISCOVERY_TIMEOUT 120) # sanitizer builds on a busy machine list slowly
+
+# The modelling workspace through its menus and dialogs (needs a display, like editor_tests).
+add_executable(workspace_tests WorkspaceTests.cpp)
+target_link_libraries(workspace_tests PRIVATE patchwork_ui Qt6::Test patchwork_warnings)
+target_compile_definitions(workspace_tests PRIVATE PATCHWORK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+add_test(NAME workspace_tests COMMAND workspace_tests)
+set_tests_properties(workspace_tests PROPERTIES TIMEOUT 300)
+if(PATCHWORK_SANITIZE MATCHES "address")
+  set_tests_properties(workspace_tests PROPERTIES ENVIRONMENT
+    "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:detect_stack_use_after_return=1")
+endif()

@@ -5,6 +5,7 @@
 #include "patchwork/ui/FileController.h"
 #include "patchwork/ui/HistoryDock.h"
 #include "patchwork/ui/KnotDock.h"
+#include "patchwork/ui/ModelingController.h"
 #include "patchwork/ui/PropertiesDock.h"
 #include "patchwork/ui/TrimDock.h"
 #include "patchwork/io/SceneFile.h"
@@ -97,6 +98,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
     m_files = new FileController(m_editor, this);
     connect(m_files, &FileController::message, this, &MainWindow::showMessage);
+    m_modeling = new ModelingController(m_editor, m_views, this);
+    connect(m_modeling, &ModelingController::message, this, &MainWindow::showMessage);
     createActions();
     updateTitle();
     updateSelection();
@@ -176,6 +179,7 @@ void MainWindow::createActions() {
     auto* create = menuBar()->addMenu(tr("&Create"));
     add(create, tr("New &Patch…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N),
         tr("Add a flat patch at the view centre"), &MainWindow::newPatch);
+    m_modeling->populate(edit, create, menuBar()->addMenu(tr("&Surface")));
 
     auto* view = menuBar()->addMenu(tr("&View"));
     add(view, tr("Frame &All"), QKeySequence(Qt::Key_Home), tr("Fit the whole scene in every view"),

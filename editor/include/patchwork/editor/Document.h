@@ -108,6 +108,7 @@ private:
     friend class AddPatchesCommand;
     friend class RenamePatchCommand;
     friend class SetTrimsCommand;
+    friend class PatchEditCommand;
 
     void push(QUndoCommand* command) { m_undo.push(command); }
     bool lastCommandIsDrag(int dragId) const;

@@ -8,6 +8,8 @@
 
 #include <QObject>
 
+#include <glm/mat4x4.hpp>
+
 namespace editor {
 
 enum class KnotPreset { ClampedUniform, Uniform };
@@ -55,6 +57,28 @@ public:
     core::Status renamePatch(core::ObjectId patch, const QString& name);
     core::Status setMaterial(core::ObjectId patch, const core::Material& material,
                              const QString& what);
+
+    // --- transforms (maps from modeling/Transform.h; exact: B-splines are affinely invariant)
+    core::Status transformPoints(const std::vector<ControlPointRef>& points, const glm::dmat4& m,
+                                 const QString& text);
+    // Whole patches, or transformed copies of them (`copy`: duplicate with transform), as one
+    // step. A reflection also reverses u, so normals keep pointing the way they did. Returns the
+    // patches changed or added.
+    core::Result<std::vector<core::ObjectId>> transformPatches(
+        const std::vector<core::ObjectId>& patches, const glm::dmat4& m, bool copy,
+        const QString& text);
+
+    // --- patch operations (modeling/PatchOperations.h), one step each
+    // The upper part becomes a new patch after the original (same material, name + " 2").
+    core::Result<core::ObjectId> splitPatch(core::ObjectId patch, core::ParamDir dir, double t);
+    // b joins a along the edges that meet (b reoriented as needed); b is removed.
+    core::Status joinPatches(core::ObjectId a, core::ObjectId b);
+    core::Status reversePatch(core::ObjectId patch, core::ParamDir dir);
+    core::Status swapPatchDirections(core::ObjectId patch);
+    core::Status refinePatch(core::ObjectId patch, int divisionsU, int divisionsV);
+    // Replaces the surface by its least-squares rebuild; returns the deviation it was told.
+    core::Result<double> rebuildPatch(core::ObjectId patch, int degreeU, int degreeV, int countU,
+                                      int countV);
 
     // --- history
     void undo();

@@ -17,6 +17,7 @@ namespace ui {
 
 class Viewport;
 class ViewLayout;
+class ModelingController;
 class RenderWindow;
 class SceneDock;
 class ControlPointDock;
@@ -33,6 +34,7 @@ public:
     editor::Document* document() const { return m_document; }
     editor::Editor* editor() const { return m_editor; }
     FileController* files() const { return m_files; }
+    ModelingController* modeling() const { return m_modeling; }
     // The perspective view (the document's camera); views() holds all four.
     Viewport* viewport() const;
     ViewLayout* views() const { return m_views; }
@@ -83,6 +85,7 @@ private:
     PropertiesDock* m_propertiesDock;
     editor::Editor* m_editor;
     FileController* m_files;
+    ModelingController* m_modeling;
     QLabel* m_hoverLabel;
     QLabel* m_selectionLabel;
     QString m_lastError; // refusals; file errors are the controller's

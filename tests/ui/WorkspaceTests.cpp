@@ -1,0 +1,273 @@
+// The modelling workspace driven through its menus and dialogs (answered the way a user does,
+// on the modal dialog itself): typed transforms against the affine map computed here, copies,
+// mirror keeping normals, split/join/reverse/refine/rebuild against the surface before, exact
+// primitives against their equations; each one undo step.
+#include "patchwork/ui/MainWindow.h"
+#include "patchwork/ui/ModelingController.h"
+#include "patchwork/ui/PatchOperationDialogs.h"
+#include "patchwork/ui/PrimitiveDialog.h"
+#include "patchwork/ui/TransformDialog.h"
+
+#include "patchwork/editor/Document.h"
+#include "patchwork/editor/Editor.h"
+
+#include "patchwork/core/Evaluator.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
+#include <QTest>
+#include <QTimer>
+
+#include <glm/geometric.hpp>
+
+#include <functional>
+
+using namespace ui;
+using namespace editor;
+
+namespace {
+
+const QString kScenes = QStringLiteral(PATCHWORK_SCENES_DIR);
+
+glm::dvec3 at(const core::BSplineSurface& s, double u, double v) {
+    return core::evaluateDeBoor(s, u, v).position;
+}
+
+glm::dvec3 normalAt(const core::BSplineSurface& s, double u, double v) {
+    const core::SurfacePoint p = core::evaluateDeBoor(s, u, v);
+    return glm::normalize(glm::cross(p.du, p.dv));
+}
+
+// Max distance between f(u, v) and g(map(u, v)) over an 11 x 11 grid of f's domain.
+template <class Map>
+double gap(const core::BSplineSurface& f, const core::BSplineSurface& g, Map map) {
+    const auto [u0, u1] = f.domain(core::ParamDir::U);
+    const auto [v0, v1] = f.domain(core::ParamDir::V);
+    double worst = 0;
+    for (int i = 0; i <= 10; ++i)
+        for (int j = 0; j <= 10; ++j) {
+            const double u = u0 + (u1 - u0) * i / 10, v = v0 + (v1 - v0) * j / 10;
+            worst = std::max(worst, glm::length(map(at(f, u, v)) - at(g, u, v)));
+        }
+    return worst;
+}
+
+} // namespace
+
+class WorkspaceTest : public QObject {
+    Q_OBJECT
+public:
+    static void initMain() {
+        QSurfaceFormat format;
+        format.setVersion(3, 3);
+        format.setProfile(QSurfaceFormat::CoreProfile);
+        format.setDepthBufferSize(24);
+        QSurfaceFormat::setDefaultFormat(format);
+        QCoreApplication::setOrganizationName("PatchworkTests");
+        QStandardPaths::setTestModeEnabled(true);
+    }
+
+private:
+    std::unique_ptr<MainWindow> m_window;
+    Document* doc() { return m_window->document(); }
+
+    void openDemo(const QString& name = "two-patches.s3d") {
+        QVERIFY(m_window->openFile(kScenes + "/" + name, true));
+    }
+    QAction* action(const QString& text) {
+        for (QAction* a : m_window->findChildren<QAction*>())
+            if (a->text().remove('&') == text)
+                return a;
+        qFatal("no action %s", qPrintable(text));
+    }
+    // Triggers the action and answers the modal dialog it opens with `answer` (then OK).
+    template <class Dialog>
+    void answer(const QString& text, std::function<void(Dialog&)> fill, bool accept = true) {
+        bool seen = false;
+        QTimer::singleShot(0, this, [&] {
+            auto* d = qobject_cast<Dialog*>(QApplication::activeModalWidget());
+            QVERIFY(d);
+            seen = true;
+            fill(*d);
+            accept ? d->accept() : d->reject();
+        });
+        action(text)->trigger();
+        QVERIFY(seen);
+    }
+    const core::PatchObject& current() { return *doc()->patch(doc()->currentPatch()); }
+
+private slots:
+    void init() {
+        m_window = std::make_unique<MainWindow>();
+        m_window->resize(1280, 800);
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    }
+    void cleanup() {
+        doc()->markClean();
+        m_window.reset();
+    }
+
+    void typedMoveRotateAndScaleAreOneUndoStepEach() {
+        openDemo();
+        doc()->setCurrentPatch(doc()->scene().patches[0].id);
+        const core::PatchObject before = current();
+        const int steps = doc()->historyCount();
+        // Rotate 90 degrees about Z through the origin: (x, y, z) -> (-y, x, z), exactly.
+        answer<TransformDialog>("Transform…", [](TransformDialog& d) {
+            d.setOperation(TransformDialog::Operation::Rotate);
+            d.setRotation(2, 90);
+            d.setPivot(TransformDialog::Pivot::Origin);
+        });
+        for (size_t k = 0; k < before.surface.points().size(); ++k) {
+            const glm::dvec3 p = before.surface.points()[k], q = current().surface.points()[k];
+            QCOMPARE(q, glm::dvec3(-p.y, p.x, p.z)); // bit for bit: quarter turns are exact
+        }
+        QCOMPARE(doc()->historyCount(), steps + 1);
+        QVERIFY(doc()->undoText().startsWith("Rotate 90 degrees about Z"));
+        // Scale by (2, 1, 0.5) about a typed point c: p -> c + f (p - c).
+        const glm::dvec3 c(1, -2, 0.5);
+        const core::PatchObject rotated = current();
+        answer<TransformDialog>("Transform…", [&](TransformDialog& d) {
+            d.setOperation(TransformDialog::Operation::Scale);
+            d.setVector({2, 1, 0.5});
+            d.setPivot(TransformDialog::Pivot::Point, c);
+        });
+        QVERIFY(gap(rotated.surface, current().surface, [&](glm::dvec3 p) {
+                    return c + glm::dvec3(2, 1, 0.5) * (p - c);
+                }) < 1e-12);
+        // Undo twice: the patch as it was, bit for bit.
+        doc()->undo();
+        doc()->undo();
+        QCOMPARE(current().surface, before.surface);
+        // Selected control points move alone ("move 1.5 along X").
+        doc()->setSelectedPoints({{before.id, 1, 1}, {before.id, 2, 1}});
+        answer<TransformDialog>("Transform…", [](TransformDialog& d) {
+            d.setOperation(TransformDialog::Operation::Move);
+            d.setVector({1.5, 0, 0});
+        });
+        QCOMPARE(current().surface.point(1, 1), before.surface.point(1, 1) + glm::dvec3(1.5, 0, 0));
+        QCOMPARE(current().surface.point(0, 0), before.surface.point(0, 0));
+        // A zero scale would flatten the patch: refused, nothing changes.
+        const int n = doc()->historyCount();
+        answer<TransformDialog>("Transform…", [](TransformDialog& d) {
+            d.setOperation(TransformDialog::Operation::Scale);
+            d.setVector({1, 0, 1});
+        });
+        QCOMPARE(doc()->historyCount(), n);
+        QVERIFY(m_window->lastError().contains("not invertible"));
+    }
+
+    void mirrorACopyKeepsTheOriginalAndTheNormalsOutward() {
+        openDemo("rational-sphere.s3d");
+        const core::PatchObject sphere = doc()->scene().patches[0];
+        doc()->setCurrentPatch(sphere.id);
+        const size_t patches = doc()->scene().patches.size();
+        answer<TransformDialog>("Transform…", [](TransformDialog& d) {
+            d.setOperation(TransformDialog::Operation::Mirror);
+            d.setMirrorPlane(0); // x flips
+            d.setPivot(TransformDialog::Pivot::Point, {3, 0, 0});
+            d.setCopy(true);
+        });
+        QCOMPARE(doc()->scene().patches.size(), patches + 1);
+        QCOMPARE(doc()->scene().patches[0].surface, sphere.surface); // the original stays
+        const core::PatchObject& copy = doc()->scene().patches.back();
+        // Every point of the copy is the mirror image of a point of the original (x -> 6 - x),
+        // and its normal still points away from its centre, like the original's.
+        const glm::dvec3 centre(6 - 0.0, 0, 0);
+        for (double u : {0.1, 0.4, 0.7})
+            for (double v : {0.2, 0.5, 0.8}) {
+                const glm::dvec3 p = at(copy.surface, u, v);
+                const glm::dvec3 original = at(sphere.surface, 1 - u, v); // u runs back
+                QVERIFY(glm::length(p - glm::dvec3(6 - original.x, original.y, original.z)) < 1e-12);
+                QVERIFY(glm::dot(normalAt(copy.surface, u, v), p - centre) > 0);
+            }
+        doc()->undo();
+        QCOMPARE(doc()->scene().patches.size(), patches);
+    }
+
+    void splitJoinReverseRefineAndRebuildFromTheSurfaceMenu() {
+        openDemo();
+        const core::PatchObject original = doc()->scene().patches[0];
+        doc()->setCurrentPatch(original.id);
+        const size_t patches = doc()->scene().patches.size();
+        answer<SplitDialog>("Split…", [](SplitDialog& d) { d.setSplit(core::ParamDir::U, 0.375); });
+        QCOMPARE(doc()->scene().patches.size(), patches + 1);
+        const core::PatchObject lower = *doc()->patch(original.id);
+        const core::PatchObject upper = doc()->scene().patches.back();
+        QCOMPARE(lower.surface.domain(core::ParamDir::U).second, 0.375);
+        QCOMPARE(upper.surface.domain(core::ParamDir::U).first, 0.375);
+        // Join finds the other half by its edge and gives the original back.
+        doc()->setCurrentPatch(original.id);
+        QCOMPARE(m_window->modeling()->joinCandidates(), std::vector<core::ObjectId>{upper.id});
+        action("Join with Neighbour")->trigger();
+        QCOMPARE(doc()->scene().patches.size(), patches);
+        QCOMPARE(current().surface.knots(core::ParamDir::U), original.surface.knots(core::ParamDir::U));
+        for (size_t k = 0; k < original.surface.points().size(); ++k)
+            QVERIFY(glm::length(current().surface.points()[k] - original.surface.points()[k]) < 1e-12);
+        doc()->undo(); // join
+        doc()->undo(); // split
+        QCOMPARE(doc()->scene().patches.size(), patches);
+        QCOMPARE(current().surface, original.surface);
+        // Reverse u: the same surface at 1 - u, one step, undone exactly.
+        action("Reverse U")->trigger();
+        QVERIFY(gap(original.surface, current().surface, [](glm::dvec3 p) { return p; }) > 1e-3);
+        const auto [lo, hi] = original.surface.domain(core::ParamDir::U);
+        QVERIFY(glm::length(at(current().surface, lo + 0.3 * (hi - lo), 0.6) -
+                            at(original.surface, lo + 0.7 * (hi - lo), 0.6)) < 1e-12);
+        doc()->undo();
+        // Refine keeps the surface, with more points.
+        answer<RefineDialog>("Refine…", [](RefineDialog&) {});
+        QVERIFY(current().surface.count(core::ParamDir::U) > original.surface.count(core::ParamDir::U));
+        QVERIFY(gap(original.surface, current().surface, [](glm::dvec3 p) { return p; }) < 1e-12);
+        doc()->undo();
+        // Rebuild shows its deviation before it is accepted, and that is what it did.
+        double shown = -1;
+        answer<RebuildDialog>("Rebuild…", [&](RebuildDialog& d) {
+            d.setTarget(2, 2, 4, 4);
+            shown = d.deviation();
+        });
+        QVERIFY(shown > 0);
+        QCOMPARE(current().surface.degree(core::ParamDir::U), 2);
+        QCOMPARE(current().surface.count(core::ParamDir::V), 4);
+        double sampled = 0;
+        for (int i = 0; i <= 60; ++i)
+            for (int j = 0; j <= 60; ++j) {
+                const double u = lo + (hi - lo) * i / 60, v = j / 60.0;
+                sampled = std::max(sampled, glm::length(at(current().surface, u, v) -
+                                                        at(original.surface, u, v)));
+            }
+        QVERIFY(sampled <= shown);
+        QVERIFY(doc()->undoText().startsWith("Rebuild"));
+    }
+
+    void primitivesFromTheCreateMenuAreExact() {
+        openDemo();
+        const size_t patches = doc()->scene().patches.size();
+        answer<PrimitiveDialog>("Torus…", [](PrimitiveDialog& d) {
+            d.setValues({1, 2, 3}, 0, 2.0, 0.5, 0); // about x
+        });
+        QCOMPARE(doc()->scene().patches.size(), patches + 1);
+        const core::BSplineSurface& torus = current().surface;
+        for (double u : {0.05, 0.3, 0.61, 0.9})
+            for (double v : {0.1, 0.45, 0.77}) {
+                const glm::dvec3 p = at(torus, u, v) - glm::dvec3(1, 2, 3);
+                const double ring = std::hypot(p.y, p.z) - 2.0;
+                QVERIFY(std::abs(std::hypot(ring, p.x) - 0.5) < 1e-12);
+            }
+        // Values that make no torus keep OK disabled, and Cancel adds nothing.
+        answer<PrimitiveDialog>(
+            "Torus…",
+            [](PrimitiveDialog& d) {
+                d.setValues({0, 0, 0}, 2, 1.0, 1.5, 0);
+                QVERIFY(d.problem().contains("minor radius"));
+            },
+            false);
+        QCOMPARE(doc()->scene().patches.size(), patches + 1);
+    }
+};
+
+QTEST_MAIN(WorkspaceTest)
+#include "WorkspaceTests.moc"
