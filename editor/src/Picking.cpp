@@ -4,7 +4,10 @@
 #include <glm/trigonometric.hpp>
 #include <glm/vec4.hpp>
 
+#include "patchwork/core/Evaluator.h"
+
 #include <algorithm>
+#include <tuple>
 #include <limits>
 
 namespace editor {
@@ -78,6 +81,42 @@ std::vector<ControlPointRef> pointsInRectangle(const Document& document,
                                 out.push_back(ref);
                         });
     return out;
+}
+
+std::optional<SnapTarget> pickSnapTarget(const Document& document, const core::Camera& camera,
+                                         const glm::dvec2& cursor, int width, int height,
+                                         double radius,
+                                         const std::vector<ControlPointRef>& skip) {
+    std::optional<SnapTarget> best;
+    double bestDistance = radius;
+    auto consider = [&](const glm::dvec3& p, auto describe) {
+        if (const auto w = projectToWindow(camera, p, width, height))
+            if (const double d = glm::length(*w - cursor); d <= bestDistance)
+                bestDistance = d, best = SnapTarget{p, describe()};
+    };
+    for (const auto& patch : document.scene().patches) {
+        if (!document.isVisible(patch.id))
+            continue;
+        const QString name = QString::fromStdString(patch.name);
+        const auto& s = patch.surface;
+        for (int j = 0; j < s.count(core::ParamDir::V); ++j)
+            for (int i = 0; i < s.count(core::ParamDir::U); ++i)
+                if (std::find(skip.begin(), skip.end(), ControlPointRef{patch.id, i, j}) == skip.end())
+                    consider(s.point(i, j), [&] {
+                        return QStringLiteral("point (%1, %2) of %3").arg(i).arg(j).arg(name);
+                    });
+        // Corners (on an unclamped patch they are not control points). A corner being dragged
+        // stays out: it would snap to itself.
+        const auto [u0, u1] = s.domain(core::ParamDir::U);
+        const auto [v0, v1] = s.domain(core::ParamDir::V);
+        const int nu = s.count(core::ParamDir::U) - 1, nv = s.count(core::ParamDir::V) - 1;
+        for (const auto& [u, v, ci, cj] : {std::tuple(u0, v0, 0, 0), std::tuple(u1, v0, nu, 0),
+                                           std::tuple(u0, v1, 0, nv), std::tuple(u1, v1, nu, nv)})
+            if (std::find(skip.begin(), skip.end(), ControlPointRef{patch.id, ci, cj}) == skip.end())
+                consider(core::evaluateDeBoor(s, u, v).position,
+                         [&] { return QStringLiteral("corner of %1").arg(name); });
+    }
+    return best;
 }
 
 std::optional<SurfacePick> pickSurface(core::ObjectId id, const core::TriangleMesh& mesh,

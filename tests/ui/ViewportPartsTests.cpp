@@ -2,7 +2,10 @@
 // geometry, checked against the model they draw.
 #include "patchwork/ui/DisplayMeshCache.h"
 #include "patchwork/ui/DragController.h"
+#include "patchwork/ui/Gizmo.h"
 #include "patchwork/ui/Overlays.h"
+
+#include "patchwork/editor/Picking.h"
 
 #include "patchwork/core/KnotVector.h"
 #include "patchwork/editor/Document.h"
@@ -143,4 +146,37 @@ TEST(DragController, MovesInTheViewPlaneOrAlongOneAxis) {
     const int id = drag.id();
     drag.end();
     EXPECT_NE(drag.id(), id); // the next drag is a new undo step
+}
+
+TEST(Gizmo, KeepsItsSizeOnScreenAndOffersOnlyArrowsThatCanBeDragged) {
+    core::Camera perspective;
+    perspective.eye = {4, -6, 3};
+    perspective.target = {0, 0, 0};
+    core::Camera top;
+    top.eye = {0, 0, 10};
+    top.target = {0, 0, 0};
+    top.up = {0, 1, 0};
+    top.orthographicHeight = 8;
+    const glm::dvec3 pivot(0.5, -0.25, 0.75);
+    for (const core::Camera& c : {perspective, top}) {
+        const Gizmo g = gizmoFor(c, pivot, 600);
+        const auto o = editor::projectToWindow(c, pivot, 800, 600);
+        ASSERT_TRUE(o);
+        int offered = 0;
+        for (int k = 0; k < 3; ++k) {
+            glm::dvec3 tip = pivot;
+            tip[k] += g.length;
+            const glm::dvec2 t = *editor::projectToWindow(c, tip, 800, 600);
+            const glm::dvec2 onArrow = *o + 0.7 * (t - *o);
+            const int picked = pickGizmoAxis(g, c, onArrow, 800, 600);
+            offered += picked == k;
+            if (picked == k) { // a whole arrow on screen is at most kGizmoPixels long
+                EXPECT_LE(glm::length(t - *o), kGizmoPixels + 1e-6);
+            }
+        }
+        // Seen from above, z points at the eye: only x and y can be dragged.
+        EXPECT_EQ(offered, c.orthographic() ? 2 : 3);
+        EXPECT_EQ(pickGizmoAxis(g, c, *o + glm::dvec2(-60, 70), 800, 600), -1); // beside them
+    }
+    EXPECT_EQ(snapToGrid({0.26, -0.74, 0.3}, 0.5, {true, true, false}), glm::dvec3(0.5, -0.5, 0.3));
 }

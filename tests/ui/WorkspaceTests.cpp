@@ -2,7 +2,10 @@
 // on the modal dialog itself): typed transforms against the affine map computed here, copies,
 // mirror keeping normals, split/join/reverse/refine/rebuild against the surface before, exact
 // primitives against their equations; each one undo step.
+#include "patchwork/ui/Gizmo.h"
 #include "patchwork/ui/MainWindow.h"
+#include "patchwork/ui/ViewLayout.h"
+#include "patchwork/ui/Viewport.h"
 #include "patchwork/ui/ModelingController.h"
 #include "patchwork/ui/PatchOperationDialogs.h"
 #include "patchwork/ui/PrimitiveDialog.h"
@@ -10,11 +13,14 @@
 
 #include "patchwork/editor/Document.h"
 #include "patchwork/editor/Editor.h"
+#include "patchwork/editor/Picking.h"
 
 #include "patchwork/core/Evaluator.h"
 
 #include <QAction>
 #include <QApplication>
+#include <QMouseEvent>
+#include <QSettings>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QTest>
@@ -108,6 +114,76 @@ private slots:
     void cleanup() {
         doc()->markClean();
         m_window.reset();
+        QSettings().remove("snap"); // snapping is remembered: no test leaves it on for others
+    }
+
+    void drag(Viewport* v, QPointF from, QPointF to) {
+        QTest::mousePress(v, Qt::LeftButton, {}, from.toPoint());
+        for (double f : {0.3, 1.0}) { // past the drag threshold, then to the end
+            const QPointF p = from + f * (to - from);
+            QMouseEvent move(QEvent::MouseMove, p, v->mapToGlobal(p), Qt::NoButton,
+                             Qt::LeftButton, Qt::NoModifier);
+            QApplication::sendEvent(v, &move);
+        }
+    }
+    void release(Viewport* v, QPointF at) { QTest::mouseRelease(v, Qt::LeftButton, {}, at.toPoint()); }
+
+    void theGizmoDragsAlongAnAxisSnapsAndTakesATypedDistance() {
+        openDemo("32-patches.s3d");
+        Viewport* top = m_window->views()->view(StandardView::Top);
+        const int W = top->width(), H = top->height();
+        const core::PatchObject patch = doc()->scene().patches[9];
+        const glm::dvec3 start = patch.surface.point(1, 2);
+        doc()->setCurrentPatch(patch.id);
+        doc()->setSelectedPoints({{patch.id, 1, 2}});
+        const auto g = top->gizmo();
+        QVERIFY(g);
+        QCOMPARE(g->pivot, start);
+        const core::Camera camera = top->camera();
+        const glm::dvec2 o = *projectToWindow(camera, start, W, H);
+        const glm::dvec2 tip = *projectToWindow(camera, start + glm::dvec3(g->length, 0, 0), W, H);
+        QVERIFY(std::abs(glm::length(tip - o) - kGizmoPixels) < 1e-6); // its size on screen
+        const QPointF grab(o.x + 0.7 * (tip.x - o.x), o.y + 0.7 * (tip.y - o.y));
+        QCOMPARE(pickGizmoAxis(*g, camera, {grab.x(), grab.y()}, W, H), 0);
+        // Snapped to the grid: x lands on the grid line nearest 37 pixels further right; y and
+        // z do not move at all, though the cursor drifted 9 pixels down too.
+        action("Snap to Grid")->setChecked(true);
+        const int steps = doc()->historyCount();
+        drag(top, grab, grab + QPointF(37, 9));
+        release(top, grab + QPointF(37, 9));
+        const double perPixel = camera.orthographicHeight / H; // x right, y up, in world units
+        const core::Bounds b = doc()->scene().bounds();
+        const double step = gridStep(0.5 * glm::length(b.extent()));
+        const glm::dvec3 now = doc()->patch(patch.id)->surface.point(1, 2);
+        QVERIFY(std::abs(now.x - std::round((start.x + 37 * perPixel) / step) * step) < 1e-12);
+        QVERIFY(std::abs(std::remainder(now.x, step)) < 1e-12);
+        QCOMPARE(now.y, start.y);
+        QCOMPARE(now.z, start.z);
+        QCOMPARE(doc()->historyCount(), steps + 1); // one undo step
+        doc()->undo();
+        QCOMPARE(doc()->patch(patch.id)->surface.point(1, 2), start);
+        action("Snap to Grid")->setChecked(false);
+
+        // A typed distance: grab the y arrow, move a little, type 1.5 and Enter: exactly 1.5.
+        const glm::dvec2 tipY = *projectToWindow(camera, start + glm::dvec3(0, g->length, 0), W, H);
+        const QPointF grabY(o.x + 0.7 * (tipY.x - o.x), o.y + 0.7 * (tipY.y - o.y));
+        drag(top, grabY, grabY + QPointF(3, -20));
+        QTest::keyClicks(top, "1.5");
+        QTest::keyClick(top, Qt::Key_Return);
+        release(top, grabY + QPointF(3, -20));
+        QCOMPARE(doc()->patch(patch.id)->surface.point(1, 2), start + glm::dvec3(0, 1.5, 0));
+        QCOMPARE(doc()->historyCount(), steps + 1);
+        doc()->undo();
+
+        // Snapped to a point: dragged near another patch's control point, it lands on it.
+        action("Snap to Points")->setChecked(true);
+        const glm::dvec3 other = doc()->scene().patches[10].surface.point(2, 1);
+        const glm::dvec2 p0 = *projectToWindow(camera, start, W, H);
+        const glm::dvec2 p1 = *projectToWindow(camera, other, W, H);
+        drag(top, QPointF(p0.x, p0.y), QPointF(p1.x + 2, p1.y - 2));
+        release(top, QPointF(p1.x + 2, p1.y - 2));
+        QCOMPARE(doc()->patch(patch.id)->surface.point(1, 2), other);
+        QVERIFY(doc()->undoText().contains("Move"));
     }
 
     void typedMoveRotateAndScaleAreOneUndoStepEach() {

@@ -1,5 +1,7 @@
 #include "patchwork/ui/DragController.h"
 
+#include "patchwork/ui/Gizmo.h"
+
 #include <glm/geometric.hpp>
 
 #include <cmath>
@@ -27,6 +29,12 @@ void DragController::end() {
 
 std::optional<glm::dvec3> DragController::delta(const core::Camera& camera,
                                                 const core::Ray& ray) const {
+    const auto to = destination(camera, ray);
+    return to ? std::optional(*to - m_anchor) : std::nullopt;
+}
+
+std::optional<glm::dvec3> DragController::destination(const core::Camera& camera,
+                                                      const core::Ray& ray) const {
     const glm::dvec3 normal = camera.forward();
     const double denom = glm::dot(ray.direction, normal);
     const double denom0 = glm::dot(m_pressRay.direction, normal);
@@ -42,7 +50,22 @@ std::optional<glm::dvec3> DragController::delta(const core::Camera& camera,
         const glm::dvec3 axis(m_axis == 'x', m_axis == 'y', m_axis == 'z');
         d = axis * glm::dot(d, axis);
     }
-    return d;
+    if (m_gridStep > 0) {
+        const glm::dvec3 f = camera.forward();
+        const glm::bvec3 moving = m_axis ? glm::bvec3(m_axis == 'x', m_axis == 'y', m_axis == 'z')
+                                         : glm::bvec3(std::abs(f.x) < 0.999, std::abs(f.y) < 0.999,
+                                                      std::abs(f.z) < 0.999);
+        return snapToGrid(m_anchor + d, m_gridStep, moving);
+    }
+    return m_anchor + d;
+}
+
+std::vector<glm::dvec3> DragController::positionsWithAnchorAt(const glm::dvec3& destination) const {
+    std::vector<glm::dvec3> after = positions(destination - m_anchor);
+    for (size_t k = 0; k < m_start.size(); ++k)
+        if (m_start[k] == m_anchor)
+            after[k] = destination;
+    return after;
 }
 
 std::vector<glm::dvec3> DragController::positions(const glm::dvec3& delta) const {

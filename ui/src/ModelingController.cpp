@@ -14,6 +14,7 @@
 #include <QAction>
 #include <QInputDialog>
 #include <QMenu>
+#include <QSettings>
 
 #include <glm/geometric.hpp>
 
@@ -43,6 +44,25 @@ void ModelingController::populate(QMenu* edit, QMenu* create, QMenu* surface) {
     add(edit, tr("D&uplicate Patch"), QKeySequence(Qt::CTRL | Qt::Key_D),
         tr("Add a copy of the current patch"),
         [this] { (void)m_editor->duplicatePatch(m_document->currentPatch()); });
+    edit->addSeparator();
+    // Snapping, remembered between sessions; a yellow square marks where a drag snapped.
+    auto snap = [&](const QString& text, const QKeySequence& key, const QString& setting,
+                    const QString& tip, void (Viewport::*apply)(bool)) {
+        QAction* a = add(edit, text, key, tip, [] {});
+        a->setCheckable(true);
+        connect(a, &QAction::toggled, this, [this, setting, apply](bool on) {
+            QSettings().setValue(setting, on);
+            m_views->forEachView([&](Viewport& v) { (v.*apply)(on); });
+        });
+        a->setChecked(QSettings().value(setting, false).toBool());
+        m_views->forEachView([&](Viewport& v) { (v.*apply)(a->isChecked()); });
+    };
+    snap(tr("Snap to &Grid"), QKeySequence(Qt::Key_G), "snap/grid",
+         tr("Dragged points land on the grid's lines (its spacing as drawn)"),
+         &Viewport::setSnapToGrid);
+    snap(tr("Snap to &Points"), QKeySequence(Qt::Key_P), "snap/points",
+         tr("Dragged points land on control points and patch corners under the cursor"),
+         &Viewport::setSnapToPoints);
 
     using Kind = PrimitiveDialog::Kind;
     create->addSeparator();

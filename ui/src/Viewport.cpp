@@ -260,6 +260,21 @@ void Viewport::paintGL() {
             addTrimCurves(overlays.lines, preview, colours::kSelectedPoint);
         }
     m_gl->drawLines(viewProjection, overlays.lines, overlays.points, overlays.selected);
+    // The gizmo and the snap cue over everything: they are handles, not geometry.
+    LineList handles;
+    if (const auto g = gizmo())
+        addGizmo(handles, *g, camera, m_mode == Mode::Drag && m_gizmoDrag
+                                          ? m_drag.axis() - 'x'
+                                          : m_gizmoHover);
+    if (m_snapCue && m_mode == Mode::Drag)
+        addSnapCue(handles, *m_snapCue, camera,
+                   4.0 * camera.worldPerPixel(glm::dot(*m_snapCue - camera.eye, camera.forward()),
+                                              height()));
+    if (!handles.empty()) {
+        glDisable(GL_DEPTH_TEST);
+        m_gl->drawLines(viewProjection, handles, {}, {});
+        glEnable(GL_DEPTH_TEST);
+    }
 
     if (!m_showTitle && !m_showBoxes)
         return;
@@ -276,6 +291,17 @@ void Viewport::paintGL() {
         painter.setPen(QPen(QColor(255, 158, 38), 2));
         painter.drawRect(QRectF(1, 1, width() - 2, height() - 2));
     }
+}
+
+std::optional<Gizmo> Viewport::gizmo() const {
+    const auto& selected = m_document->selectedPoints();
+    if (selected.empty())
+        return std::nullopt;
+    // One point: the gizmo sits on it exactly, so snaps put that very point on the target.
+    const auto* p = selected.size() == 1 ? m_document->patch(selected[0].patch) : nullptr;
+    const glm::dvec3 pivot = p ? p->surface.point(selected[0].i, selected[0].j)
+                               : editor::selectionBounds(*m_document).center();
+    return gizmoFor(camera(), pivot, height());
 }
 
 std::optional<editor::ControlPointRef> Viewport::pointUnder(const QPointF& position) const {
@@ -319,6 +345,17 @@ void Viewport::mousePressEvent(QMouseEvent* event) {
         if (beginHole(event->position()))
             m_mode = Mode::DrawHole;
         return;
+    }
+    if (const auto g = gizmo()) { // an arrow: drag the selection along its axis
+        const int axis = pickGizmoAxis(*g, camera(), {event->position().x(), event->position().y()},
+                                       width(), height());
+        if (axis >= 0) {
+            m_drag.setAxis(char('x' + axis));
+            m_gizmoDrag = true;
+            m_grabbed = g->pivot;
+            m_mode = Mode::PendingDrag;
+            return;
+        }
     }
     if (const auto hit = pointUnder(event->position())) {
         auto selection = m_document->selectedPoints();
@@ -379,14 +416,19 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
     case Mode::DrawHole:
         dragHole(p);
         return;
-    case Mode::None:
+    case Mode::None: {
+        const auto g = gizmo();
+        const int hover = g ? pickGizmoAxis(*g, camera(), {p.x(), p.y()}, width(), height()) : -1;
+        if (hover != m_gizmoHover)
+            m_gizmoHover = hover, update();
         updateHover(p);
         return;
+    }
     }
 }
 
 void Viewport::mouseReleaseEvent(QMouseEvent* event) {
-    if (m_mode == Mode::Drag)
+    if (m_mode == Mode::Drag || m_mode == Mode::PendingDrag)
         endDrag();
     if (m_mode == Mode::DrawHole) {
         dragHole(event->position());
@@ -437,6 +479,8 @@ char axisOfKey(int key) {
 } // namespace
 
 void Viewport::keyPressEvent(QKeyEvent* event) {
+    if (m_mode == Mode::Drag && typeDistance(event))
+        return;
     if (event->isAutoRepeat())
         return QOpenGLWidget::keyPressEvent(event);
     if (const char axis = axisOfKey(event->key())) {
@@ -453,8 +497,7 @@ void Viewport::keyPressEvent(QKeyEvent* event) {
             if (m_dragPushed)
                 m_editor->cancelDrag(m_drag.id());
             m_mode = Mode::None;
-            m_drag.end();
-            m_dragPushed = false;
+            endDrag();
             emit statusMessage(tr("Drag cancelled"));
         }
     } else {
@@ -475,6 +518,12 @@ void Viewport::keyReleaseEvent(QKeyEvent* event) {
 
 void Viewport::beginDrag() {
     m_mode = Mode::Drag;
+    m_typed.clear();
+    m_snapCue.reset();
+    // The grid as drawn now: the spacing does not change under the drag as the scene grows.
+    const core::Bounds b = m_document->scene().bounds();
+    m_drag.setGridSnap(m_snapGrid && !b.empty() ? gridStep(std::max(0.5 * glm::length(b.extent()), 1e-3))
+                                                : 0.0);
     std::vector<glm::dvec3> start;
     for (const auto& ref : m_document->selectedPoints())
         start.push_back(m_document->patch(ref.patch)->surface.point(ref.i, ref.j));
@@ -484,25 +533,92 @@ void Viewport::beginDrag() {
 }
 
 void Viewport::dragTo(const QPointF& position) {
-    const auto delta = m_drag.delta(camera(), cursorRay(position));
-    if (!delta)
+    auto to = m_drag.destination(camera(), cursorRay(position));
+    if (!to)
         return;
-    if (!m_editor->moveControlPoints(m_drag.points(), m_drag.start(), m_drag.positions(*delta),
-                                     m_drag.id()))
+    QString snapped = m_drag.gridSnap() > 0 ? tr("grid") : QString();
+    if (m_snapPoints)
+        if (const auto target = editor::pickSnapTarget(*m_document, camera(), {position.x(), position.y()},
+                                                       width(), height(), kPickRadiusPixels,
+                                                       m_drag.points())) {
+            to = target->position;
+            if (const char a = m_drag.axis()) { // held to an axis: only that coordinate moves
+                const int k = a - 'x';
+                glm::dvec3 held = m_drag.anchor();
+                held[k] = target->position[k];
+                to = held;
+            }
+            snapped = target->what;
+        }
+    if (snapped.isEmpty())
+        m_snapCue.reset();
+    else
+        m_snapCue = *to;
+    const auto delta = std::optional(*to - m_drag.anchor());
+    if (!m_editor->moveControlPoints(m_drag.points(), m_drag.start(),
+                                     m_drag.positionsWithAnchorAt(*to), m_drag.id()))
         return;
     m_dragPushed = true;
     const char axis = m_drag.axis();
-    emit statusMessage(tr("Moving %n point(s) by (%1, %2, %3)%4", nullptr,
+    emit statusMessage(tr("Moving %n point(s) by (%1, %2, %3)%4%5 · type a distance, Enter", nullptr,
                           int(m_drag.points().size()))
-                           .arg(delta->x, 0, 'g', 4)
-                           .arg(delta->y, 0, 'g', 4)
-                           .arg(delta->z, 0, 'g', 4)
-                           .arg(axis ? tr(" along %1").arg(QChar(axis).toUpper()) : QString()));
+                           .arg(delta->x, 0, 'g', 6)
+                           .arg(delta->y, 0, 'g', 6)
+                           .arg(delta->z, 0, 'g', 6)
+                           .arg(axis ? tr(" along %1").arg(QChar(axis).toUpper()) : QString())
+                           .arg(snapped.isEmpty() ? QString() : tr(", snapped to %1").arg(snapped)));
 }
 
 void Viewport::endDrag() {
     m_drag.end(); // the next drag is a new undo step
     m_dragPushed = false;
+    m_snapCue.reset();
+    m_typed.clear();
+    if (m_gizmoDrag) {
+        m_gizmoDrag = false;
+        m_drag.setAxis(0);
+    }
+    update();
+}
+
+bool Viewport::typeDistance(QKeyEvent* event) {
+    const QString text = event->text();
+    if (event->key() == Qt::Key_Return || event->key() == Qt::Key_Enter) {
+        if (m_typed.isEmpty())
+            return false;
+        applyTypedDistance();
+        return true;
+    }
+    if (event->key() == Qt::Key_Backspace) {
+        m_typed.chop(1);
+    } else if (text.size() == 1 && (text[0].isDigit() || text == "." || text == "-" || text == "e")) {
+        m_typed += text;
+    } else {
+        return false;
+    }
+    emit statusMessage(tr("Distance: %1 (Enter moves exactly that far, Esc cancels)").arg(m_typed));
+    return true;
+}
+
+void Viewport::applyTypedDistance() {
+    bool ok = false;
+    const double distance = m_typed.toDouble(&ok);
+    const char axis = m_drag.axis();
+    if (!ok || !axis) {
+        emit statusMessage(ok ? tr("A typed distance needs an axis: hold X, Y or Z, or drag a "
+                                   "gizmo arrow")
+                              : tr("Not a number: %1").arg(m_typed));
+        m_typed.clear();
+        return;
+    }
+    const glm::dvec3 delta = distance * glm::dvec3(axis == 'x', axis == 'y', axis == 'z');
+    if (m_editor->moveControlPoints(m_drag.points(), m_drag.start(), m_drag.positions(delta),
+                                    m_drag.id()))
+        emit statusMessage(tr("Moved %n point(s) %1 along %2", nullptr, int(m_drag.points().size()))
+                               .arg(distance)
+                               .arg(QChar(axis).toUpper()));
+    m_mode = Mode::None; // the drag is over; releasing the button changes nothing more
+    endDrag();
 }
 
 void Viewport::updateHover(const QPointF& position) {

@@ -27,6 +27,17 @@ std::vector<ControlPointRef> pointsInRectangle(const Document& document,
                                                const core::Camera& camera, const glm::dvec2& a,
                                                const glm::dvec2& b, int width, int height);
 
+// What a dragged point snaps to: a control point or a patch corner within `radius` pixels of
+// the cursor (the nearest on screen), other than the points `skip` names.
+struct SnapTarget {
+    glm::dvec3 position;
+    QString what; // "point (2, 1) of Tile 0,0", "corner of Tile 0,0"
+};
+std::optional<SnapTarget> pickSnapTarget(const Document& document, const core::Camera& camera,
+                                         const glm::dvec2& cursor, int width, int height,
+                                         double radius,
+                                         const std::vector<ControlPointRef>& skip);
+
 struct SurfacePick {
     core::ObjectId patch;
     double t, u, v;

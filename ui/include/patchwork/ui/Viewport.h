@@ -9,6 +9,7 @@
 
 #include "patchwork/ui/DisplayMeshCache.h"
 #include "patchwork/ui/DragController.h"
+#include "patchwork/ui/Gizmo.h"
 
 #include "patchwork/core/Tessellator.h"
 #include "patchwork/render/PatchPieces.h"
@@ -66,6 +67,17 @@ public:
     bool showBoxes() const { return m_showBoxes; }
     bool showTrimCurves() const { return m_showTrimCurves; }
 
+    // Snapping of dragged points: to the grid (its spacing as drawn), to other control points
+    // and patch corners under the cursor. A cue marks where a drag snapped.
+    void setSnapToGrid(bool on) { m_snapGrid = on; }
+    void setSnapToPoints(bool on) { m_snapPoints = on; }
+    bool snapToGrid() const { return m_snapGrid; }
+    bool snapToPoints() const { return m_snapPoints; }
+    // The move gizmo at the selected points' centre (none without selected points).
+    std::optional<Gizmo> gizmo() const;
+    // While dragging: what has been typed for the distance ("1.5"), Enter applies it.
+    const QString& typedDistance() const { return m_typed; }
+
     void frameAll();
     // View > Orthographic (5): the same view with parallel rays, and back.
     void setOrthographic(bool on);
@@ -114,6 +126,8 @@ private:
     void finishHole();
     std::vector<core::TrimLoop> holePreview() const; // the loop being drawn, on its patch
     std::optional<editor::ControlPointRef> pointUnder(const QPointF& position) const;
+    bool typeDistance(QKeyEvent* event); // digits, '.', '-', Backspace, Enter during a drag
+    void applyTypedDistance();
 
     editor::Editor* m_editor;
     editor::Document* m_document;
@@ -138,6 +152,11 @@ private:
     DragController m_drag;
     glm::dvec3 m_grabbed{0.0}; // the control point under the press
     bool m_dragPushed = false;
+    bool m_snapGrid = false, m_snapPoints = false;
+    std::optional<glm::dvec3> m_snapCue; // where the last drag step snapped
+    int m_gizmoHover = -1;               // the arrow under the cursor
+    bool m_gizmoDrag = false;            // the drag's axis came from the gizmo
+    QString m_typed;
 };
 
 } // namespace ui
