@@ -9,6 +9,7 @@ patchwork_add_library(modeling
     src/Rebuild.cpp
     src/Revolve.cpp
     src/SurfaceTools.cpp
+    src/Sweep.cpp
     src/Transform.cpp
   PUBLIC patchwork_core)
 set_target_properties(patchwork_modeling PROPERTIES AUTOMOC OFF)

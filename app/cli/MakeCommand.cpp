@@ -62,7 +62,8 @@ int runMake(const QStringList& args) {
                 "Build a surface and write it, added to --from's scene (else alone), to -o OUT.\n"
                 "KIND: plane, sphere, cylinder, cone, torus (exact rational NURBS);\n"
                 "extrude, revolve (--curve I), ruled (--curves I,J), loft (--curves I,J,...),\n"
-                "coons (--curves BOTTOM,TOP,LEFT,RIGHT) on the N blocks of --from.");
+                "coons (--curves BOTTOM,TOP,LEFT,RIGHT), sweep (--curves PROFILE,RAIL; not\n"
+                "exact: its deviation is printed) on the N blocks of --from.");
     a.positional("KIND", "what to make");
     a.options({
         {{"o", "output"}, "Scene to write (.s3d, .obj, .step, .igs).", "OUT"},
@@ -81,7 +82,8 @@ int runMake(const QStringList& args) {
         {"angle", Arguments::withDefault("Angle of revolution in degrees", "360"), "DEG"},
         {"degree", Arguments::withDefault("Loft degree across the sections", "3"), "N"},
         {"curve", "0-based index of the N block (extrude, revolve).", "I"},
-        {"curves", "0-based N block indices (ruled, loft, coons).", "I,J,..."},
+        {"curves", "0-based N block indices (ruled, loft, coons, sweep).", "I,J,..."},
+        {"sections", Arguments::withDefault("Profile copies along the rail (sweep)", "4 per rail span, at least 5"), "N"},
     });
     if (!a.parse(args))
         return kSuccess;
@@ -116,7 +118,8 @@ int runMake(const QStringList& args) {
         surface = modeling::cone(centre, axis, length("radius"), length("top-radius"), length("height"));
     } else if (kind == "torus") {
         surface = modeling::torus(centre, axis, length("major"), length("minor"));
-    } else if (kind == "extrude" || kind == "revolve" || kind == "ruled" || kind == "loft" || kind == "coons") {
+    } else if (kind == "extrude" || kind == "revolve" || kind == "ruled" || kind == "loft" || kind == "coons" ||
+               kind == "sweep") {
         if (from.isEmpty())
             throw core::Error::usage(core::cat("make ", kind, " takes its curves from --from FILE"), "--from");
         if (kind == "extrude") {
@@ -131,6 +134,13 @@ int runMake(const QStringList& args) {
         } else if (kind == "loft") {
             const int degree = a.isSet("degree") ? a.integer("degree", 1, core::kMaxDegree) : 3;
             surface = modeling::loft(pickCurves(a, scene, from, std::numeric_limits<size_t>::max()), degree).surface;
+        } else if (kind == "sweep") {
+            const auto c = pickCurves(a, scene, from, 2);
+            const modeling::Sweep swept =
+                modeling::sweep(c[0], c[1], a.isSet("sections") ? a.integer("sections", 2, 1000) : 0);
+            std::printf("sweep: %d sections, largest deviation from the ideal sweep %.3g\n",
+                        swept.sections, swept.maxDeviation);
+            surface = swept.surface;
         } else {
             const auto c = pickCurves(a, scene, from, 4);
             surface = modeling::coons(c[0], c[1], c[2], c[3]);

@@ -72,6 +72,9 @@ Bounds Scene::bounds() const {
             b.add(q);
     for (const auto& m : meshes)
         b.add(m.mesh.bounds());
+    for (const auto& c : curves)
+        for (const auto& q : c.curve.points())
+            b.add(q);
     return b;
 }
 

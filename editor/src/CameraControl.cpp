@@ -94,12 +94,17 @@ core::Camera withOrthographic(const core::Camera& c, bool orthographic) {
 core::Bounds selectionBounds(const Document& document) {
     core::Bounds b;
     for (const auto& ref : document.selectedPoints())
-        if (const auto* p = document.patch(ref.patch))
-            b.add(p->surface.point(ref.i, ref.j));
+        if (const auto q = document.pointPosition(ref))
+            b.add(*q);
     if (b.empty())
         if (const auto* p = document.patch(document.currentPatch()))
             for (const auto& q : p->surface.points())
                 b.add(q);
+    if (b.empty())
+        for (core::ObjectId id : document.selectedCurves())
+            if (const auto* c = document.curve(id))
+                for (const auto& q : c->curve.points())
+                    b.add(q);
     if (b.empty())
         return document.scene().bounds();
     if (glm::length(b.extent()) < 1e-9) { // one point: keep some room around it

@@ -117,6 +117,8 @@ void Document::reset(core::Scene scene, const QString& path) {
     m_warnings.clear();
     m_hidden.clear();
     m_selectedPoints.clear();
+    m_selectedCurves.clear();
+    m_currentCurve = 0;
     m_currentPatch = m_scene.patches.empty() ? 0 : m_scene.patches.front().id;
     m_camera = m_scene.effectiveCamera(4.0 / 3.0);
     m_path = path;
@@ -165,8 +167,17 @@ void Document::setSurface(core::ObjectId id, const core::BSplineSurface& surface
 void Document::setControlPoints(core::ObjectId id, const std::vector<std::pair<int, int>>& indices,
                                 const std::vector<glm::dvec3>& positions) {
     auto* p = m_scene.findPatch(id);
-    if (!p)
+    if (!p) {
+        if (const int c = curveIndex(id); c >= 0) {
+            core::CurveData d = m_scene.curves[size_t(c)].curve.data();
+            for (size_t k = 0; k < indices.size(); ++k)
+                d.points[size_t(indices[k].first)] = positions[k];
+            m_scene.curves[size_t(c)].curve = core::NurbsCurve(std::move(d));
+            touched();
+            emit curveChanged(id);
+        }
         return;
+    }
     for (size_t k = 0; k < indices.size(); ++k)
         p->surface.setPoint(indices[k].first, indices[k].second, positions[k]);
     touched();
@@ -215,6 +226,93 @@ core::PatchObject Document::removePatch(core::ObjectId id) {
     return removed;
 }
 
+const core::CurveObject* Document::curve(core::ObjectId id) const {
+    const int i = curveIndex(id);
+    return i < 0 ? nullptr : &m_scene.curves[size_t(i)];
+}
+
+int Document::curveIndex(core::ObjectId id) const {
+    for (size_t i = 0; i < m_scene.curves.size(); ++i)
+        if (m_scene.curves[i].id == id)
+            return int(i);
+    return -1;
+}
+
+std::optional<glm::dvec3> Document::pointPosition(const ControlPointRef& ref) const {
+    if (const auto* p = patch(ref.patch)) {
+        const auto& s = p->surface;
+        if (ref.i >= 0 && ref.j >= 0 && ref.i < s.count(core::ParamDir::U) &&
+            ref.j < s.count(core::ParamDir::V))
+            return s.point(ref.i, ref.j);
+        return std::nullopt;
+    }
+    if (const auto* c = curve(ref.patch))
+        if (ref.i >= 0 && ref.j == 0 && size_t(ref.i) < c->curve.points().size())
+            return c->curve.points()[size_t(ref.i)];
+    return std::nullopt;
+}
+
+void Document::setCurve(core::ObjectId id, const core::NurbsCurve& curve) {
+    const int i = curveIndex(id);
+    if (i < 0)
+        return;
+    m_scene.curves[size_t(i)].curve = curve;
+    std::erase_if(m_selectedPoints, [&](const ControlPointRef& r) {
+        return r.patch == id && size_t(r.i) >= curve.points().size();
+    });
+    touched();
+    emit curveChanged(id);
+}
+
+core::ObjectId Document::insertCurve(int index, core::CurveObject curve) {
+    if (curve.id == 0)
+        curve.id = m_nextId++;
+    index = std::clamp(index, 0, static_cast<int>(m_scene.curves.size()));
+    const core::ObjectId id = curve.id;
+    m_scene.curves.insert(m_scene.curves.begin() + index, std::move(curve));
+    touched();
+    emit structureChanged();
+    return id;
+}
+
+core::CurveObject Document::removeCurve(core::ObjectId id) {
+    const int index = curveIndex(id);
+    if (index < 0)
+        return {0, {}, core::NurbsCurve(core::CurveData{1, {0, 0, 1, 1}, {{0, 0, 0}, {1, 0, 0}}, {}})};
+    core::CurveObject removed = std::move(m_scene.curves[size_t(index)]);
+    m_scene.curves.erase(m_scene.curves.begin() + index);
+    std::erase_if(m_selectedPoints, [&](const ControlPointRef& r) { return r.patch == id; });
+    std::erase(m_selectedCurves, id);
+    if (m_currentCurve == id)
+        m_currentCurve = 0;
+    touched();
+    emit structureChanged();
+    emit selectionChanged();
+    return removed;
+}
+
+void Document::setCurrentCurve(core::ObjectId id) {
+    if (id == m_currentCurve && (id == 0 || m_currentPatch == 0))
+        return;
+    m_currentCurve = id;
+    if (id != 0)
+        m_currentPatch = 0;
+    if (id != 0 && std::find(m_selectedCurves.begin(), m_selectedCurves.end(), id) == m_selectedCurves.end())
+        m_selectedCurves = {id};
+    emit selectionChanged();
+}
+
+void Document::setSelectedCurves(std::vector<core::ObjectId> curves) {
+    if (curves == m_selectedCurves)
+        return;
+    m_selectedCurves = std::move(curves);
+    if (!m_selectedCurves.empty()) {
+        m_currentCurve = m_selectedCurves.back();
+        m_currentPatch = 0;
+    }
+    emit selectionChanged();
+}
+
 bool Document::isVisible(core::ObjectId id) const {
     return std::find(m_hidden.begin(), m_hidden.end(), id) == m_hidden.end();
 }
@@ -231,9 +329,11 @@ void Document::setVisible(core::ObjectId id, bool visible) {
 }
 
 void Document::setCurrentPatch(core::ObjectId id) {
-    if (id == m_currentPatch)
+    if (id == m_currentPatch && (id == 0 || m_currentCurve == 0))
         return;
     m_currentPatch = id;
+    if (id != 0) // a patch is now what the docks show
+        m_currentCurve = 0, m_selectedCurves.clear();
     emit selectionChanged();
 }
 
@@ -241,8 +341,16 @@ void Document::setSelectedPoints(std::vector<ControlPointRef> points) {
     if (points == m_selectedPoints)
         return;
     m_selectedPoints = std::move(points);
-    if (!m_selectedPoints.empty())
-        m_currentPatch = m_selectedPoints.back().patch;
+    if (!m_selectedPoints.empty()) {
+        const core::ObjectId last = m_selectedPoints.back().patch;
+        if (patch(last)) {
+            m_currentPatch = last, m_currentCurve = 0;
+        } else if (curve(last)) {
+            m_currentCurve = last, m_currentPatch = 0;
+            if (std::find(m_selectedCurves.begin(), m_selectedCurves.end(), last) == m_selectedCurves.end())
+                m_selectedCurves = {last};
+        }
+    }
     emit selectionChanged();
 }
 

@@ -51,13 +51,10 @@ core::Status Editor::moveControlPoints(const std::vector<ControlPointRef>& point
     if (points.size() != from.size() || points.size() != to.size())
         return refuse(tr("Refused: %n point(s) but other counts of positions", nullptr,
                          int(points.size())));
-    for (const auto& ref : points) {
-        const auto* p = m_document->patch(ref.patch);
-        if (!p || ref.i < 0 || ref.j < 0 || ref.i >= p->surface.count(core::ParamDir::U) ||
-            ref.j >= p->surface.count(core::ParamDir::V))
+    for (const auto& ref : points)
+        if (!m_document->pointPosition(ref))
             return refuse(tr("Refused: control point (%1, %2) does not exist").arg(ref.i).arg(ref.j),
                           "point");
-    }
     for (const auto& q : to)
         if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
             return refuse(tr("Refused: control points must be finite"), "point");

@@ -13,8 +13,13 @@ MoveControlPointsCommand::MoveControlPointsCommand(Document* document,
     : m_document(document), m_points(std::move(points)), m_before(std::move(before)),
       m_after(std::move(after)), m_dragId(dragId) {
     const auto* p = m_points.empty() ? nullptr : document->patch(m_points.front().patch);
-    const QString name = p ? QString::fromStdString(p->name) : QString();
-    setText(m_points.size() == 1
+    const auto* c = m_points.empty() ? nullptr : document->curve(m_points.front().patch);
+    const QString name = QString::fromStdString(p ? p->name : c ? c->name : std::string());
+    setText(m_points.size() == 1 && c
+                ? QCoreApplication::translate("Commands", "Move point %1 of %2")
+                      .arg(m_points[0].i)
+                      .arg(name)
+            : m_points.size() == 1
                 ? QCoreApplication::translate("Commands", "Move point (%1, %2) of %3")
                       .arg(m_points[0].i)
                       .arg(m_points[0].j)

@@ -27,11 +27,10 @@ core::Status Editor::transformPoints(const std::vector<ControlPointRef>& points,
         return refuse(tr("Refused: the transform is not invertible (a scale of 0 flattens it)"));
     std::vector<glm::dvec3> from, to;
     for (const ControlPointRef& ref : points) {
-        const auto* p = m_document->patch(ref.patch);
-        if (!p || ref.i < 0 || ref.j < 0 || ref.i >= p->surface.count(core::ParamDir::U) ||
-            ref.j >= p->surface.count(core::ParamDir::V))
+        const auto q = m_document->pointPosition(ref);
+        if (!q)
             return refuse(tr("Refused: a selected control point no longer exists"));
-        from.push_back(p->surface.point(ref.i, ref.j));
+        from.push_back(*q);
         to.push_back(modeling::apply(m, from.back()));
     }
     auto* command = new MoveControlPointsCommand(m_document, points, from, to);

@@ -30,7 +30,7 @@ std::optional<glm::dvec2> projectToWindow(const core::Camera& camera, const glm:
 namespace {
 
 // Calls f(ref, windowPosition, worldPosition) for every control point of the visible patches
-// that lies in front of the eye.
+// and curves that lies in front of the eye.
 template <class F>
 void forEachVisiblePoint(const Document& document, const core::Camera& camera, int width,
                          int height, F&& f) {
@@ -42,6 +42,14 @@ void forEachVisiblePoint(const Document& document, const core::Camera& camera, i
             for (int i = 0; i < s.count(core::ParamDir::U); ++i)
                 if (const auto w = projectToWindow(camera, s.point(i, j), width, height))
                     f(ControlPointRef{patch.id, i, j}, *w, s.point(i, j));
+    }
+    for (const auto& c : document.scene().curves) {
+        if (!document.isVisible(c.id))
+            continue;
+        const auto& points = c.curve.points();
+        for (size_t i = 0; i < points.size(); ++i)
+            if (const auto w = projectToWindow(camera, points[i], width, height))
+                f(ControlPointRef{c.id, int(i), 0}, *w, points[i]);
     }
 }
 

@@ -124,6 +124,8 @@ expect_in "curves kept, patch added" "$tmp/out" "1 patch(es), 0 mesh(es), 3 curv
 check "make loft to OBJ" 0 "$cli" make loft --from "$tmp/curves.s3d" --curves 1,2 -o "$tmp/loft.obj"
 check "make without curves" 2 "$cli" make revolve --curve 0 -o "$tmp/x.s3d"
 check "make with a missing curve" 1 "$cli" make extrude --from "$tmp/curves.s3d" --curve 7 --vector 0,0,1 -o "$tmp/x.s3d"
+check "make sweep" 0 "$cli" make sweep --from "$tmp/curves.s3d" --curves 2,0 --sections 9 -o "$tmp/sweep.s3d"
+expect_in "sweep reports its deviation" "$tmp/out" "sweep: 9 sections, largest deviation from the ideal sweep"
 check "make an unknown kind" 2 "$cli" make teapot -o "$tmp/x.s3d"
 check "make a torus inside out" 1 "$cli" make torus --major 1 --minor 2 -o "$tmp/x.s3d"
 expect_in "torus refusal says why" "$tmp/err" "major radius must exceed its minor radius"

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <functional>
 
 namespace {
@@ -157,4 +158,41 @@ TEST(SurfaceTools, ACoonsPatchReproducesItsFourBoundaries) {
     }
     const core::NurbsCurve arc = modeling::circleArc({2, 0, 0}, {-1, 0, 0}, {0, 0, 1}, 2, 0, kPi);
     EXPECT_THROW(modeling::coons(arc, top, left, right), core::Error);
+}
+
+TEST(SurfaceTools, SweepAlongALineIsExactAndAlongAnArcConvergesToTheTorus) {
+    using modeling::circleArc;
+    // A circle along a straight rail: the cylinder, exactly, and a deviation of rounding.
+    const auto tube = modeling::sweep(circleArc({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0.5, 0, 2 * kPi),
+                                      modeling::lineSegment({0, 0, 0}, {0, 0, 4}));
+    EXPECT_LT(tube.maxDeviation, 1e-12);
+    sample(tube.surface, [](glm::dvec3 p, glm::dvec3) {
+        EXPECT_NEAR(std::hypot(p.x, p.y), 0.5, 1e-12);
+        EXPECT_GE(p.z, -1e-12);
+        EXPECT_LE(p.z, 4 + 1e-12);
+    });
+    // Along a quarter circle of radius 5: the ideal is a piece of the torus (5, 0.5); the loft
+    // approaches it as sections are added, and never strays further than it says.
+    const auto rail = circleArc({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 5, 0, kPi / 2);
+    const auto profile = circleArc({5, 0, 0}, {1, 0, 0}, {0, 0, 1}, 0.5, 0, 2 * kPi);
+    double previous = 1e9;
+    for (int sections : {5, 9, 17, 33}) {
+        const auto s = modeling::sweep(profile, rail, sections);
+        EXPECT_EQ(s.sections, sections);
+        EXPECT_LT(s.maxDeviation, previous);
+        previous = s.maxDeviation;
+        std::printf("SWEEP %d sections: deviation %.3g\n", sections, s.maxDeviation);
+        double worst = 0;
+        sample(s.surface, [&](glm::dvec3 p, glm::dvec3) {
+            const double ring = std::hypot(p.x, p.y) - 5;
+            worst = std::max(worst, std::abs(std::hypot(ring, p.z) - 0.5));
+        });
+        EXPECT_LE(worst, s.maxDeviation + 1e-12) << sections << " sections";
+    }
+    EXPECT_LT(previous, 1e-3);
+    // The profile keeps its size: the frame turns, it does not shear or scale.
+    const auto s = modeling::sweep(profile, rail);
+    const auto end = core::evaluate(core::EvaluatorKind::DeBoor, s.surface, 0.25, 1.0).position;
+    EXPECT_NEAR(std::hypot(std::hypot(end.x, end.y) - 5, end.z), 0.5, 1e-9);
+    EXPECT_NEAR(end.x, 0, 0.51); // at the rail's end, on the y axis
 }

@@ -1,5 +1,7 @@
 #include "patchwork/ui/Overlays.h"
 
+#include "patchwork/core/KnotVector.h"
+
 #include "patchwork/ui/DisplayMeshCache.h"
 
 #include "patchwork/core/Evaluator.h"
@@ -77,6 +79,34 @@ void addControlNet(LineList& lines, std::vector<ColoredVertex>& points,
                 addSegment(lines, s.point(i, j), s.point(i, j + 1), colour);
             addPoint(points, s.point(i, j), colour);
         }
+}
+
+void addCurve(LineList& lines, std::vector<ColoredVertex>& points, const core::NurbsCurve& curve,
+              bool controlPolygon, bool selected) {
+    const glm::vec3 colour = selected ? colours::kSelectedCurve : colours::kCurve;
+    const auto [t0, t1] = curve.domain();
+    std::vector<double> breaks;
+    for (const core::KnotRun& run : core::knotRuns(curve.knots()))
+        if (run.value >= t0 && run.value <= t1)
+            breaks.push_back(run.value);
+    glm::dvec3 last = curve.evaluate(t0);
+    for (size_t k = 0; k + 1 < breaks.size(); ++k)
+        for (int s = 1; s <= kIsolineSamples; ++s) {
+            const double t = s == kIsolineSamples
+                                 ? breaks[k + 1]
+                                 : breaks[k] + (breaks[k + 1] - breaks[k]) * s / kIsolineSamples;
+            const glm::dvec3 p = curve.evaluate(t);
+            addSegment(lines, last, p, colour);
+            last = p;
+        }
+    if (!controlPolygon)
+        return;
+    const glm::vec3 net = selected ? colours::kCurrentNet : colours::kNet;
+    for (size_t k = 0; k < curve.points().size(); ++k) {
+        if (k + 1 < curve.points().size())
+            addSegment(lines, curve.points()[k], curve.points()[k + 1], net);
+        addPoint(points, curve.points()[k], net);
+    }
 }
 
 void addWireframe(LineList& lines, const core::TriangleMesh& mesh) {
@@ -157,9 +187,15 @@ OverlayGeometry buildOverlays(const editor::Document& document, DisplayMeshCache
             out.boxes += pieces.size();
         }
     }
+    for (const auto& c : scene.curves)
+        if (document.isVisible(c.id))
+            addCurve(out.lines, out.points, c.curve, options.controlNet,
+                     std::find(document.selectedCurves().begin(), document.selectedCurves().end(),
+                               c.id) != document.selectedCurves().end());
     for (const auto& ref : document.selectedPoints())
-        if (const auto* p = document.patch(ref.patch); p && document.isVisible(ref.patch))
-            addPoint(out.selected, p->surface.point(ref.i, ref.j), colours::kSelectedPoint);
+        if (document.isVisible(ref.patch))
+            if (const auto q = document.pointPosition(ref))
+                addPoint(out.selected, *q, colours::kSelectedPoint);
     if (options.wireframe)
         for (const auto& [id, mesh] : cache.meshes(document))
             addWireframe(out.lines, mesh);

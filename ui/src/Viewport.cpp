@@ -74,6 +74,7 @@ Viewport::Viewport(editor::Editor* editor, std::shared_ptr<DisplayMeshCache> cac
         update();
     });
     connect(m_document, &editor::Document::materialChanged, this, qOverload<>(&Viewport::update));
+    connect(m_document, &editor::Document::curveChanged, this, qOverload<>(&Viewport::update));
     connect(m_document, &editor::Document::selectionChanged, this, qOverload<>(&Viewport::update));
     connect(m_document, &editor::Document::viewCameraChanged, this, [this] {
         if (m_kind == editor::StandardView::Perspective) {
@@ -298,9 +299,8 @@ std::optional<Gizmo> Viewport::gizmo() const {
     if (selected.empty())
         return std::nullopt;
     // One point: the gizmo sits on it exactly, so snaps put that very point on the target.
-    const auto* p = selected.size() == 1 ? m_document->patch(selected[0].patch) : nullptr;
-    const glm::dvec3 pivot = p ? p->surface.point(selected[0].i, selected[0].j)
-                               : editor::selectionBounds(*m_document).center();
+    const auto one = selected.size() == 1 ? m_document->pointPosition(selected[0]) : std::nullopt;
+    const glm::dvec3 pivot = one ? *one : editor::selectionBounds(*m_document).center();
     return gizmoFor(camera(), pivot, height());
 }
 
@@ -368,9 +368,8 @@ void Viewport::mousePressEvent(QMouseEvent* event) {
         } else if (found == selection.end()) {
             selection = {*hit};
         }
-        m_document->setSelectedPoints(selection);
-        m_document->setCurrentPatch(hit->patch);
-        m_grabbed = m_document->patch(hit->patch)->surface.point(hit->i, hit->j);
+        m_document->setSelectedPoints(selection); // makes its patch or curve the current one
+        m_grabbed = *m_document->pointPosition(*hit);
         m_mode = std::find(selection.begin(), selection.end(), *hit) != selection.end()
                      ? Mode::PendingDrag
                      : Mode::None;
@@ -526,7 +525,7 @@ void Viewport::beginDrag() {
                                                 : 0.0);
     std::vector<glm::dvec3> start;
     for (const auto& ref : m_document->selectedPoints())
-        start.push_back(m_document->patch(ref.patch)->surface.point(ref.i, ref.j));
+        start.push_back(*m_document->pointPosition(ref));
     m_drag.begin(m_document->selectedPoints(), std::move(start), m_grabbed,
                  cursorRay(m_pressPosition));
     m_dragPushed = false;
@@ -623,12 +622,13 @@ void Viewport::applyTypedDistance() {
 
 void Viewport::updateHover(const QPointF& position) {
     if (const auto hit = pointUnder(position)) {
+        const glm::dvec3 q = *m_document->pointPosition(*hit);
         const auto* p = m_document->patch(hit->patch);
-        const glm::dvec3 q = p->surface.point(hit->i, hit->j);
-        emit hoverInfo(tr("%1 · control point (%2, %3) at (%4, %5, %6)")
-                           .arg(QString::fromStdString(p->name))
-                           .arg(hit->i)
-                           .arg(hit->j)
+        const auto* c = m_document->curve(hit->patch);
+        emit hoverInfo(tr("%1 · control point %2 at (%3, %4, %5)")
+                           .arg(QString::fromStdString(p ? p->name : c->name))
+                           .arg(p ? QStringLiteral("(%1, %2)").arg(hit->i).arg(hit->j)
+                                  : QString::number(hit->i))
                            .arg(q.x, 0, 'g', 5)
                            .arg(q.y, 0, 'g', 5)
                            .arg(q.z, 0, 'g', 5));

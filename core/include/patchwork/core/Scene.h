@@ -97,7 +97,8 @@ public:
     const PatchObject* findPatch(ObjectId id) const;
     int patchIndex(ObjectId id) const; // -1 when absent
 
-    // Control-net bounds of patches (they contain the surfaces) and mesh vertices.
+    // Control-net bounds of patches and curves (they contain the surfaces and curves) and mesh
+    // vertices.
     Bounds bounds() const;
 
     // The camera the file gives, or one framing the scene.

@@ -13,10 +13,13 @@ class QAction;
 class QAbstractItemModel;
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace editor {
 
+// A control point of a patch (i, j), or of a curve in space (i; j = 0): `patch` holds the
+// object's id either way (ids are unique across patches and curves).
 struct ControlPointRef {
     core::ObjectId patch = 0;
     int i = 0, j = 0;
@@ -74,12 +77,23 @@ public:
     int patchIndex(core::ObjectId id) const { return m_scene.patchIndex(id); }
     const core::PatchObject* patch(core::ObjectId id) const { return m_scene.findPatch(id); }
 
+    const core::CurveObject* curve(core::ObjectId id) const;
+    int curveIndex(core::ObjectId id) const; // -1 when absent
+    // Where a referenced control point is now, or nullopt when it does not exist.
+    std::optional<glm::dvec3> pointPosition(const ControlPointRef& ref) const;
+
     // --- visibility (view state)
     bool isVisible(core::ObjectId id) const;
     void setVisible(core::ObjectId id, bool visible);
 
     // --- selection
     core::ObjectId currentPatch() const { return m_currentPatch; }
+    // The curve the docks show (0: none; a current curve and a current patch exclude each
+    // other), and the curves picked for a surface tool, in the order they were picked.
+    core::ObjectId currentCurve() const { return m_currentCurve; }
+    const std::vector<core::ObjectId>& selectedCurves() const { return m_selectedCurves; }
+    void setCurrentCurve(core::ObjectId id);
+    void setSelectedCurves(std::vector<core::ObjectId> curves);
     const std::vector<ControlPointRef>& selectedPoints() const { return m_selectedPoints; }
     void setCurrentPatch(core::ObjectId id);
     void setSelectedPoints(std::vector<ControlPointRef> points);
@@ -90,6 +104,7 @@ public:
 signals:
     void sceneReset();                    // everything may have changed
     void patchChanged(core::ObjectId id); // geometry of one patch
+    void curveChanged(core::ObjectId id); // geometry of one curve in space
     void materialChanged(core::ObjectId id);
     void structureChanged(); // patches added, removed, renamed, shown, hidden
     void selectionChanged();
@@ -122,6 +137,9 @@ private:
     void setPatchName(core::ObjectId id, const QString& name);
     core::ObjectId insertPatch(int index, core::PatchObject patch); // keeps patch.id if set
     core::PatchObject removePatch(core::ObjectId id);               // returns what was removed
+    void setCurve(core::ObjectId id, const core::NurbsCurve& curve);
+    core::ObjectId insertCurve(int index, core::CurveObject curve); // keeps curve.id if set
+    core::CurveObject removeCurve(core::ObjectId id);
 
     void touched() { m_snapshot.reset(); }
 
@@ -131,7 +149,8 @@ private:
     QStringList m_warnings;
     core::Camera m_camera;
     std::vector<core::ObjectId> m_hidden;
-    core::ObjectId m_currentPatch = 0;
+    core::ObjectId m_currentPatch = 0, m_currentCurve = 0;
+    std::vector<core::ObjectId> m_selectedCurves;
     std::vector<ControlPointRef> m_selectedPoints;
     mutable std::shared_ptr<const core::Scene> m_snapshot;
     core::ObjectId m_nextId = 1u << 30; // ids for inserted patches that carry none

@@ -45,4 +45,18 @@ Loft loft(const std::vector<core::NurbsCurve>& sections, int degreeV = 3);
 core::BSplineSurface coons(const core::NurbsCurve& bottom, const core::NurbsCurve& top,
                            const core::NurbsCurve& left, const core::NurbsCurve& right);
 
+// The profile swept along the rail with a frame that does not twist (rotation-minimising, by
+// double reflection: Wang, Juttler, Zheng and Liu 2008): `sections` copies of the profile, each
+// moved rigidly (so each is exactly the profile), placed along the rail and lofted. The profile
+// is taken as it lies relative to the rail's start. Not exact in general, so the result carries
+// its deviation: the largest distance, over a dense set of rail and profile parameters, between
+// the ideal swept point and the surface at the matching parameters (an upper bound of how far
+// the ideal sweep's points lie from the surface there). 0 sections: 4 per rail span, at least 5.
+struct Sweep {
+    core::BSplineSurface surface;
+    double maxDeviation = 0;
+    int sections = 0;
+};
+Sweep sweep(const core::NurbsCurve& profile, const core::NurbsCurve& rail, int sections = 0);
+
 } // namespace modeling

@@ -31,6 +31,8 @@ inline constexpr glm::vec3 kSelectedPoint{1.0f, 0.95f, 0.3f};
 inline constexpr glm::vec3 kIsoline{0.12f, 0.12f, 0.14f};
 inline constexpr glm::vec3 kGrid{0.16f, 0.17f, 0.19f};
 inline constexpr glm::vec3 kTrimCurve{0.1f, 0.85f, 0.95f};
+inline constexpr glm::vec3 kCurve{0.85f, 0.85f, 0.9f};
+inline constexpr glm::vec3 kSelectedCurve{1.0f, 0.62f, 0.15f};
 } // namespace colours
 
 inline constexpr int kIsolineSamples = 64; // segments per knot isoline
@@ -57,6 +59,9 @@ void addKnotIsolines(LineList& lines, const core::BSplineSurface& surface);
 void addControlNet(LineList& lines, std::vector<ColoredVertex>& points,
                    const core::BSplineSurface& surface, const glm::vec3& colour);
 void addWireframe(LineList& lines, const core::TriangleMesh& mesh);
+// A curve in space, kIsolineSamples segments per knot span, and its control polygon and points.
+void addCurve(LineList& lines, std::vector<ColoredVertex>& points, const core::NurbsCurve& curve,
+              bool controlPolygon, bool selected);
 // The patch's trim curves on the surface, kIsolineSamples segments per knot span.
 void addTrimCurves(LineList& lines, const core::PatchObject& patch, const glm::vec3& colour);
 // The twelve edges of each piece's box, coloured by depth (green shallow, red deep).
