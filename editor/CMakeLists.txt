@@ -10,6 +10,7 @@ patchwork_add_library(editor
     src/MoveControlPointsCommand.cpp
     src/PatchEditCommand.cpp
     src/PatchOperations.cpp
+    src/CurveEdits.cpp
     src/Picking.cpp
     src/Recovery.cpp
     src/SetSurfaceCommand.cpp

@@ -23,6 +23,7 @@ patchwork_add_library(ui
     src/Viewport.cpp
     src/ViewportRenderer.cpp
     src/ViewportHoleTool.cpp
+    src/ViewportCurveTool.cpp
     src/ViewLayout.cpp
     src/TransformDialog.cpp
     src/PrimitiveDialog.cpp

@@ -68,17 +68,21 @@ void Editor::cancelDrag(int dragId) {
 }
 
 core::Status Editor::setControlPoint(const ControlPointRef& point, const glm::dvec3& position) {
-    const auto found = requirePatch(point.patch, tr("Select a patch first"));
-    if (!found)
-        return found.error();
-    const core::PatchObject* p = *found;
-    const glm::dvec3 before = p->surface.point(point.i, point.j);
+    const auto at = m_document->pointPosition(point); // a patch's or a curve's
+    if (!at)
+        return refuse(tr("Select a patch or curve first"), kPatchField);
+    const glm::dvec3 before = *at;
     if (before == position)
         return {};
     return moveControlPoints({point}, {before}, {position});
 }
 
 core::Status Editor::setWeight(const ControlPointRef& point, double weight) {
+    if (const auto* c = m_document->curve(point.patch)) {
+        if (weight == c->curve.weight(size_t(std::max(0, point.i))))
+            return {};
+        return setCurveWeight(point.patch, point.i, weight);
+    }
     const auto found = requirePatch(point.patch, tr("Select a patch first"));
     if (!found)
         return found.error();

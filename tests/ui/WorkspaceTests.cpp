@@ -23,6 +23,7 @@
 #include <QSettings>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
+#include <QTableView>
 #include <QTest>
 #include <QTimer>
 
@@ -78,6 +79,7 @@ public:
 private:
     std::unique_ptr<MainWindow> m_window;
     Document* doc() { return m_window->document(); }
+    Editor* edits() { return m_window->editor(); }
 
     void openDemo(const QString& name = "two-patches.s3d") {
         QVERIFY(m_window->openFile(kScenes + "/" + name, true));
@@ -317,6 +319,78 @@ private slots:
             }
         QVERIFY(sampled <= shown);
         QVERIFY(doc()->undoText().startsWith("Rebuild"));
+    }
+
+    void curvesAreDrawnInAViewEditedInTheDocksAndMadeIntoSurfaces() {
+        openDemo();
+        ViewLayout* layout = m_window->views();
+        Viewport* top = layout->view(StandardView::Top);
+        layout->setActiveView(top);
+        const core::Camera camera = top->camera();
+        const int W = top->width(), H = top->height();
+        // Four clicks on the XY plane where these world points show; Enter makes the curve.
+        const std::vector<glm::dvec3> wanted = {{-0.5, -0.4, 0}, {0.1, 0.6, 0}, {0.7, -0.2, 0}, {1.2, 0.5, 0}};
+        action("Curve by Points")->trigger();
+        QVERIFY(top->isDrawingCurve());
+        for (const glm::dvec3& q : wanted) {
+            const glm::dvec2 w = *projectToWindow(camera, q, W, H);
+            QTest::mouseClick(top, Qt::LeftButton, {}, QPoint(int(std::lround(w.x)), int(std::lround(w.y))));
+        }
+        const int steps = doc()->historyCount();
+        QTest::keyClick(top, Qt::Key_Return);
+        QVERIFY(!top->isDrawingCurve());
+        QCOMPARE(doc()->historyCount(), steps + 1);
+        QCOMPARE(doc()->scene().curves.size(), size_t(1));
+        const core::CurveObject drawn = doc()->scene().curves[0];
+        QCOMPARE(drawn.curve.degree(), 3);
+        const double pixel = camera.orthographicHeight / H; // clicks land within a pixel
+        for (size_t k = 0; k < wanted.size(); ++k) {
+            QVERIFY(glm::length(drawn.curve.points()[k] - wanted[k]) < pixel);
+            QCOMPARE(drawn.curve.points()[k].z, 0.0); // on the plane exactly
+        }
+        QCOMPARE(doc()->currentCurve(), drawn.id);
+        // The docks show it: its control points, and its knots for an exact insertion.
+        auto* points = m_window->findChild<QTableView*>("ControlPointTable");
+        QVERIFY(points);
+        QCOMPARE(points->model()->rowCount(), 4);
+        QVERIFY(edits()->insertCurveKnot(drawn.id, 0.3).ok());
+        const core::NurbsCurve refined = doc()->curve(drawn.id)->curve;
+        QCOMPARE(points->model()->rowCount(), 5);
+        for (double t : {0.0, 0.2, 0.55, 0.9, 1.0})
+            QVERIFY(glm::length(refined.evaluate(t) - drawn.curve.evaluate(t)) < 1e-12);
+        doc()->undo();
+        // A second curve above it, and a loft through both from the Surface menu.
+        core::CurveData d = drawn.curve.data();
+        for (glm::dvec3& q : d.points)
+            q += glm::dvec3(0, 0, 1.5);
+        const auto second = edits()->addCurve(core::NurbsCurve(d), "Upper");
+        QVERIFY(second.ok());
+        doc()->setSelectedCurves({drawn.id, *second});
+        const size_t patches = doc()->scene().patches.size();
+        action("Loft")->trigger();
+        QCOMPARE(doc()->scene().patches.size(), patches + 1);
+        const core::BSplineSurface& loft = current().surface;
+        for (double t : {0.0, 0.3, 0.8, 1.0}) {
+            QVERIFY(glm::length(at(loft, t, 0) - drawn.curve.evaluate(t)) < 1e-12);
+            QVERIFY(glm::length(at(loft, t, 1) - core::NurbsCurve(d).evaluate(t)) < 1e-12);
+        }
+        // A sweep of the first along a straight rail, through its dialog.
+        const auto rail = edits()->addCurve(
+            core::NurbsCurve(core::CurveData{1, {0, 0, 1, 1}, {{-0.5, -0.4, 0}, {-0.5, -0.4, 3}}, {}}), "Rail");
+        doc()->setSelectedCurves({drawn.id, *rail});
+        answer<CurveToolDialog>("Sweep…", [](CurveToolDialog& dialog) {
+            auto p = dialog.parameters();
+            p.sections = 6;
+            dialog.setParameters(p);
+        });
+        QCOMPARE(doc()->scene().patches.size(), patches + 2);
+        QVERIFY(edits()->lastDeviation() < 1e-9); // a straight rail: an exact extrusion
+        QVERIFY(glm::length(at(current().surface, 0.4, 1) - (drawn.curve.evaluate(0.4) + glm::dvec3(0, 0, 3))) < 1e-9);
+        // The wrong number of curves is refused with the reason.
+        doc()->setSelectedCurves({drawn.id});
+        action("Coons Patch")->trigger();
+        QVERIFY(m_window->lastError().contains("four") || m_window->lastError().contains("4 curve"));
+        QCOMPARE(doc()->scene().patches.size(), patches + 2);
     }
 
     void primitivesFromTheCreateMenuAreExact() {

@@ -29,7 +29,8 @@ ControlPointDock::ControlPointDock(editor::Editor* editor, QWidget* parent)
     m_model = new ControlPointModel(editor, this);
     m_table = makeTable(m_model, this);
     m_table->setSelectionMode(QAbstractItemView::ExtendedSelection);
-    m_table->setToolTip(tr("Control points of the current patch. Edit x, y, z or w to move one."));
+    m_table->setObjectName("ControlPointTable");
+    m_table->setToolTip(tr("Control points of the current patch or curve. Edit x, y, z or w to move one."));
     setWidget(m_table);
     // Table selection -> document selection.
     connect(m_table->selectionModel(), &QItemSelectionModel::selectionChanged, this, [this] {

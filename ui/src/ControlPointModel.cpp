@@ -11,12 +11,10 @@ ControlPointModel::ControlPointModel(editor::Editor* editor, QObject* parent)
     connect(m_document, &editor::Document::selectionChanged, this, &ControlPointModel::followCurrentPatch);
     connect(m_document, &editor::Document::structureChanged, this, &ControlPointModel::followCurrentPatch);
     connect(m_document, &editor::Document::sceneReset, this, &ControlPointModel::followCurrentPatch);
-    connect(m_document, &editor::Document::patchChanged, this, [this](core::ObjectId id) {
+    auto changed = [this](core::ObjectId id) {
         if (id != m_patch)
             return;
-        const auto* p = m_document->patch(id);
-        const int rows =
-            p ? p->surface.count(core::ParamDir::U) * p->surface.count(core::ParamDir::V) : 0;
+        const int rows = rowsOf(id);
         if (rows != m_rows) { // the net changed shape (knot insertion, degree elevation)
             beginResetModel();
             m_rows = rows;
@@ -24,19 +22,29 @@ ControlPointModel::ControlPointModel(editor::Editor* editor, QObject* parent)
         } else if (rows > 0) {
             emit dataChanged(index(0, 0), index(rows - 1, ColumnCount - 1));
         }
-    });
+    };
+    connect(m_document, &editor::Document::patchChanged, this, changed);
+    connect(m_document, &editor::Document::curveChanged, this, changed);
     followCurrentPatch();
 }
 
+int ControlPointModel::rowsOf(core::ObjectId id) const {
+    if (const auto* p = m_document->patch(id))
+        return p->surface.count(core::ParamDir::U) * p->surface.count(core::ParamDir::V);
+    if (const auto* c = m_document->curve(id))
+        return int(c->curve.points().size());
+    return 0;
+}
+
 void ControlPointModel::followCurrentPatch() {
-    const core::ObjectId id = m_document->currentPatch();
-    const auto* p = m_document->patch(id);
-    const int rows =
-        p ? p->surface.count(core::ParamDir::U) * p->surface.count(core::ParamDir::V) : 0;
+    // The current patch, else the current curve.
+    const core::ObjectId id =
+        m_document->currentPatch() ? m_document->currentPatch() : m_document->currentCurve();
+    const int rows = rowsOf(id);
     if (id == m_patch && rows == m_rows)
         return;
     beginResetModel();
-    m_patch = p ? id : 0;
+    m_patch = rows > 0 ? id : 0;
     m_rows = rows;
     endResetModel();
 }
@@ -50,27 +58,31 @@ int ControlPointModel::columnCount(const QModelIndex& parent) const {
 
 editor::ControlPointRef ControlPointModel::pointAt(int row) const {
     const auto* p = m_document->patch(m_patch);
-    const int nu = p ? p->surface.count(core::ParamDir::U) : 1;
+    const int nu = p ? p->surface.count(core::ParamDir::U) : std::max(1, m_rows);
     return {m_patch, row % nu, row / nu};
 }
 
 int ControlPointModel::rowOf(const editor::ControlPointRef& ref) const {
-    const auto* p = m_document->patch(m_patch);
-    if (!p || ref.patch != m_patch)
+    if (ref.patch != m_patch || m_patch == 0)
         return -1;
-    return ref.i + ref.j * p->surface.count(core::ParamDir::U);
+    const auto* p = m_document->patch(m_patch);
+    return ref.i + ref.j * (p ? p->surface.count(core::ParamDir::U) : 0);
 }
 
 QVariant ControlPointModel::data(const QModelIndex& index, int role) const {
-    const auto* p = m_document->patch(m_patch);
-    if (!p || !index.isValid())
+    if (m_patch == 0 || !index.isValid())
         return {};
     const editor::ControlPointRef ref = pointAt(index.row());
+    const auto at = m_document->pointPosition(ref);
+    if (!at)
+        return {};
     if (role == Qt::TextAlignmentRole)
         return int(Qt::AlignRight | Qt::AlignVCenter);
     if (role != Qt::DisplayRole && role != Qt::EditRole)
         return {};
-    const glm::dvec3& q = p->surface.point(ref.i, ref.j);
+    const auto* p = m_document->patch(m_patch);
+    const auto* c = m_document->curve(m_patch);
+    const glm::dvec3& q = *at;
     const bool edit = role == Qt::EditRole; // full precision for editing, short for reading
     auto number = [&](double v) -> QVariant {
         return edit ? QString::number(v, 'g', 17) : QString::number(v, 'g', 6);
@@ -79,7 +91,7 @@ QVariant ControlPointModel::data(const QModelIndex& index, int role) const {
     case I:
         return ref.i;
     case J:
-        return ref.j;
+        return p ? QVariant(ref.j) : QVariant(QStringLiteral("–")); // a curve has one index
     case X:
         return number(q.x);
     case Y:
@@ -87,7 +99,7 @@ QVariant ControlPointModel::data(const QModelIndex& index, int role) const {
     case Z:
         return number(q.z);
     case W:
-        return number(p->surface.weight(ref.i, ref.j));
+        return number(p ? p->surface.weight(ref.i, ref.j) : c->curve.weight(size_t(ref.i)));
     }
     return {};
 }
@@ -109,8 +121,7 @@ Qt::ItemFlags ControlPointModel::flags(const QModelIndex& index) const {
 }
 
 bool ControlPointModel::setData(const QModelIndex& index, const QVariant& value, int role) {
-    const auto* p = m_document->patch(m_patch);
-    if (!p || role != Qt::EditRole || index.column() < X)
+    if (m_patch == 0 || role != Qt::EditRole || index.column() < X)
         return false;
     bool ok = false;
     const double v = value.toString().trimmed().toDouble(&ok);
@@ -131,7 +142,7 @@ bool ControlPointModel::setData(const QModelIndex& index, const QVariant& value,
         }
         return m_editor->setWeight(ref, v).ok();
     }
-    glm::dvec3 q = p->surface.point(ref.i, ref.j);
+    glm::dvec3 q = *m_document->pointPosition(ref);
     q[index.column() - X] = v;
     return m_editor->setControlPoint(ref, q).ok();
 }

@@ -72,11 +72,14 @@ KnotDock::KnotDock(editor::Editor* editor, QWidget* parent)
     setWidget(body);
     auto suggest = [this] { // propose the middle of the widest span
         const auto* p = m_document->patch(m_document->currentPatch());
-        if (!p)
+        const auto* c = p ? nullptr : m_document->curve(m_document->currentCurve());
+        if (!p && !c)
             return;
         for (core::ParamDir dir : {core::ParamDir::U, core::ParamDir::V}) {
-            const auto& k = p->surface.knots(dir);
-            const auto [lo, hi] = p->surface.domain(dir);
+            if (c && dir == core::ParamDir::V)
+                continue; // a curve has one knot vector, in the u table
+            const auto& k = p ? p->surface.knots(dir) : c->curve.knots();
+            const auto [lo, hi] = p ? p->surface.domain(dir) : c->curve.domain();
             double best = 0.5 * (lo + hi), width = 0;
             for (size_t i = 0; i + 1 < k.size(); ++i)
                 if (k[i] >= lo && k[i + 1] <= hi && k[i + 1] - k[i] > width) {
@@ -88,10 +91,15 @@ KnotDock::KnotDock(editor::Editor* editor, QWidget* parent)
     };
     connect(m_document, &editor::Document::selectionChanged, this, suggest);
     connect(m_document, &editor::Document::patchChanged, this, suggest);
+    connect(m_document, &editor::Document::curveChanged, this, suggest);
     connect(m_document, &editor::Document::sceneReset, this, suggest);
 }
 
 void KnotDock::insertKnot(core::ParamDir dir, double value) {
+    if (!m_document->currentPatch() && m_document->currentCurve() && dir == core::ParamDir::U) {
+        (void)m_editor->insertCurveKnot(m_document->currentCurve(), value);
+        return;
+    }
     (void)m_editor->insertKnot(m_document->currentPatch(), dir, value);
 }
 

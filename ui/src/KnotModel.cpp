@@ -11,17 +11,21 @@ KnotModel::KnotModel(editor::Editor* editor, core::ParamDir direction, QObject* 
     connect(m_document, &editor::Document::selectionChanged, this, &KnotModel::refresh);
     connect(m_document, &editor::Document::structureChanged, this, &KnotModel::refresh);
     connect(m_document, &editor::Document::sceneReset, this, &KnotModel::refresh);
-    connect(m_document, &editor::Document::patchChanged, this, [this](core::ObjectId id) {
+    auto changed = [this](core::ObjectId id) {
         if (id == m_patch)
             refresh();
-    });
+    };
+    connect(m_document, &editor::Document::patchChanged, this, changed);
+    connect(m_document, &editor::Document::curveChanged, this, changed);
     refresh();
 }
 
 void KnotModel::refresh() {
+    // The current patch's knots in this direction; a current curve's in the u table only.
     const auto* p = m_document->patch(m_document->currentPatch());
-    std::vector<double> knots = p ? p->surface.knots(m_dir) : std::vector<double>{};
-    const core::ObjectId id = p ? p->id : 0;
+    const auto* c = p || m_dir != core::ParamDir::U ? nullptr : m_document->curve(m_document->currentCurve());
+    std::vector<double> knots = p ? p->surface.knots(m_dir) : c ? c->curve.knots() : std::vector<double>{};
+    const core::ObjectId id = p ? p->id : c ? c->id : 0;
     if (id == m_patch && knots == m_knots)
         return;
     beginResetModel();
@@ -79,7 +83,8 @@ Qt::ItemFlags KnotModel::flags(const QModelIndex& index) const {
 
 bool KnotModel::setData(const QModelIndex& index, const QVariant& value, int role) {
     const auto* p = m_document->patch(m_patch);
-    if (!p || role != Qt::EditRole || index.column() != Value)
+    const auto* c = m_document->curve(m_patch);
+    if ((!p && !c) || role != Qt::EditRole || index.column() != Value)
         return false;
     const QString axis = QChar(core::name(m_dir));
     bool ok = false;
@@ -90,6 +95,8 @@ bool KnotModel::setData(const QModelIndex& index, const QVariant& value, int rol
                                .arg(index.row()));
         return false;
     }
+    if (c)
+        return m_editor->setCurveKnot(m_patch, index.row(), t).ok();
     return m_editor->setKnot(m_patch, m_dir, index.row(), t).ok();
 }
 

@@ -86,10 +86,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     });
     auto updateSelection = [this] {
         const auto* p = m_document->patch(m_document->currentPatch());
+        const auto* c = p ? nullptr : m_document->curve(m_document->currentCurve());
         const size_t n = m_document->selectedPoints().size();
-        m_selectionLabel->setText(p ? tr("%1 · %n point(s) selected", nullptr, int(n))
-                                          .arg(QString::fromStdString(p->name))
-                                    : tr("nothing selected"));
+        m_selectionLabel->setText(p || c ? tr("%1 · %n point(s) selected", nullptr, int(n))
+                                               .arg(QString::fromStdString(p ? p->name : c->name))
+                                         : tr("nothing selected"));
     };
     connect(m_document, &editor::Document::selectionChanged, this, updateSelection);
     connect(m_document, &editor::Document::structureChanged, this, updateSelection);
@@ -162,7 +163,7 @@ void MainWindow::createActions() {
     edit->addAction(undo);
     edit->addAction(redo);
     edit->addSeparator();
-    add(edit, tr("&Delete Patch"), QKeySequence::Delete, tr("Delete the selected patch"),
+    add(edit, tr("&Delete"), QKeySequence::Delete, tr("Delete the current patch or curve"),
         &MainWindow::deleteSelection);
     add(edit, tr("Select All Points"), QKeySequence::SelectAll,
         tr("Select every control point of the current patch"), [this] {
@@ -350,7 +351,10 @@ void MainWindow::newPatch() {
 }
 
 void MainWindow::deleteSelection() {
-    (void)m_editor->removePatch(m_document->currentPatch());
+    if (!m_document->currentPatch() && m_document->currentCurve())
+        (void)m_editor->removeCurve(m_document->currentCurve());
+    else
+        (void)m_editor->removePatch(m_document->currentPatch());
 }
 
 bool MainWindow::openFile(const QString& path, bool quiet) {

@@ -14,6 +14,8 @@
 #include <QAction>
 #include <QInputDialog>
 #include <QMenu>
+
+#include <tuple>
 #include <QSettings>
 
 #include <glm/geometric.hpp>
@@ -64,6 +66,9 @@ void ModelingController::populate(QMenu* edit, QMenu* create, QMenu* surface) {
          tr("Dragged points land on control points and patch corners under the cursor"),
          &Viewport::setSnapToPoints);
 
+    add(create, tr("&Curve by Points"), QKeySequence(Qt::Key_C),
+        tr("Click control points on the active view's construction plane; Enter makes the curve"),
+        [this] { m_views->activeView()->setDrawCurve(true); });
     using Kind = PrimitiveDialog::Kind;
     create->addSeparator();
     for (auto [kind, text] : {std::pair(Kind::Plane, tr("P&lane…")), std::pair(Kind::Sphere, tr("&Sphere…")),
@@ -72,6 +77,17 @@ void ModelingController::populate(QMenu* edit, QMenu* create, QMenu* surface) {
         add(create, text, {}, tr("An exact rational NURBS primitive, sized and placed in a dialog"),
             [this, kind = kind] { createPrimitive(kind); });
 
+    using Tool = editor::Editor::SurfaceTool;
+    QMenu* fromCurves = surface->addMenu(tr("From &Curves"));
+    for (auto [tool, text, tip] :
+         {std::tuple(Tool::Extrude, tr("&Extrude…"), tr("The picked curve moved along a vector")),
+          std::tuple(Tool::Revolve, tr("&Revolve…"), tr("The picked curve turned about an axis (exact)")),
+          std::tuple(Tool::Ruled, tr("R&uled"), tr("Straight lines between two picked curves")),
+          std::tuple(Tool::Loft, tr("&Loft"), tr("A surface through the picked curves, in the order picked")),
+          std::tuple(Tool::Coons, tr("&Coons Patch"), tr("From four picked boundaries: bottom, top, left, right")),
+          std::tuple(Tool::Sweep, tr("&Sweep…"), tr("The first picked curve swept along the second"))})
+        add(fromCurves, text, {}, tip, [this, tool = tool] { surfaceFromCurves(tool); });
+    surface->addSeparator();
     add(surface, tr("&Split…"), {}, tr("Cut the current patch in two at a parameter (exact)"),
         &ModelingController::split);
     add(surface, tr("&Join with Neighbour"), QKeySequence(Qt::CTRL | Qt::Key_J),
@@ -90,6 +106,24 @@ void ModelingController::populate(QMenu* edit, QMenu* create, QMenu* surface) {
     add(surface, tr("Re&build…"), {},
         tr("Fit a surface of chosen degrees and point counts, the deviation shown first"),
         &ModelingController::rebuild);
+}
+
+void ModelingController::surfaceFromCurves(editor::Editor::SurfaceTool tool) {
+    using Tool = editor::Editor::SurfaceTool;
+    editor::Editor::SurfaceToolParameters parameters;
+    if (tool == Tool::Revolve) // about the active view's target, along its up direction
+        parameters.axisPoint = m_views->activeView()->camera().target;
+    if (tool == Tool::Extrude || tool == Tool::Revolve || tool == Tool::Sweep) {
+        CurveToolDialog dialog(tool, m_window);
+        dialog.setParameters(parameters);
+        if (dialog.exec() != QDialog::Accepted)
+            return;
+        parameters = dialog.parameters();
+    }
+    const auto made = m_editor->addSurfaceFromCurves(tool, m_document->selectedCurves(), parameters);
+    if (made && tool == Tool::Sweep)
+        emit message(tr("Swept: at most %1 from the ideal sweep").arg(m_editor->lastDeviation(), 0, 'g', 3),
+                     8000);
 }
 
 void ModelingController::createPrimitive(PrimitiveDialog::Kind kind) {

@@ -9,6 +9,7 @@
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
 #include <QSpinBox>
@@ -78,6 +79,88 @@ RefineDialog::RefineDialog(QWidget* parent) : QDialog(parent) {
 
 int RefineDialog::divisions(core::ParamDir dir) const {
     return m_divisions[core::index(dir)]->value();
+}
+
+namespace {
+QWidget* tripleRow(QWidget* parent, std::array<QDoubleSpinBox*, 3>& boxes, glm::dvec3 value) {
+    auto* row = new QWidget(parent);
+    auto* layout = new QHBoxLayout(row);
+    layout->setContentsMargins(0, 0, 0, 0);
+    for (int k = 0; k < 3; ++k) {
+        boxes[size_t(k)] = new QDoubleSpinBox(row);
+        boxes[size_t(k)]->setRange(-1e9, 1e9);
+        boxes[size_t(k)]->setDecimals(6);
+        boxes[size_t(k)]->setValue(value[k]);
+        boxes[size_t(k)]->setPrefix(QStringLiteral("%1 ").arg(QChar("XYZ"[k])));
+        layout->addWidget(boxes[size_t(k)]);
+    }
+    return row;
+}
+glm::dvec3 read(const std::array<QDoubleSpinBox*, 3>& b) {
+    return b[0] ? glm::dvec3(b[0]->value(), b[1]->value(), b[2]->value()) : glm::dvec3(0.0);
+}
+} // namespace
+
+CurveToolDialog::CurveToolDialog(editor::Editor::SurfaceTool tool, QWidget* parent) : QDialog(parent) {
+    using Tool = editor::Editor::SurfaceTool;
+    const editor::Editor::SurfaceToolParameters defaults;
+    auto* form = new QFormLayout(this);
+    switch (tool) {
+    case Tool::Extrude:
+        setWindowTitle(tr("Extrude Curve"));
+        form->addRow(tr("Along"), tripleRow(this, m_vector, defaults.vector));
+        break;
+    case Tool::Revolve:
+        setWindowTitle(tr("Revolve Curve"));
+        form->addRow(tr("Axis through"), tripleRow(this, m_point, defaults.axisPoint));
+        form->addRow(tr("Axis direction"), tripleRow(this, m_axis, defaults.axis));
+        m_degrees = new QDoubleSpinBox(this);
+        m_degrees->setRange(0.001, 360);
+        m_degrees->setValue(defaults.degrees);
+        m_degrees->setSuffix(tr(" degrees"));
+        form->addRow(tr("Angle"), m_degrees);
+        form->addRow(new QLabel(tr("Exact: rational circle arcs (a line makes a cone)."), this));
+        break;
+    default:
+        setWindowTitle(tr("Sweep Curve"));
+        m_sections = new QSpinBox(this);
+        m_sections->setRange(0, 1000);
+        m_sections->setSpecialValueText(tr("automatic (4 per rail span)"));
+        form->addRow(tr("Sections"), m_sections);
+        form->addRow(new QLabel(tr("The first picked curve is the profile, the second the rail.\n"
+                                   "Not exact in general: the deviation is reported."),
+                                this));
+        break;
+    }
+    okCancel(this, form);
+}
+
+void CurveToolDialog::setParameters(const editor::Editor::SurfaceToolParameters& p) {
+    auto write = [](std::array<QDoubleSpinBox*, 3>& b, glm::dvec3 v) {
+        if (b[0])
+            for (int k = 0; k < 3; ++k)
+                b[size_t(k)]->setValue(v[k]);
+    };
+    write(m_vector, p.vector);
+    write(m_point, p.axisPoint);
+    write(m_axis, p.axis);
+    if (m_degrees)
+        m_degrees->setValue(p.degrees);
+    if (m_sections)
+        m_sections->setValue(p.sections);
+}
+
+editor::Editor::SurfaceToolParameters CurveToolDialog::parameters() const {
+    editor::Editor::SurfaceToolParameters p;
+    if (m_vector[0])
+        p.vector = read(m_vector);
+    if (m_point[0])
+        p.axisPoint = read(m_point), p.axis = read(m_axis);
+    if (m_degrees)
+        p.degrees = m_degrees->value();
+    if (m_sections)
+        p.sections = m_sections->value();
+    return p;
 }
 
 RebuildDialog::RebuildDialog(const core::BSplineSurface& surface, QWidget* parent)

@@ -101,6 +101,7 @@ PropertiesDock::PropertiesDock(editor::Editor* editor, QWidget* parent)
     });
     connect(m_document, &editor::Document::selectionChanged, this, &PropertiesDock::refresh);
     connect(m_document, &editor::Document::patchChanged, this, &PropertiesDock::refresh);
+    connect(m_document, &editor::Document::curveChanged, this, &PropertiesDock::refresh);
     connect(m_document, &editor::Document::materialChanged, this, &PropertiesDock::refresh);
     connect(m_document, &editor::Document::structureChanged, this, &PropertiesDock::refresh);
     connect(m_document, &editor::Document::sceneReset, this, &PropertiesDock::refresh);
@@ -127,9 +128,27 @@ void PropertiesDock::refresh() {
         paintSwatch(m_specular, p->material.specular);
         m_exponent->setValue(p->material.phongExponent);
         m_reflectance->setValue(p->material.reflectance);
+    } else if (const auto* c = m_document->curve(m_document->currentCurve())) {
+        // A curve in space: its degree can be raised (exactly, from the u row); no material.
+        widget()->setEnabled(true);
+        m_summary->setText(tr("<b>%1</b><br>curve, %2 control points%3")
+                               .arg(QString::fromStdString(c->name).toHtmlEscaped())
+                               .arg(c->curve.points().size())
+                               .arg(c->curve.isRational() ? tr(", rational") : QString()));
+        m_degree[0]->setText(QString::number(c->curve.degree()));
+        m_degree[1]->setText(QStringLiteral("–"));
+        m_raise[0]->setEnabled(c->curve.degree() < core::kMaxDegree);
+        m_raise[1]->setEnabled(false);
+        for (QWidget* w : std::initializer_list<QWidget*>{m_newDegree[0], m_newDegree[1], m_diffuse,
+                                                          m_specular, m_exponent, m_reflectance})
+            w->setEnabled(false);
     } else {
         m_summary->setText(tr("No patch selected"));
     }
+    if (p)
+        for (QWidget* w : std::initializer_list<QWidget*>{m_newDegree[0], m_newDegree[1], m_diffuse,
+                                                          m_specular, m_exponent, m_reflectance})
+            w->setEnabled(true);
     m_updating = false;
 }
 
@@ -144,6 +163,10 @@ void PropertiesDock::editMaterial(const QString& what,
 }
 
 void PropertiesDock::raiseDegree(core::ParamDir dir) {
+    if (!m_document->currentPatch() && m_document->currentCurve()) {
+        (void)m_editor->raiseCurveDegree(m_document->currentCurve());
+        return;
+    }
     (void)m_editor->raiseDegree(m_document->currentPatch(), dir);
 }
 

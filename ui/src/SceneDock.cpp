@@ -22,9 +22,10 @@
 namespace ui {
 
 namespace {
-// Items of the scene list carry the object id and whether it is a patch.
+// Items of the scene list carry the object id, whether it is a patch, and whether a curve.
 constexpr int kIdRole = Qt::UserRole;
 constexpr int kIsPatchRole = Qt::UserRole + 1;
+constexpr int kIsCurveRole = Qt::UserRole + 2;
 } // namespace
 
 
@@ -35,7 +36,9 @@ SceneDock::SceneDock(editor::Editor* editor, QWidget* parent)
     auto* layout = new QVBoxLayout(body);
     layout->setContentsMargins(2, 2, 2, 2);
     m_list = new QListWidget(body);
-    m_list->setToolTip(tr("Patches and meshes. Check to show, double-click to rename."));
+    m_list->setToolTip(tr("Patches, meshes and curves. Check to show, double-click to rename; "
+                          "Ctrl-click picks several curves for a surface tool, in order."));
+    m_list->setSelectionMode(QAbstractItemView::ExtendedSelection);
     layout->addWidget(m_list);
     auto* buttons = new QHBoxLayout;
     auto* add = new QPushButton(tr("New…"), body);
@@ -55,7 +58,10 @@ SceneDock::SceneDock(editor::Editor* editor, QWidget* parent)
         (void)m_editor->duplicatePatch(m_document->currentPatch());
     });
     connect(remove, &QPushButton::clicked, this, [this] {
-        (void)m_editor->removePatch(m_document->currentPatch());
+        if (!m_document->currentPatch() && m_document->currentCurve())
+            (void)m_editor->removeCurve(m_document->currentCurve());
+        else
+            (void)m_editor->removePatch(m_document->currentPatch());
     });
     connect(m_list, &QListWidget::itemChanged, this, [this](QListWidgetItem* item) {
         if (m_updating)
@@ -74,6 +80,24 @@ SceneDock::SceneDock(editor::Editor* editor, QWidget* parent)
         if (m_updating || !item || !item->data(kIsPatchRole).toBool())
             return;
         m_document->setCurrentPatch(item->data(kIdRole).value<core::ObjectId>());
+    });
+    // Curves picked in the list, in the order they were picked (loft and Coons care).
+    connect(m_list, &QListWidget::itemSelectionChanged, this, [this] {
+        if (m_updating)
+            return;
+        std::vector<core::ObjectId> picked = m_document->selectedCurves();
+        std::vector<core::ObjectId> now;
+        for (QListWidgetItem* item : m_list->selectedItems())
+            if (item->data(kIsCurveRole).toBool())
+                now.push_back(item->data(kIdRole).value<core::ObjectId>());
+        std::erase_if(picked, [&](core::ObjectId id) {
+            return std::find(now.begin(), now.end(), id) == now.end();
+        });
+        for (core::ObjectId id : now)
+            if (std::find(picked.begin(), picked.end(), id) == picked.end())
+                picked.push_back(id);
+        if (!picked.empty())
+            m_document->setSelectedCurves(picked);
     });
     connect(m_document, &editor::Document::structureChanged, this, &SceneDock::rebuild);
     connect(m_document, &editor::Document::sceneReset, this, &SceneDock::rebuild);
@@ -105,6 +129,18 @@ void SceneDock::rebuild() {
         item->setForeground(QColor(150, 150, 160));
         item->setToolTip(tr("Mesh, %n face(s)", nullptr, int(m.mesh.faceSizes.size())));
     }
+    for (const auto& c : m_document->scene().curves) {
+        auto* item = new QListWidgetItem(QString::fromStdString(c.name), m_list);
+        item->setData(kIdRole, QVariant::fromValue(c.id));
+        item->setData(kIsPatchRole, false);
+        item->setData(kIsCurveRole, true);
+        item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+        item->setCheckState(m_document->isVisible(c.id) ? Qt::Checked : Qt::Unchecked);
+        item->setForeground(QColor(200, 200, 230));
+        item->setToolTip(tr("Curve, degree %1, %2 control points")
+                             .arg(c.curve.degree())
+                             .arg(c.curve.points().size()));
+    }
     m_updating = false;
     syncSelection();
 }
@@ -113,9 +149,16 @@ void SceneDock::syncSelection() {
     m_updating = true;
     for (int r = 0; r < m_list->count(); ++r) {
         auto* item = m_list->item(r);
-        if (item->data(kIsPatchRole).toBool() &&
-            item->data(kIdRole).value<core::ObjectId>() == m_document->currentPatch())
-            m_list->setCurrentItem(item);
+        const auto id = item->data(kIdRole).value<core::ObjectId>();
+        if (item->data(kIsPatchRole).toBool()) {
+            if (id == m_document->currentPatch())
+                m_list->setCurrentItem(item);
+            item->setSelected(id == m_document->currentPatch());
+        }
+        if (item->data(kIsCurveRole).toBool()) {
+            const auto& picked = m_document->selectedCurves();
+            item->setSelected(std::find(picked.begin(), picked.end(), id) != picked.end());
+        }
     }
     m_updating = false;
 }

@@ -267,6 +267,20 @@ void Viewport::paintGL() {
         addGizmo(handles, *g, camera, m_mode == Mode::Drag && m_gizmoDrag
                                           ? m_drag.axis() - 'x'
                                           : m_gizmoHover);
+    if (m_drawCurve) { // the points so far, the curve they make, and where the next one goes
+        std::vector<glm::dvec3> preview = m_curvePoints;
+        if (m_curveCursor)
+            preview.push_back(*m_curveCursor);
+        for (size_t k = 0; k + 1 < preview.size(); ++k)
+            addSegment(handles, preview[k], preview[k + 1], colours::kNet);
+        if (const auto c = curvePreview()) {
+            std::vector<ColoredVertex> unused;
+            addCurve(handles, unused, *c, false, true);
+        }
+        const double size = 3.0 * camera.worldPerPixel(glm::length(camera.target - camera.eye), height());
+        for (const glm::dvec3& q : m_curvePoints)
+            addSnapCue(handles, q, camera, size);
+    }
     if (m_snapCue && m_mode == Mode::Drag)
         addSnapCue(handles, *m_snapCue, camera,
                    4.0 * camera.worldPerPixel(glm::dot(*m_snapCue - camera.eye, camera.forward()),
@@ -346,6 +360,10 @@ void Viewport::mousePressEvent(QMouseEvent* event) {
             m_mode = Mode::DrawHole;
         return;
     }
+    if (m_drawCurve) {
+        addCurvePoint(event->position());
+        return;
+    }
     if (const auto g = gizmo()) { // an arrow: drag the selection along its axis
         const int axis = pickGizmoAxis(*g, camera(), {event->position().x(), event->position().y()},
                                        width(), height());
@@ -416,6 +434,11 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
         dragHole(p);
         return;
     case Mode::None: {
+        if (m_drawCurve) {
+            m_curveCursor = onConstructionPlane(p);
+            update();
+            return;
+        }
         const auto g = gizmo();
         const int hover = g ? pickGizmoAxis(*g, camera(), {p.x(), p.y()}, width(), height()) : -1;
         if (hover != m_gizmoHover)
@@ -479,6 +502,8 @@ char axisOfKey(int key) {
 
 void Viewport::keyPressEvent(QKeyEvent* event) {
     if (m_mode == Mode::Drag && typeDistance(event))
+        return;
+    if (m_drawCurve && curveToolKey(event))
         return;
     if (event->isAutoRepeat())
         return QOpenGLWidget::keyPressEvent(event);

@@ -8,6 +8,8 @@
 
 #include <QObject>
 
+#include <functional>
+
 #include <glm/mat4x4.hpp>
 
 namespace editor {
@@ -80,6 +82,29 @@ public:
     core::Result<double> rebuildPatch(core::ObjectId patch, int degreeU, int degreeV, int countU,
                                       int countV);
 
+    // --- curves in space (s3d N blocks): the surface tools' input
+    core::Result<core::ObjectId> addCurve(const core::NurbsCurve& curve, const QString& name);
+    core::Status removeCurve(core::ObjectId curve);
+    core::Status insertCurveKnot(core::ObjectId curve, double t); // exact
+    core::Status raiseCurveDegree(core::ObjectId curve);          // exact
+    core::Status setCurveWeight(core::ObjectId curve, int index, double weight);
+    core::Status setCurveKnot(core::ObjectId curve, int index, double value);
+
+    // A new patch from curves (in the order given): extrude and revolve take one, ruled two,
+    // loft two or more, Coons four (bottom, top, left, right), sweep two (profile, rail; not
+    // exact: lastDeviation() then says how far it strays from the ideal sweep).
+    enum class SurfaceTool { Extrude, Revolve, Ruled, Loft, Coons, Sweep };
+    struct SurfaceToolParameters {
+        glm::dvec3 vector{0, 0, 1};                   // extrude
+        glm::dvec3 axisPoint{0.0}, axis{0, 0, 1};     // revolve
+        double degrees = 360;                         // revolve
+        int sections = 0;                             // sweep (0: its default)
+    };
+    core::Result<core::ObjectId> addSurfaceFromCurves(SurfaceTool tool,
+                                                      const std::vector<core::ObjectId>& curves,
+                                                      const SurfaceToolParameters& parameters);
+    double lastDeviation() const { return m_lastDeviation; }
+
     // --- history
     void undo();
     void redo();
@@ -94,7 +119,12 @@ private:
     static QString trimProblem(const std::vector<core::TrimLoop>& loops,
                                const core::BSplineSurface& surface);
 
+    core::Status replaceCurve(core::ObjectId curve,
+                              const std::function<core::NurbsCurve(const core::NurbsCurve&)>& edit,
+                              const QString& text); // text: %1 is the curve's name
+
     Document* m_document;
+    double m_lastDeviation = 0;
 };
 
 } // namespace editor

@@ -1,5 +1,6 @@
 #pragma once
-// The control net of the document's current patch as a table: i, j, x, y, z, w. Editing a
+// The control net of the document's current patch (or curve: j is then '-') as a table:
+// i, j, x, y, z, w. Editing a
 // coordinate moves the point (one undo step); text that is not a number is refused.
 #include "patchwork/editor/Document.h"
 
@@ -30,6 +31,7 @@ public:
 
 private:
     void followCurrentPatch();
+    int rowsOf(core::ObjectId id) const; // control points of a patch or curve
     editor::Editor* m_editor;
     editor::Document* m_document;
     core::ObjectId m_patch = 0;

@@ -5,6 +5,8 @@
 // refusal in the status bar).
 #include "patchwork/ui/PrimitiveDialog.h"
 
+#include "patchwork/editor/Editor.h"
+
 #include "patchwork/core/Scene.h"
 
 #include <QObject>
@@ -29,6 +31,8 @@ public:
     void populate(QMenu* edit, QMenu* create, QMenu* surface);
 
     void createPrimitive(PrimitiveDialog::Kind kind);
+    // Surface > From Curves: the tool on Document::selectedCurves (in the order picked).
+    void surfaceFromCurves(editor::Editor::SurfaceTool tool);
     void transform();
     void split();
     void joinWithNeighbour();

@@ -32,7 +32,7 @@ inline constexpr glm::vec3 kIsoline{0.12f, 0.12f, 0.14f};
 inline constexpr glm::vec3 kGrid{0.16f, 0.17f, 0.19f};
 inline constexpr glm::vec3 kTrimCurve{0.1f, 0.85f, 0.95f};
 inline constexpr glm::vec3 kCurve{0.85f, 0.85f, 0.9f};
-inline constexpr glm::vec3 kSelectedCurve{1.0f, 0.62f, 0.15f};
+inline constexpr glm::vec3 kSelectedCurve{1.0f, 0.88f, 0.35f};
 } // namespace colours
 
 inline constexpr int kIsolineSamples = 64; // segments per knot isoline

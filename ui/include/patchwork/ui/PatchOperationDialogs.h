@@ -2,6 +2,9 @@
 // The small dialogs of the Surface menu: where to split, how finely to refine, and what to
 // rebuild to, with the rebuild's deviation shown before the user accepts.
 #include "patchwork/core/BSplineSurface.h"
+#include "patchwork/editor/Editor.h"
+
+#include <array>
 
 #include <QDialog>
 #include <QTimer>
@@ -35,6 +38,21 @@ public:
 
 private:
     QSpinBox* m_divisions[2];
+};
+
+// The values of a surface tool on curves: the extrusion vector; the axis and angle of a
+// revolution; the sections of a sweep.
+class CurveToolDialog : public QDialog {
+    Q_OBJECT
+public:
+    CurveToolDialog(editor::Editor::SurfaceTool tool, QWidget* parent = nullptr);
+    void setParameters(const editor::Editor::SurfaceToolParameters& p);
+    editor::Editor::SurfaceToolParameters parameters() const;
+
+private:
+    std::array<QDoubleSpinBox*, 3> m_vector{}, m_point{}, m_axis{};
+    QDoubleSpinBox* m_degrees = nullptr;
+    QSpinBox* m_sections = nullptr;
 };
 
 class RebuildDialog : public QDialog {

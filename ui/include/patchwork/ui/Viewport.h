@@ -89,6 +89,14 @@ public:
     void setHoleTool(HoleTool tool);
     HoleTool holeTool() const { return m_holeTool; }
 
+    // Draw a curve in space by clicking its control points on the view's construction plane
+    // (XY from the top and in perspective, XZ from the front, YZ from the right); Enter makes
+    // it (one undo step: degree 3, or less for fewer than four points), Esc cancels.
+    void setDrawCurve(bool on);
+    bool isDrawingCurve() const { return m_drawCurve; }
+    // Where a click lands on the construction plane (snapped as set), or nullopt.
+    std::optional<glm::dvec3> onConstructionPlane(const QPointF& position) const;
+
     // The display tessellation of every visible patch, brought up to date.
     const std::map<core::ObjectId, core::TriangleMesh>& displayMeshes();
     core::Ray cursorRay(const QPointF& position) const;
@@ -127,6 +135,11 @@ private:
     std::vector<core::TrimLoop> holePreview() const; // the loop being drawn, on its patch
     std::optional<editor::ControlPointRef> pointUnder(const QPointF& position) const;
     bool typeDistance(QKeyEvent* event); // digits, '.', '-', Backspace, Enter during a drag
+    bool curveToolKey(QKeyEvent* event);
+    void addCurvePoint(const QPointF& position);
+    void finishCurve();
+    std::optional<core::NurbsCurve> curvePreview() const;
+    QString constructionPlaneName() const;
     void applyTypedDistance();
 
     editor::Editor* m_editor;
@@ -157,6 +170,9 @@ private:
     int m_gizmoHover = -1;               // the arrow under the cursor
     bool m_gizmoDrag = false;            // the drag's axis came from the gizmo
     QString m_typed;
+    bool m_drawCurve = false;
+    std::vector<glm::dvec3> m_curvePoints;    // clicked so far
+    std::optional<glm::dvec3> m_curveCursor; // where the next click would land
 };
 
 } // namespace ui
