@@ -271,12 +271,18 @@ void MainWindow::createActions() {
         [this] {
             QMessageBox::information(
                 this, tr("Controls"),
-                tr("<b>Viewport</b><br>Left click: select a control point or patch (Shift adds)<br>"
+                tr("<b>Views</b><br>Top, front and right (orthographic) beside perspective; "
+                   "the outlined one is active (F2-F5 pick one), Space maximises it and back<br>"
+                   "Left click: select a control point or patch (Shift adds)<br>"
                    "Left drag on a point: move the selection in the view plane; hold X, Y or Z to "
-                   "move along that axis; Esc cancels<br>Left drag on empty space: rubber-band "
-                   "selection<br>Middle drag or Alt+left drag: orbit<br>Right drag or Shift+middle "
-                   "drag: pan<br>Wheel: zoom towards the cursor<br>F: frame selection, Home: frame "
-                   "all, F12: render"));
+                   "move along that axis, or drag a gizmo arrow; type a distance and Enter to move "
+                   "exactly that far; Esc cancels<br>G: snap to the grid, P: snap to points and "
+                   "corners<br>Left drag on empty space: rubber-band selection<br>Middle drag or "
+                   "Alt+left drag: orbit (perspective), pan (orthographic)<br>Right drag or "
+                   "Shift+middle drag: pan<br>Wheel: zoom towards the cursor<br>C: draw a curve "
+                   "by clicking its control points, Enter makes it<br>Ctrl+T: transform by typed "
+                   "values, Ctrl+D: duplicate, Ctrl+J: join with a neighbour<br>F: frame "
+                   "selection, Home: frame all, F12: render the active view"));
         });
 }
 
