@@ -2,6 +2,9 @@
 in vec3 worldPosition;
 in vec3 worldNormal;
 uniform vec3 eye;
+// Orthographic views: every ray has one direction, as the ray tracer's parallel rays do.
+uniform bool orthographic;
+uniform vec3 forward;
 uniform vec3 diffuse;
 uniform vec3 specular;
 uniform float exponent;
@@ -17,7 +20,7 @@ vec3 toSrgb(vec3 c) {
 }
 void main() {
     vec3 n = normalize(worldNormal);
-    vec3 v = normalize(eye - worldPosition);
+    vec3 v = orthographic ? -forward : normalize(eye - worldPosition);
     if (dot(n, v) < 0.0) n = -n;
     vec3 c = ambient * diffuse;
     for (int i = 0; i < lightCount; ++i) {

@@ -16,6 +16,9 @@
 #include "patchwork/editor/Picking.h"
 
 #include "patchwork/core/Evaluator.h"
+#include "patchwork/core/Lighting.h"
+#include "patchwork/render/RenderScene.h"
+#include "patchwork/render/Shading.h"
 
 #include <QAction>
 #include <QApplication>
@@ -391,6 +394,42 @@ private slots:
         action("Coons Patch")->trigger();
         QVERIFY(m_window->lastError().contains("four") || m_window->lastError().contains("4 curve"));
         QCOMPARE(doc()->scene().patches.size(), patches + 2);
+    }
+
+    void anOrthographicViewShadesAsTheRayTracerDoes() {
+        // Highlights in an orthographic view come from one view direction, as the ray tracer's
+        // parallel rays see them; from the eye point they would sit elsewhere on the sphere.
+        openDemo("rational-sphere.s3d");
+        doc()->setVisible(doc()->scene().patches[1].id, false); // the floor
+        Viewport* front = m_window->views()->view(StandardView::Front);
+        m_window->views()->setActiveView(front);
+        m_window->views()->setMaximized(true);
+        QTest::qWait(50);
+        front->setShowGrid(false);
+        front->setShowControlNet(false);
+        front->setShowTitle(false);
+        front->setDisplayTessellation(32);
+        doc()->setCurrentPatch(0); // no highlight tint
+        const QImage frame = front->grabFramebuffer();
+        const core::Camera camera = front->camera();
+        const render::RenderScene traced(doc()->snapshot(), render::GeometrySettings{});
+        const core::Lighting lighting = core::effectiveLighting(doc()->scene(), camera);
+        const render::ShadingContext context{traced, lighting, 0, false};
+        int compared = 0, worst = 0;
+        for (int y = 0; y < frame.height(); y += 9)
+            for (int x = 0; x < frame.width(); x += 9) {
+                const core::Ray ray = camera.ray(x + 0.5, y + 0.5, frame.width(), frame.height());
+                render::RayStats stats;
+                const auto hit = traced.intersect(ray, 0, 1e30, stats);
+                if (!hit || glm::dot(hit->normal, -ray.direction) < 0.3) // away from the rim
+                    continue;
+                const glm::dvec3 c = render::shade(context, ray, hit, stats);
+                const int expected = int(std::lround(core::linearToSrgb(c.y) * 255));
+                worst = std::max(worst, std::abs(qGreen(frame.pixel(x, y)) - expected));
+                ++compared;
+            }
+        QVERIFY(compared > 300);
+        QVERIFY2(worst <= 8, qPrintable(QString("largest difference %1 of 255").arg(worst)));
     }
 
     void primitivesFromTheCreateMenuAreExact() {

@@ -241,7 +241,7 @@ void Viewport::paintGL() {
 
     // --- shaded surfaces, lit exactly as the ray tracer lights them
     const auto& meshes = displayMeshes();
-    m_gl->beginSurfaces(viewProjection, camera.eye, core::effectiveLighting(scene, camera));
+    m_gl->beginSurfaces(viewProjection, camera, core::effectiveLighting(scene, camera));
     for (const auto& [id, mesh] : meshes)
         m_gl->drawPatch(id, mesh, m_cache.version(id), m_document->patch(id)->material,
                         id == m_document->currentPatch());

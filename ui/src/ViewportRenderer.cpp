@@ -128,13 +128,15 @@ void ViewportRenderer::upload(GpuMesh& gpu, const std::vector<glm::dvec3>& posit
     gpu.indexCount = int(indices.size());
 }
 
-void ViewportRenderer::beginSurfaces(const glm::mat4& viewProjection, const glm::dvec3& eye,
+void ViewportRenderer::beginSurfaces(const glm::mat4& viewProjection, const core::Camera& camera,
                                      const core::Lighting& lighting) {
     m_drawn.clear();
     auto& surface = m_programs->surface;
     surface.bind();
     surface.setUniformValue("viewProjection", toQt(viewProjection));
-    surface.setUniformValue("eye", q(eye));
+    surface.setUniformValue("eye", q(camera.eye));
+    surface.setUniformValue("orthographic", camera.orthographic());
+    surface.setUniformValue("forward", q(camera.forward()));
     surface.setUniformValue("ambient", q(lighting.ambient));
     // All lights, position and colour per light, in a texture buffer: no fixed maximum.
     std::vector<float> texels;

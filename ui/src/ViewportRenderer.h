@@ -30,7 +30,9 @@ public:
     // Compiles the shaders; false (with the log in `problem`) when that fails.
     bool initialize(QString& problem);
 
-    void beginSurfaces(const glm::mat4& viewProjection, const glm::dvec3& eye,
+    // The camera gives the view direction of the highlights: from the eye, or along forward
+    // everywhere in an orthographic view (as the ray tracer's parallel rays see them).
+    void beginSurfaces(const glm::mat4& viewProjection, const core::Camera& camera,
                        const core::Lighting& lighting);
     // `version` tells whether the mesh changed since it was uploaded.
     void drawPatch(core::ObjectId id, const core::TriangleMesh& mesh, uint64_t version,
