@@ -9,6 +9,7 @@
 #include "patchwork/ui/ModelingController.h"
 #include "patchwork/ui/PatchOperationDialogs.h"
 #include "patchwork/ui/PrimitiveDialog.h"
+#include "patchwork/ui/RenderWindow.h"
 #include "patchwork/ui/TransformDialog.h"
 
 #include "patchwork/editor/Document.h"
@@ -17,6 +18,8 @@
 
 #include "patchwork/core/Evaluator.h"
 #include "patchwork/core/Lighting.h"
+#include "patchwork/render/Film.h"
+#include "patchwork/render/ProgressiveRenderer.h"
 #include "patchwork/render/RenderScene.h"
 #include "patchwork/render/Shading.h"
 
@@ -26,7 +29,9 @@
 #include <QSettings>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
+#include <QSignalSpy>
 #include <QTableView>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
 
@@ -394,6 +399,60 @@ private slots:
         action("Coons Patch")->trigger();
         QVERIFY(m_window->lastError().contains("four") || m_window->lastError().contains("4 curve"));
         QCOMPARE(doc()->scene().patches.size(), patches + 2);
+    }
+
+    void aVaseFromAProfileDrawnInTheFrontViewIsSavedAndRayTraced() {
+        m_window->files()->newScene();
+        ViewLayout* layout = m_window->views();
+        Viewport* front = layout->view(StandardView::Front);
+        layout->setActiveView(front);
+        const core::Camera camera = front->camera();
+        const int W = front->width(), H = front->height();
+        // A profile in the XZ plane: radius x at height z.
+        const std::vector<glm::dvec3> profile = {{0.6, 0, -0.8}, {0.9, 0, -0.3}, {0.4, 0, 0.2}, {0.7, 0, 0.8}};
+        action("Curve by Points")->trigger();
+        for (const glm::dvec3& q : profile) {
+            const glm::dvec2 w = *projectToWindow(camera, q, W, H);
+            QTest::mouseClick(front, Qt::LeftButton, {}, QPoint(int(std::lround(w.x)), int(std::lround(w.y))));
+        }
+        QTest::keyClick(front, Qt::Key_Return);
+        QCOMPARE(doc()->scene().curves.size(), size_t(1));
+        const core::NurbsCurve drawn = doc()->scene().curves[0].curve;
+        for (const glm::dvec3& q : drawn.points())
+            QCOMPARE(q.y, 0.0); // on the front view's plane
+        doc()->setSelectedCurves({doc()->scene().curves[0].id});
+        answer<CurveToolDialog>("Revolve…", [](CurveToolDialog& d) {
+            auto p = d.parameters();
+            p.axisPoint = glm::dvec3(0.0), p.axis = {0, 0, 1}, p.degrees = 360;
+            d.setParameters(p);
+        });
+        QCOMPARE(doc()->scene().patches.size(), size_t(1));
+        // Exact: at every (u, v) the radius about z and the height are the profile's at v.
+        const core::BSplineSurface vase = doc()->scene().patches[0].surface;
+        for (double u : {0.0, 0.13, 0.5, 0.77})
+            for (double v : {0.0, 0.2, 0.45, 0.8, 1.0}) {
+                const glm::dvec3 p = at(vase, u, v), c = drawn.evaluate(v);
+                QVERIFY(std::abs(std::hypot(p.x, p.y) - c.x) < 1e-12);
+                QVERIFY(std::abs(p.z - c.z) < 1e-12);
+            }
+        // Saved and opened again: the curve and the vase come back as they were.
+        QTemporaryDir dir;
+        QVERIFY(m_window->saveTo(dir.filePath("vase.s3d")));
+        const core::Scene saved = doc()->scene();
+        QVERIFY(m_window->openFile(dir.filePath("vase.s3d"), true));
+        QVERIFY(doc()->scene() == saved);
+        // Ray-traced from the front view, at its size, through its orthographic camera.
+        layout->setActiveView(front);
+        RenderWindow* rw = m_window->renderWindow();
+        QSignalSpy done(rw, &RenderWindow::renderFinished);
+        rw->startRender();
+        QVERIFY(done.wait(60000));
+        QCOMPARE(rw->renderer().film()->width(), front->width());
+        const render::Film& film = *rw->renderer().film();
+        const glm::dvec2 middle = *projectToWindow(front->camera(), {0, 0, 0}, W, H);
+        const glm::dvec3 background(film.pixel(2, 2)), centre(film.pixel(int(middle.x), int(middle.y)));
+        QVERIFY(glm::length(centre - background) > 0.05); // the vase, where the view shows it
+        rw->close();
     }
 
     void anOrthographicViewShadesAsTheRayTracerDoes() {
