@@ -36,6 +36,7 @@
 #include <QTimer>
 
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include <functional>
 
@@ -327,6 +328,64 @@ private slots:
             }
         QVERIFY(sampled <= shown);
         QVERIFY(doc()->undoText().startsWith("Rebuild"));
+    }
+
+    void theGizmosRingsRotateAndItsSquaresScaleWithSnapsAndTypedValues() {
+        openDemo();
+        Viewport* top = m_window->views()->view(StandardView::Top);
+        const int W = top->width(), H = top->height();
+        const core::PatchObject patch = doc()->scene().patches[0];
+        std::vector<ControlPointRef> all;
+        for (int j = 0; j < patch.surface.count(core::ParamDir::V); ++j)
+            for (int i = 0; i < patch.surface.count(core::ParamDir::U); ++i)
+                all.push_back({patch.id, i, j});
+        doc()->setSelectedPoints(all);
+        const Gizmo g = *top->gizmo();
+        const core::Camera camera = top->camera();
+        auto screen = [&](glm::dvec3 p) {
+            const glm::dvec2 w = *projectToWindow(camera, p, W, H);
+            return QPointF(w.x, w.y);
+        };
+        auto pointsNow = [&] { return doc()->patch(patch.id)->surface.points(); };
+        // The z ring, grabbed on +x and dragged round to +y, snapped to 15 degree steps: a
+        // quarter turn about the pivot, to rounding.
+        action("Snap to Grid")->setChecked(true);
+        const QPointF from = screen(g.pivot + glm::dvec3(kRingRadius * g.length, 0, 0));
+        QCOMPARE(pickGizmo(g, camera, {from.x(), from.y()}, W, H), (GizmoPick{GizmoPick::Ring, 2}));
+        const int steps = doc()->historyCount();
+        drag(top, from, screen(g.pivot + glm::dvec3(0.05, kRingRadius * g.length, 0)));
+        release(top, screen(g.pivot + glm::dvec3(0.05, kRingRadius * g.length, 0)));
+        QCOMPARE(doc()->historyCount(), steps + 1);
+        for (size_t k = 0; k < all.size(); ++k) {
+            const glm::dvec3 d = patch.surface.points()[k] - g.pivot;
+            QVERIFY(glm::length(pointsNow()[k] - (g.pivot + glm::dvec3(-d.y, d.x, d.z))) < 1e-12);
+        }
+        doc()->undo();
+        // The x scale square dragged to twice its distance: x doubles about the pivot.
+        const QPointF square = screen(g.pivot + glm::dvec3(kScaleHandleAt * g.length, 0, 0));
+        QCOMPARE(pickGizmo(g, camera, {square.x(), square.y()}, W, H), (GizmoPick{GizmoPick::Scale, 0}));
+        const QPointF twice = screen(g.pivot + glm::dvec3(2 * kScaleHandleAt * g.length, 0.01, 0));
+        drag(top, square, twice);
+        release(top, twice);
+        for (size_t k = 0; k < all.size(); ++k) {
+            const glm::dvec3 p = patch.surface.points()[k], q = pointsNow()[k];
+            QVERIFY(std::abs(q.x - (g.pivot.x + 2 * (p.x - g.pivot.x))) < 1e-12);
+            QCOMPARE(q.y, p.y);
+            QCOMPARE(q.z, p.z);
+        }
+        doc()->undo();
+        action("Snap to Grid")->setChecked(false);
+        // A typed angle while holding the ring: exactly 30 degrees.
+        drag(top, from, from + QPointF(0, -15));
+        QTest::keyClicks(top, "30");
+        QTest::keyClick(top, Qt::Key_Return);
+        release(top, from + QPointF(0, -15));
+        const double c = std::cos(glm::radians(30.0)), s = std::sin(glm::radians(30.0));
+        for (size_t k = 0; k < all.size(); ++k) {
+            const glm::dvec3 d = patch.surface.points()[k] - g.pivot;
+            QVERIFY(glm::length(pointsNow()[k] - (g.pivot + glm::dvec3(c * d.x - s * d.y, s * d.x + c * d.y, d.z))) < 1e-12);
+        }
+        QCOMPARE(doc()->historyCount(), steps + 1); // the drag and the typed value: one step
     }
 
     void curvesAreDrawnInAViewEditedInTheDocksAndMadeIntoSurfaces() {

@@ -7,6 +7,7 @@
 #include "patchwork/ui/Overlays.h"
 
 #include "patchwork/core/Lighting.h"
+#include "patchwork/modeling/Transform.h"
 
 #include <QKeyEvent>
 #include <QMouseEvent>
@@ -263,10 +264,12 @@ void Viewport::paintGL() {
     m_gl->drawLines(viewProjection, overlays.lines, overlays.points, overlays.selected);
     // The gizmo and the snap cue over everything: they are handles, not geometry.
     LineList handles;
-    if (const auto g = gizmo())
-        addGizmo(handles, *g, camera, m_mode == Mode::Drag && m_gizmoDrag
-                                          ? m_drag.axis() - 'x'
-                                          : m_gizmoHover);
+    if (m_mode == Mode::HandleDrag)
+        addGizmo(handles, m_handleGizmo, camera, m_handle);
+    else if (const auto g = gizmo())
+        addGizmo(handles, *g, camera,
+                 m_mode == Mode::Drag && m_gizmoDrag ? GizmoPick{GizmoPick::Axis, m_drag.axis() - 'x'}
+                                                     : m_gizmoHover);
     if (m_drawCurve) { // the points so far, the curve they make, and where the next one goes
         std::vector<glm::dvec3> preview = m_curvePoints;
         if (m_curveCursor)
@@ -364,14 +367,27 @@ void Viewport::mousePressEvent(QMouseEvent* event) {
         addCurvePoint(event->position());
         return;
     }
-    if (const auto g = gizmo()) { // an arrow: drag the selection along its axis
-        const int axis = pickGizmoAxis(*g, camera(), {event->position().x(), event->position().y()},
-                                       width(), height());
-        if (axis >= 0) {
-            m_drag.setAxis(char('x' + axis));
+    if (const auto g = gizmo()) {
+        const GizmoPick pick =
+            pickGizmo(*g, camera(), {event->position().x(), event->position().y()}, width(), height());
+        if (pick.kind == GizmoPick::Axis) { // an arrow: drag the selection along its axis
+            m_drag.setAxis(char('x' + pick.axis));
             m_gizmoDrag = true;
             m_grabbed = g->pivot;
             m_mode = Mode::PendingDrag;
+            return;
+        }
+        if (pick.kind != GizmoPick::None) { // a plane square, a scale square or a ring
+            m_handle = pick;
+            m_handleGizmo = *g;
+            m_handlePress = cursorRay(event->position());
+            m_handlePoints = m_document->selectedPoints();
+            m_handleStart.clear();
+            for (const auto& ref : m_handlePoints)
+                m_handleStart.push_back(*m_document->pointPosition(ref));
+            ++m_handleDragId;
+            m_typed.clear();
+            m_mode = Mode::HandleDrag;
             return;
         }
     }
@@ -427,6 +443,9 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
     case Mode::Drag:
         dragTo(p);
         return;
+    case Mode::HandleDrag:
+        dragHandle(p);
+        return;
     case Mode::RubberBand:
         m_rubberBand->setGeometry(QRect(m_pressPosition.toPoint(), p.toPoint()).normalized());
         return;
@@ -440,8 +459,8 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
             return;
         }
         const auto g = gizmo();
-        const int hover = g ? pickGizmoAxis(*g, camera(), {p.x(), p.y()}, width(), height()) : -1;
-        if (hover != m_gizmoHover)
+        const GizmoPick hover = g ? pickGizmo(*g, camera(), {p.x(), p.y()}, width(), height()) : GizmoPick{};
+        if (!(hover == m_gizmoHover))
             m_gizmoHover = hover, update();
         updateHover(p);
         return;
@@ -452,6 +471,11 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
 void Viewport::mouseReleaseEvent(QMouseEvent* event) {
     if (m_mode == Mode::Drag || m_mode == Mode::PendingDrag)
         endDrag();
+    if (m_mode == Mode::HandleDrag) {
+        m_handle = {};
+        m_typed.clear();
+        update();
+    }
     if (m_mode == Mode::DrawHole) {
         dragHole(event->position());
         finishHole();
@@ -501,8 +525,16 @@ char axisOfKey(int key) {
 } // namespace
 
 void Viewport::keyPressEvent(QKeyEvent* event) {
-    if (m_mode == Mode::Drag && typeDistance(event))
+    if ((m_mode == Mode::Drag || m_mode == Mode::HandleDrag) && typeDistance(event))
         return;
+    if (m_mode == Mode::HandleDrag && event->key() == Qt::Key_Escape) { // back where they were
+        m_editor->cancelDrag(m_handleDragId);
+        m_mode = Mode::None;
+        m_handle = {};
+        emit statusMessage(tr("Transform cancelled"));
+        update();
+        return;
+    }
     if (m_drawCurve && curveToolKey(event))
         return;
     if (event->isAutoRepeat())
@@ -624,9 +656,48 @@ bool Viewport::typeDistance(QKeyEvent* event) {
     return true;
 }
 
+void Viewport::dragHandle(const QPointF& position) {
+    double amount = 0;
+    const auto m = handleDrag(m_handle, m_handleGizmo, m_handlePress, cursorRay(position),
+                              m_snapGrid ? (m_handle.kind == GizmoPick::Plane
+                                                ? gridStep(std::max(0.5 * glm::length(m_document->scene().bounds().extent()), 1e-3))
+                                                : 1.0)
+                                         : 0.0,
+                              &amount);
+    if (!m)
+        return;
+    const char axis = "XYZ"[m_handle.axis];
+    applyHandleMap(*m, m_handle.kind == GizmoPick::Ring    ? tr("Rotating %1 degrees about %2").arg(amount, 0, 'g', 6).arg(axis)
+                       : m_handle.kind == GizmoPick::Scale ? tr("Scaling %1 times along %2").arg(amount, 0, 'g', 6).arg(axis)
+                                                           : tr("Moving %1 in the plane across %2").arg(amount, 0, 'g', 6).arg(axis));
+}
+
+void Viewport::applyHandleMap(const glm::dmat4& m, const QString& what) {
+    std::vector<glm::dvec3> to;
+    for (const glm::dvec3& p : m_handleStart)
+        to.push_back(modeling::apply(m, p));
+    if (m_editor->moveControlPoints(m_handlePoints, m_handleStart, to, m_handleDragId))
+        emit statusMessage(what + tr(" · type a value, Enter"));
+}
+
 void Viewport::applyTypedDistance() {
     bool ok = false;
     const double distance = m_typed.toDouble(&ok);
+    if (m_mode == Mode::HandleDrag) { // degrees for a ring, a factor for a scale square
+        if (!ok || m_handle.kind == GizmoPick::Plane || (m_handle.kind == GizmoPick::Scale && distance == 0)) {
+            emit statusMessage(tr("Not a usable value here: %1").arg(m_typed));
+            m_typed.clear();
+            return;
+        }
+        applyHandleMap(typedHandleMap(m_handle, m_handleGizmo, distance),
+                       m_handle.kind == GizmoPick::Ring ? tr("Rotated %1 degrees").arg(distance)
+                                                        : tr("Scaled %1 times").arg(distance));
+        m_mode = Mode::None;
+        m_handle = {};
+        m_typed.clear();
+        update();
+        return;
+    }
     const char axis = m_drag.axis();
     if (!ok || !axis) {
         emit statusMessage(ok ? tr("A typed distance needs an axis: hold X, Y or Z, or drag a "

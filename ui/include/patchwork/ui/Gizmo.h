@@ -6,7 +6,10 @@
 
 #include "patchwork/core/Camera.h"
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
+
+#include <optional>
 
 namespace ui {
 
@@ -26,8 +29,36 @@ Gizmo gizmoFor(const core::Camera& camera, const glm::dvec3& pivot, int viewHeig
 int pickGizmoAxis(const Gizmo& gizmo, const core::Camera& camera, const glm::dvec2& cursor,
                   int width, int height, double radius = kGizmoPickPixels);
 
-// The arrows in red, green, blue with heads; the highlighted one (or -1) in yellow.
-void addGizmo(LineList& lines, const Gizmo& gizmo, const core::Camera& camera, int highlighted);
+// Every handle of the gizmo: arrows (move along an axis), squares between two arrows (move in
+// that plane), squares past the tips (scale along an axis) and rings (rotate about an axis).
+struct GizmoPick {
+    enum Kind { None, Axis, Plane, Scale, Ring } kind = None;
+    int axis = -1; // the axis moved along or scaled, the plane's or the ring's normal
+    bool operator==(const GizmoPick&) const = default;
+};
+inline constexpr double kPlaneHandleAt = 0.3;    // a plane square's centre, in arrow lengths
+inline constexpr double kPlaneHandleSize = 0.08; // its half size
+inline constexpr double kScaleHandleAt = 1.2;    // the scale squares, past the tips
+inline constexpr double kRingRadius = 1.45;      // the rotation rings, around everything
+
+// The handle under the cursor (the nearest within kGizmoPickPixels), or None. Arrows and rings
+// seen nearly end-on or edge-on are not offered: they could not be dragged.
+GizmoPick pickGizmo(const Gizmo& gizmo, const core::Camera& camera, const glm::dvec2& cursor,
+                    int width, int height);
+
+// The handles in red, green, blue by axis; the highlighted one in yellow.
+void addGizmo(LineList& lines, const Gizmo& gizmo, const core::Camera& camera,
+              GizmoPick highlighted);
+
+// What dragging a plane square, scale square or ring from the press ray to `ray` does: the map
+// to apply to the points as they were at the press. `snap` > 0: plane moves land the pivot on
+// the grid of that spacing, rings turn in steps of 15 degrees, scales in steps of 0.1. The
+// amount (degrees, factor or distance) comes back in `amount` for the status bar.
+std::optional<glm::dmat4> handleDrag(const GizmoPick& handle, const Gizmo& gizmo,
+                                     const core::Ray& press, const core::Ray& ray, double snap,
+                                     double* amount = nullptr);
+// The same map for a typed amount: degrees for a ring, a factor for a scale square.
+glm::dmat4 typedHandleMap(const GizmoPick& handle, const Gizmo& gizmo, double amount);
 
 // p with the coordinates marked in `which` rounded to multiples of `step` (step > 0).
 glm::dvec3 snapToGrid(const glm::dvec3& p, double step, const glm::bvec3& which);

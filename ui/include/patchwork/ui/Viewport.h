@@ -120,7 +120,7 @@ protected:
     void focusInEvent(QFocusEvent* event) override;
 
 private:
-    enum class Mode { None, Orbit, Pan, PendingDrag, Drag, RubberBand, DrawHole };
+    enum class Mode { None, Orbit, Pan, PendingDrag, Drag, HandleDrag, RubberBand, DrawHole };
 
     void releaseGl();
     void markAllDirty();
@@ -141,6 +141,8 @@ private:
     std::optional<core::NurbsCurve> curvePreview() const;
     QString constructionPlaneName() const;
     void applyTypedDistance();
+    void dragHandle(const QPointF& position);
+    void applyHandleMap(const glm::dmat4& m, const QString& what);
 
     editor::Editor* m_editor;
     editor::Document* m_document;
@@ -167,7 +169,13 @@ private:
     bool m_dragPushed = false;
     bool m_snapGrid = false, m_snapPoints = false;
     std::optional<glm::dvec3> m_snapCue; // where the last drag step snapped
-    int m_gizmoHover = -1;               // the arrow under the cursor
+    GizmoPick m_gizmoHover;              // the handle under the cursor
+    GizmoPick m_handle;                  // a plane, ring or scale handle being dragged
+    Gizmo m_handleGizmo;                 // the gizmo as it was when it was grabbed
+    core::Ray m_handlePress{};
+    std::vector<editor::ControlPointRef> m_handlePoints;
+    std::vector<glm::dvec3> m_handleStart;
+    int m_handleDragId = 1 << 20;        // merges one handle drag's moves into one step
     bool m_gizmoDrag = false;            // the drag's axis came from the gizmo
     QString m_typed;
     bool m_drawCurve = false;
