@@ -10,6 +10,8 @@
 #include "patchwork/ui/TrimDock.h"
 #include "patchwork/ui/ControlPointDock.h"
 #include "patchwork/editor/Document.h"
+#include "GuiTestSetup.h"
+
 #include "patchwork/ui/MainWindow.h"
 #include "patchwork/editor/Picking.h"
 #include "patchwork/ui/RenderWindow.h"
@@ -88,15 +90,7 @@ glm::dvec3 onDragPlane(const core::Camera& c, const QPointF& p, int w, int h,
 class EditorTest : public QObject {
     Q_OBJECT
 public:
-    static void initMain() {
-        QSurfaceFormat format;
-        format.setVersion(3, 3);
-        format.setProfile(QSurfaceFormat::CoreProfile);
-        format.setDepthBufferSize(24);
-        QSurfaceFormat::setDefaultFormat(format);
-        QCoreApplication::setOrganizationName("PatchworkTests"); // own settings, not the user's
-        QStandardPaths::setTestModeEnabled(true); // recovery files away from the user's too
-    }
+    static void initMain() { gui_tests::setUpApplication(); }
 
 private:
     // The ray tracer's coverage against the viewport's silhouette, and the render window

@@ -3,6 +3,8 @@
 // mirror keeping normals, split/join/reverse/refine/rebuild against the surface before, exact
 // primitives against their equations; each one undo step.
 #include "patchwork/ui/Gizmo.h"
+#include "GuiTestSetup.h"
+
 #include "patchwork/ui/MainWindow.h"
 #include "patchwork/ui/ViewLayout.h"
 #include "patchwork/ui/Viewport.h"
@@ -75,15 +77,7 @@ double gap(const core::BSplineSurface& f, const core::BSplineSurface& g, Map map
 class WorkspaceTest : public QObject {
     Q_OBJECT
 public:
-    static void initMain() {
-        QSurfaceFormat format;
-        format.setVersion(3, 3);
-        format.setProfile(QSurfaceFormat::CoreProfile);
-        format.setDepthBufferSize(24);
-        QSurfaceFormat::setDefaultFormat(format);
-        QCoreApplication::setOrganizationName("PatchworkTests");
-        QStandardPaths::setTestModeEnabled(true);
-    }
+    static void initMain() { gui_tests::setUpApplication(); }
 
 private:
     std::unique_ptr<MainWindow> m_window;

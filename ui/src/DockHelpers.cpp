@@ -1,5 +1,9 @@
 #include "DockHelpers.h"
 
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QFormLayout>
+
 #include <QHeaderView>
 #include <QPushButton>
 #include <QTableView>
@@ -28,6 +32,14 @@ QColor toColor(const glm::dvec3& c) {
 void paintSwatch(QPushButton* button, const glm::dvec3& c) {
     button->setStyleSheet(
         QStringLiteral("background-color: %1; min-width: 3em;").arg(toColor(c).name()));
+}
+
+QDialogButtonBox* addOkCancel(QDialog* dialog, QFormLayout* form) {
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, dialog);
+    form->addRow(buttons);
+    QObject::connect(buttons, &QDialogButtonBox::accepted, dialog, &QDialog::accept);
+    QObject::connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::reject);
+    return buttons;
 }
 
 } // namespace ui

@@ -1,5 +1,7 @@
 #include "patchwork/ui/MainWindow.h"
 
+#include "DockHelpers.h"
+
 #include "patchwork/ui/CompareDialog.h"
 #include "patchwork/ui/ControlPointDock.h"
 #include "patchwork/ui/FileController.h"
@@ -125,14 +127,7 @@ MainWindow::~MainWindow() {
 void MainWindow::createActions() {
     auto* file = menuBar()->addMenu(tr("&File"));
     auto add = [this](QMenu* menu, const QString& text, const QKeySequence& key, const QString& tip,
-                      auto slot) {
-        QAction* a = menu->addAction(text);
-        a->setShortcut(key);
-        a->setToolTip(tip);
-        a->setStatusTip(tip);
-        connect(a, &QAction::triggered, this, slot);
-        return a;
-    };
+                      auto slot) { return addMenuAction(menu, this, text, key, tip, slot); };
     add(file, tr("&New"), QKeySequence::New, tr("Start an empty scene"),
         [this] { m_files->newScene(); });
     add(file, tr("&Open…"), QKeySequence::Open, tr("Open a scene: s3d, STEP, IGES or OBJ"),

@@ -1,5 +1,6 @@
 #include "patchwork/ui/ModelingController.h"
 
+#include "DockHelpers.h"
 #include "patchwork/ui/PatchOperationDialogs.h"
 #include "patchwork/ui/TransformDialog.h"
 #include "patchwork/ui/ViewLayout.h"
@@ -31,12 +32,7 @@ ModelingController::ModelingController(editor::Editor* editor, ViewLayout* views
 void ModelingController::populate(QMenu* edit, QMenu* create, QMenu* surface) {
     auto add = [this](QMenu* menu, const QString& text, const QKeySequence& key,
                       const QString& tip, auto slot) {
-        QAction* a = menu->addAction(text);
-        a->setShortcut(key);
-        a->setToolTip(tip);
-        a->setStatusTip(tip);
-        connect(a, &QAction::triggered, this, slot);
-        return a;
+        return addMenuAction(menu, this, text, key, tip, slot);
     };
     edit->addSeparator();
     add(edit, tr("&Transform…"), QKeySequence(Qt::CTRL | Qt::Key_T),

@@ -1,5 +1,7 @@
 #include "patchwork/ui/NewPatchDialog.h"
 
+#include "DockHelpers.h"
+
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -32,10 +34,7 @@ NewPatchDialog::NewPatchDialog(QWidget* parent) : QDialog(parent) {
     m_problem = new QLabel(this);
     m_problem->setStyleSheet("color: #e07050;");
     form->addRow(m_problem);
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
-    form->addRow(buttons);
-    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    addOkCancel(this, form);
     validateInput();
 }
 

@@ -1,5 +1,7 @@
 #include "patchwork/ui/PatchOperationDialogs.h"
 
+#include "DockHelpers.h"
+
 #include "patchwork/modeling/PatchOperations.h"
 
 #include "patchwork/core/Error.h"
@@ -18,15 +20,6 @@
 
 namespace ui {
 
-namespace {
-QDialogButtonBox* okCancel(QDialog* dialog, QFormLayout* form) {
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, dialog);
-    form->addRow(buttons);
-    QObject::connect(buttons, &QDialogButtonBox::accepted, dialog, &QDialog::accept);
-    QObject::connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::reject);
-    return buttons;
-}
-} // namespace
 
 SplitDialog::SplitDialog(const core::BSplineSurface& surface, QWidget* parent)
     : QDialog(parent), m_surface(surface) {
@@ -50,7 +43,7 @@ SplitDialog::SplitDialog(const core::BSplineSurface& surface, QWidget* parent)
     };
     connect(m_direction, &QComboBox::currentIndexChanged, this, update);
     update();
-    okCancel(this, form);
+    addOkCancel(this, form);
 }
 
 void SplitDialog::setSplit(core::ParamDir dir, double t) {
@@ -74,7 +67,7 @@ RefineDialog::RefineDialog(QWidget* parent) : QDialog(parent) {
         form->addRow(tr("Parts per knot span along %1").arg(d == 0 ? "u" : "v"), m_divisions[d]);
     }
     form->addRow(new QLabel(tr("Exact: knots inserted evenly inside every span."), this));
-    okCancel(this, form);
+    addOkCancel(this, form);
 }
 
 int RefineDialog::divisions(core::ParamDir dir) const {
@@ -132,7 +125,7 @@ CurveToolDialog::CurveToolDialog(editor::Editor::SurfaceTool tool, QWidget* pare
                                 this));
         break;
     }
-    okCancel(this, form);
+    addOkCancel(this, form);
 }
 
 void CurveToolDialog::setParameters(const editor::Editor::SurfaceToolParameters& p) {
@@ -184,7 +177,7 @@ RebuildDialog::RebuildDialog(const core::BSplineSurface& surface, QWidget* paren
     m_result = new QLabel(this);
     m_result->setWordWrap(true);
     form->addRow(m_result);
-    okCancel(this, form);
+    addOkCancel(this, form);
     m_measure.setSingleShot(true);
     m_measure.setInterval(150);
     connect(&m_measure, &QTimer::timeout, this, &RebuildDialog::measureNow);

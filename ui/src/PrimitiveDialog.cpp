@@ -1,5 +1,7 @@
 #include "patchwork/ui/PrimitiveDialog.h"
 
+#include "DockHelpers.h"
+
 #include "patchwork/modeling/Primitives.h"
 
 #include <QComboBox>
@@ -69,10 +71,7 @@ PrimitiveDialog::PrimitiveDialog(Kind kind, const glm::dvec3& centre, double siz
     m_problem = new QLabel(this);
     m_problem->setStyleSheet("color: #e07050;");
     form->addRow(m_problem);
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
-    form->addRow(buttons);
-    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    addOkCancel(this, form);
     for (QDoubleSpinBox* box : {m_first, m_second, m_height})
         connect(box, &QDoubleSpinBox::valueChanged, this, &PrimitiveDialog::validate);
     validate();

@@ -1,5 +1,7 @@
 #include "patchwork/ui/TransformDialog.h"
 
+#include "DockHelpers.h"
+
 #include "patchwork/modeling/Transform.h"
 
 #include <QCheckBox>
@@ -90,10 +92,7 @@ TransformDialog::TransformDialog(const QString& target, const glm::dvec3& select
     m_copy = new QCheckBox(tr("Transform a copy (duplicate), keep the original"), this);
     m_copy->setEnabled(patches);
     form->addRow(m_copy);
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
-    form->addRow(buttons);
-    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    addOkCancel(this, form);
 }
 
 void TransformDialog::setOperation(Operation op) {
