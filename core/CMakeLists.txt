@@ -9,6 +9,7 @@ patchwork_add_library(core
     src/DeBoorEvaluator.cpp
     src/Error.cpp
     src/Evaluator.cpp
+    src/Curvature.cpp
     src/HomogeneousCurve.cpp
     src/KnotVector.cpp
     src/Lighting.cpp

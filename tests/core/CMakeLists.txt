@@ -1,6 +1,7 @@
 add_executable(core_tests
   BezierPatchTests.cpp
   EvaluatorTests.cpp
+  CurvatureTests.cpp
   EditTests.cpp
   ValidationTests.cpp
   S3dRoundTripTests.cpp

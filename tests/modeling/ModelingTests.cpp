@@ -5,6 +5,7 @@
 #include "patchwork/modeling/Primitives.h"
 #include "patchwork/modeling/SurfaceTools.h"
 
+#include "patchwork/core/Curvature.h"
 #include "patchwork/core/Evaluator.h"
 
 #include <glm/geometric.hpp>
@@ -195,4 +196,39 @@ TEST(SurfaceTools, SweepAlongALineIsExactAndAlongAnArcConvergesToTheTorus) {
     const auto end = core::evaluate(core::EvaluatorKind::DeBoor, s.surface, 0.25, 1.0).position;
     EXPECT_NEAR(std::hypot(std::hypot(end.x, end.y) - 5, end.z), 0.5, 1e-9);
     EXPECT_NEAR(end.x, 0, 0.51); // at the rail's end, on the y axis
+}
+
+TEST(Curvature, OfThePrimitivesIsTheirAnalyticCurvatureFromBothEvaluators) {
+    // Sign convention (core/Curvature.h): positive towards Su x Sv, which points out of these
+    // primitives, so convex ones have negative H.
+    const double r = 1.7, R = 4.0, a = 0.6;
+    const glm::dvec3 c(0.5, -1, 2);
+    for (core::EvaluatorKind kind : {core::EvaluatorKind::DeBoor, core::EvaluatorKind::Basis}) {
+        auto at = [&](const core::BSplineSurface& s, double u, double v) {
+            return core::curvature(core::evaluateDerivatives(kind, s, u, v));
+        };
+        int samples = 0;
+        for (double u = 0.03; u < 1; u += 0.0731)
+            for (double v = 0.05; v < 1; v += 0.0917, ++samples) {
+                const core::Curvature sphere = at(modeling::sphere(c, r), u, v);
+                EXPECT_NEAR(sphere.gaussian, 1 / (r * r), 1e-10);
+                EXPECT_NEAR(sphere.mean, -1 / r, 1e-10);
+                const core::Curvature cylinder = at(modeling::cylinder(c, {0, 0, 1}, r, 3), u, v);
+                EXPECT_NEAR(cylinder.gaussian, 0, 1e-10);
+                EXPECT_NEAR(cylinder.mean, -1 / (2 * r), 1e-10);
+                EXPECT_NEAR(cylinder.minimum, -1 / r, 1e-10);
+                const core::Curvature plane = at(modeling::plane(c, {2, 0, 0}, {0, 3, 1}), u, v);
+                EXPECT_NEAR(plane.gaussian, 0, 1e-12);
+                EXPECT_NEAR(plane.mean, 0, 1e-12);
+                // Torus: at tube angle phi (cos phi = (distance from the axis - R) / a),
+                // K = cos phi / (a (R + a cos phi)), H = -(R + 2 a cos phi) / (2 a (R + a cos phi)).
+                const core::BSplineSurface torus = modeling::torus(c, {0, 0, 1}, R, a);
+                const glm::dvec3 p = core::evaluateDeBoor(torus, u, v).position - c;
+                const double cosPhi = (std::hypot(p.x, p.y) - R) / a;
+                const core::Curvature t = at(torus, u, v);
+                EXPECT_NEAR(t.gaussian, cosPhi / (a * (R + a * cosPhi)), 1e-10);
+                EXPECT_NEAR(t.mean, -(R + 2 * a * cosPhi) / (2 * a * (R + a * cosPhi)), 1e-10);
+            }
+        EXPECT_GT(samples, 100);
+    }
 }
