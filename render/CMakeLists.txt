@@ -3,6 +3,7 @@
 # (QThreadPool); no widgets, no GL.
 patchwork_add_library(render
   SOURCES
+    src/Analysis.cpp
     src/BezierBatch.cpp
     src/BezierClip.cpp
     src/BlockingRender.cpp

@@ -1,5 +1,8 @@
 #include "Commands.h"
 
+#include "patchwork/core/Curvature.h"
+#include "patchwork/render/Analysis.h"
+
 #include "Arguments.h"
 
 #include "patchwork/core/S3dReader.h"
@@ -27,7 +30,8 @@ void writeAov(const std::string& path, const render::RenderScene& scene,
     std::vector<io::Channel> ch = {{"Z", std::vector<float>(n)},  {"id", std::vector<float>(n)},
                                        {"u", std::vector<float>(n)},  {"v", std::vector<float>(n)},
                                        {"Nx", std::vector<float>(n)}, {"Ny", std::vector<float>(n)},
-                                       {"Nz", std::vector<float>(n)}};
+                                       {"Nz", std::vector<float>(n)}, {"K", std::vector<float>(n)},
+                                       {"H", std::vector<float>(n)}};
     render::RayStats stats;
     for (int y = 0; y < job.height; ++y)
         for (int x = 0; x < job.width; ++x) {
@@ -41,6 +45,11 @@ void writeAov(const std::string& path, const render::RenderScene& scene,
             ch[3].values[i] = hit && hit->patchIndex >= 0 ? float(hit->v) : 0.0f;
             for (int k = 0; k < 3; ++k)
                 ch[4 + k].values[i] = hit ? float(hit->normal[k]) : 0.0f;
+            // Exact curvature at the hit (docs/analysis.md: signs towards Su x Sv).
+            const core::Curvature c = hit ? render::curvatureAt(scene, *hit, job.settings.geometry.evaluator)
+                                          : core::Curvature{};
+            ch[7].values[i] = float(c.gaussian);
+            ch[8].values[i] = float(c.mean);
         }
     io::writeExrChannels(path, job.width, job.height, ch);
 }
@@ -82,7 +91,13 @@ int runRender(const QStringList& args) {
          QStringLiteral("Newton tolerance in world units (default: %1 of the scene size).")
              .arg(render::kNewtonToleranceFraction),
          "T", number(geometry.newtonTolerance)},
-        {"aov", "Also write an EXR with Z, id, u, v, Nx, Ny, Nz per pixel centre.", "AOV.exr"},
+        {"aov", "Also write an EXR with Z, id, u, v, Nx, Ny, Nz, K, H per pixel centre.", "AOV.exr"},
+        {"shade",
+         "Analysis instead of lighting, from the exact surface: gaussian, mean, k1, k2 (curvature, "
+         "blue - white - red), zebra, isophote, normal.",
+         "MODE"},
+        {"range", "Curvature shown at full colour (default: the 98th percentile of |value|).", "R"},
+        {"stripes", "Zebra and isophote bands (default 12).", "N"},
         {"stats", "Print one JSON object of statistics to stdout."},
     });
     if (!arguments.parse(args))
@@ -108,6 +123,27 @@ int runRender(const QStringList& args) {
     job.camera = scene->effectiveCamera(double(job.width) / job.height);
     const render::RenderScene renderScene(scene, settings.geometry);
 
+    if (arguments.isSet("shade")) {
+        const auto mode = render::analysisFromString(arguments.value("shade").toStdString());
+        if (!mode)
+            throw core::Error::usage("--shade takes gaussian, mean, k1, k2, zebra, isophote or normal",
+                                     "--shade");
+        render::AnalysisSettings analysis;
+        analysis.mode = *mode;
+        if (arguments.isSet("range"))
+            analysis.range = arguments.number("range", 1e-300, 1e300);
+        if (arguments.isSet("stripes"))
+            analysis.stripes = arguments.integer("stripes", 1, 1000);
+        const render::AnalysisImage shaded = render::renderAnalysis(renderScene, job, analysis);
+        io::writeImage(out, shaded.image);
+        if (render::isCurvature(*mode))
+            std::printf("%s curvature: white 0, full red +%.6g, full blue -%.6g (%s), %zu pixels on patches\n",
+                        arguments.value("shade").toUtf8().constData(), shaded.range, shaded.range,
+                        analysis.range > 0 ? "--range" : "98th percentile of |value|", shaded.hits);
+        if (arguments.isSet("aov"))
+            writeAov(arguments.value("aov").toStdString(), renderScene, job);
+        return kSuccess;
+    }
     const bool terminal = isatty(fileno(stderr));
     const render::RenderResult result = render::renderBlocking(renderScene, job, [&](double f) {
         if (terminal)

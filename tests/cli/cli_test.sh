@@ -141,8 +141,12 @@ check "render tif" 0 "$cli" render "$scenes/mixed-degrees.s3d" -o "$tmp/r.tif" -
 check "render aov" 0 "$cli" render "$scenes/rational-sphere.s3d" -o "$tmp/a.png" --size 40x30 --aov "$tmp/aov.exr"
 if command -v iinfo >/dev/null; then
     iinfo -v "$tmp/aov.exr" >"$tmp/aovinfo" 2>&1
-    expect_in "aov channels (EXR keeps them sorted)" "$tmp/aovinfo" "channel list: Z, Nx, Ny, Nz, id, u, v"
+    expect_in "aov channels (EXR keeps them sorted)" "$tmp/aovinfo" "channel list: Z, H, K, Nx, Ny, Nz, id, u, v"
 fi
+check "render --shade gaussian" 0 "$cli" render "$scenes/rational-sphere.s3d" -o "$tmp/k.png" --size 40x30 --shade gaussian
+expect_in "the unit sphere's K spans the map" "$tmp/out" "gaussian curvature: white 0, full red +1, full blue -1"
+check "render --shade zebra" 0 "$cli" render "$scenes/32-patches.s3d" -o "$tmp/z.png" --size 40x30 --shade zebra --stripes 8
+check "render --shade unknown" 2 "$cli" render "$scenes/two-patches.s3d" -o "$tmp/x.png" --shade plaid
 check "render bad method" 2 "$cli" render "$scenes/two-patches.s3d" -o "$tmp/x.png" --method magic
 check "render bad size" 2 "$cli" render "$scenes/two-patches.s3d" -o "$tmp/x.png" --size 0x10
 check "render no output" 2 "$cli" render "$scenes/two-patches.s3d"

@@ -1,0 +1,146 @@
+#include "patchwork/render/Analysis.h"
+
+#include "patchwork/core/Curvature.h"
+#include "patchwork/core/Lighting.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace render {
+
+namespace {
+const struct {
+    AnalysisMode mode;
+    const char* name;
+} kModes[] = {{AnalysisMode::Gaussian, "gaussian"}, {AnalysisMode::Mean, "mean"},
+              {AnalysisMode::MaxPrincipal, "k1"},   {AnalysisMode::MinPrincipal, "k2"},
+              {AnalysisMode::Zebra, "zebra"},       {AnalysisMode::Isophote, "isophote"},
+              {AnalysisMode::Normal, "normal"}};
+} // namespace
+
+std::string_view toString(AnalysisMode mode) {
+    for (const auto& m : kModes)
+        if (m.mode == mode)
+            return m.name;
+    return "gaussian";
+}
+
+std::optional<AnalysisMode> analysisFromString(std::string_view text) {
+    for (const auto& m : kModes)
+        if (text == m.name)
+            return m.mode;
+    return std::nullopt;
+}
+
+bool isCurvature(AnalysisMode mode) {
+    return mode == AnalysisMode::Gaussian || mode == AnalysisMode::Mean ||
+           mode == AnalysisMode::MaxPrincipal || mode == AnalysisMode::MinPrincipal;
+}
+
+glm::dvec3 divergingColour(double t) {
+    t = std::clamp(t, -1.0, 1.0);
+    const glm::dvec3 white(1.0), blue(0.05, 0.25, 0.9), red(0.9, 0.08, 0.05);
+    return t < 0 ? glm::mix(white, blue, -t) : glm::mix(white, red, t);
+}
+
+core::Curvature curvatureAt(const RenderScene& scene, const Hit& hit, core::EvaluatorKind kind) {
+    if (hit.patchIndex < 0)
+        return {};
+    const auto& patch = scene.scene().patches[size_t(hit.patchIndex)];
+    return core::curvature(core::evaluateDerivatives(kind, patch.surface, hit.u, hit.v));
+}
+
+AnalysisImage renderAnalysis(const RenderScene& scene, const RenderJob& job,
+                             const AnalysisSettings& settings) {
+    AnalysisImage out;
+    const size_t n = size_t(job.width) * size_t(job.height);
+    out.values.assign(n, std::numeric_limits<float>::quiet_NaN());
+    std::vector<glm::dvec3> normals(n), directions(n);
+    const core::CameraRays rays(job.camera, job.width, job.height);
+    RayStats stats;
+    for (int y = 0; y < job.height; ++y)
+        for (int x = 0; x < job.width; ++x) {
+            const size_t i = size_t(y) * size_t(job.width) + size_t(x);
+            const core::Ray ray = rays.ray(x + 0.5, y + 0.5);
+            directions[i] = ray.direction;
+            const auto hit = scene.intersect(ray, 0, std::numeric_limits<double>::infinity(), stats);
+            if (!hit || hit->patchIndex < 0)
+                continue;
+            ++out.hits;
+            const core::Curvature c = curvatureAt(scene, *hit, job.settings.geometry.evaluator);
+            // The side the viewer sees: normals (and so curvature signs) turned towards the eye.
+            const double side = glm::dot(hit->normal, ray.direction) > 0 ? -1.0 : 1.0;
+            normals[i] = side * hit->normal;
+            switch (settings.mode) {
+            case AnalysisMode::Gaussian:
+                out.values[i] = float(c.gaussian);
+                break;
+            case AnalysisMode::Mean:
+                out.values[i] = float(c.mean);
+                break;
+            case AnalysisMode::MaxPrincipal:
+                out.values[i] = float(c.maximum);
+                break;
+            case AnalysisMode::MinPrincipal:
+                out.values[i] = float(c.minimum);
+                break;
+            case AnalysisMode::Zebra: { // the reflected direction's angle about the stripe axis
+                const glm::dvec3 r = glm::reflect(ray.direction, normals[i]);
+                out.values[i] = float(std::acos(std::clamp(glm::dot(r, glm::normalize(settings.stripeAxis)), -1.0, 1.0)));
+                break;
+            }
+            case AnalysisMode::Isophote:
+                out.values[i] = float(glm::dot(normals[i], -ray.direction));
+                break;
+            case AnalysisMode::Normal:
+                out.values[i] = float(hit->normal.z);
+                break;
+            }
+        }
+    if (isCurvature(settings.mode)) {
+        out.range = settings.range;
+        if (!(out.range > 0)) { // the 98th percentile of |value|
+            std::vector<float> magnitudes;
+            for (float v : out.values)
+                if (std::isfinite(v))
+                    magnitudes.push_back(std::abs(v));
+            if (!magnitudes.empty()) {
+                const size_t k = std::min(magnitudes.size() - 1, size_t(0.98 * double(magnitudes.size())));
+                std::nth_element(magnitudes.begin(), magnitudes.begin() + long(k), magnitudes.end());
+                out.range = magnitudes[k];
+            }
+            if (!(out.range > 0))
+                out.range = 1.0; // flat everywhere: any scale shows white
+        }
+    }
+    out.image = {job.width, job.height, {}};
+    out.image.linear.reserve(n * 3);
+    const double bands = std::max(1, settings.stripes);
+    for (size_t i = 0; i < n; ++i) {
+        glm::dvec3 colour = core::kBackground;
+        const float v = out.values[i];
+        if (std::isfinite(v)) {
+            switch (settings.mode) {
+            case AnalysisMode::Zebra:
+                colour = glm::dvec3(std::fmod(v / 3.14159265358979323846 * bands, 2.0) < 1.0 ? 0.9 : 0.02);
+                break;
+            case AnalysisMode::Isophote: // bands of constant n . l, l towards the viewer
+                colour = glm::dvec3(int(std::floor(v * bands)) % 2 == 0 ? 0.85 : 0.1);
+                break;
+            case AnalysisMode::Normal:
+                colour = 0.5 * (normals[i] + 1.0);
+                break;
+            default:
+                colour = divergingColour(v / out.range);
+                break;
+            }
+        }
+        out.image.linear.insert(out.image.linear.end(), {float(colour.x), float(colour.y), float(colour.z)});
+    }
+    return out;
+}
+
+} // namespace render

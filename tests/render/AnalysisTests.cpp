@@ -1,0 +1,83 @@
+// Analysis shading against the analytic sphere, pixel by pixel: the exact unit sphere of
+// rational-sphere.s3d (its floor hidden) has K = 1 and H = -1 at every hit; zebra stripes agree
+// with stripes computed from the analytic ray/sphere intersection wherever a pixel is not on a
+// stripe's edge.
+#include "patchwork/render/Analysis.h"
+
+#include "patchwork/core/S3dReader.h"
+
+#include <glm/geometric.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+const std::string kScenes = PATCHWORK_SCENES_DIR;
+
+std::shared_ptr<const core::Scene> sphereAlone() {
+    core::Scene scene = core::readS3dFile(kScenes + "/rational-sphere.s3d").scene;
+    scene.patches.resize(1); // the sphere, without the floor
+    return std::make_shared<const core::Scene>(std::move(scene));
+}
+
+} // namespace
+
+TEST(Analysis, CurvatureMapsOfTheSphereAreItsCurvatureAtEveryPixel) {
+    const auto scene = sphereAlone();
+    const render::RenderScene traced(scene, render::GeometrySettings{});
+    render::RenderJob job{scene->effectiveCamera(4.0 / 3.0), 160, 120, {}};
+    for (auto [mode, expected] : {std::pair(render::AnalysisMode::Gaussian, 1.0),
+                                  std::pair(render::AnalysisMode::Mean, -1.0),
+                                  std::pair(render::AnalysisMode::MaxPrincipal, -1.0),
+                                  std::pair(render::AnalysisMode::MinPrincipal, -1.0)}) {
+        render::AnalysisSettings settings;
+        settings.mode = mode;
+        const render::AnalysisImage a = render::renderAnalysis(traced, job, settings);
+        ASSERT_GT(a.hits, 3000u);
+        size_t checked = 0;
+        for (float v : a.values)
+            if (std::isfinite(v)) {
+                EXPECT_NEAR(v, expected, 1e-6) << render::toString(mode); // float storage
+                ++checked;
+            }
+        EXPECT_EQ(checked, a.hits);
+        EXPECT_NEAR(a.range, 1.0, 1e-6); // the 98th percentile of |value|
+    }
+}
+
+TEST(Analysis, ZebraStripesOfTheSphereAreTheAnalyticStripes) {
+    const auto scene = sphereAlone();
+    const render::RenderScene traced(scene, render::GeometrySettings{});
+    render::RenderJob job{scene->effectiveCamera(4.0 / 3.0), 200, 150, {}};
+    render::AnalysisSettings settings;
+    settings.mode = render::AnalysisMode::Zebra;
+    settings.stripes = 10;
+    const render::AnalysisImage a = render::renderAnalysis(traced, job, settings);
+    size_t compared = 0, wrong = 0;
+    for (int y = 0; y < job.height; ++y)
+        for (int x = 0; x < job.width; ++x) {
+            const core::Ray r = job.camera.ray(x + 0.5, y + 0.5, job.width, job.height);
+            // The unit sphere at the origin: nearest root of |o + t d| = 1.
+            const double b = glm::dot(r.origin, r.direction);
+            const double disc = b * b - (glm::dot(r.origin, r.origin) - 1);
+            const size_t i = size_t(y) * job.width + x;
+            if (disc < 1e-3) { // misses (or grazes: the tessellation-free edge is fine either way)
+                continue;
+            }
+            const glm::dvec3 p = r.origin + (-b - std::sqrt(disc)) * r.direction;
+            const glm::dvec3 reflected = glm::reflect(r.direction, glm::normalize(p));
+            const double angle = std::acos(std::clamp(reflected.z, -1.0, 1.0));
+            const double phase = angle / 3.14159265358979323846 * settings.stripes;
+            if (std::abs(phase - std::round(phase)) < 1e-3) // on a stripe's edge: either colour
+                continue;
+            ASSERT_TRUE(std::isfinite(a.values[i])) << x << "," << y;
+            const bool light = std::fmod(phase, 2.0) < 1.0;
+            const float shown = a.image.linear[3 * i];
+            wrong += light != (shown > 0.5f);
+            ++compared;
+        }
+    EXPECT_GT(compared, 5000u);
+    EXPECT_EQ(wrong, 0u);
+}
