@@ -10,6 +10,7 @@ patchwork_add_library(core
     src/Error.cpp
     src/Evaluator.cpp
     src/Curvature.cpp
+    src/Continuity.cpp
     src/HomogeneousCurve.cpp
     src/KnotVector.cpp
     src/Lighting.cpp

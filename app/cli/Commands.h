@@ -19,6 +19,7 @@ int runRender(const QStringList& args);
 int runExport(const QStringList& args);
 int runCompare(const QStringList& args);
 int runMake(const QStringList& args);
+int runAnalyze(const QStringList& args);
 
 // Reads a scene (s3d, STEP or IGES), printing the reader's warnings to stderr.
 core::Scene loadScene(const QString& path);

@@ -21,7 +21,7 @@ void printUsage(FILE* out) {
                "                              point and partials of patch I\n"
                "  render FILE -o OUT [--method direct|tessellated|reference] [--evaluator deboor|basis]\n"
                "         [--size WxH] [--spp N] [--threads N] [--tess N] [--flatness F]\n"
-               "         [--max-depth D] [--aov AOV.exr] [--stats]\n"
+               "         [--max-depth D] [--aov AOV.exr] [--shade MODE] [--stats]\n"
                "                              ray-trace the scene from its camera\n"
                "  export FILE -o OUT.(obj|ply|stl|off) [--tess N | --tolerance E] [--patch I]\n"
                "                              write the tessellated surfaces as a mesh\n"
@@ -30,7 +30,8 @@ void printUsage(FILE* out) {
                "  make KIND -o OUT [--from FILE] [...]\n"
                "                              exact primitives (plane, sphere, cylinder, cone, torus)\n"
                "                              and surface tools on curves (extrude, revolve, ruled,\n"
-               "                              loft, coons)\n"
+               "                              loft, coons, sweep)\n"
+               "  analyze FILE [--json]       continuity (G0, G1, G2) across the edges patches share\n"
                "\n"
                "  --version                   print the version\n"
                "\n"
@@ -63,6 +64,8 @@ int main(int argc, char** argv) {
             return cli::runRender(args);
         if (command == "make")
             return cli::runMake(args);
+        if (command == "analyze")
+            return cli::runAnalyze(args);
         if (command == "export")
             return cli::runExport(args);
         if (command == "compare")

@@ -147,6 +147,11 @@ check "render --shade gaussian" 0 "$cli" render "$scenes/rational-sphere.s3d" -o
 expect_in "the unit sphere's K spans the map" "$tmp/out" "gaussian curvature: white 0, full red +1, full blue -1"
 check "render --shade zebra" 0 "$cli" render "$scenes/32-patches.s3d" -o "$tmp/z.png" --size 40x30 --shade zebra --stripes 8
 check "render --shade unknown" 2 "$cli" render "$scenes/two-patches.s3d" -o "$tmp/x.png" --shade plaid
+check "analyze" 0 "$cli" analyze "$scenes/32-patches.s3d"
+expect_in "every tile edge found, each a crease" "$tmp/out" "52 shared edge(s): 0 G2, 0 G1, 52 G0, 0 with a gap"
+check "analyze --json" 0 "$cli" analyze "$scenes/rational-sphere.s3d" --json
+expect_in "the sphere's seam is G2" "$tmp/out" '"continuity":"G2"'
+check "analyze a missing file" 1 "$cli" analyze "$tmp/none.s3d"
 check "render bad method" 2 "$cli" render "$scenes/two-patches.s3d" -o "$tmp/x.png" --method magic
 check "render bad size" 2 "$cli" render "$scenes/two-patches.s3d" -o "$tmp/x.png" --size 0x10
 check "render no output" 2 "$cli" render "$scenes/two-patches.s3d"

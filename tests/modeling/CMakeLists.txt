@@ -1,3 +1,3 @@
-add_executable(modeling_tests ModelingTests.cpp CurveTests.cpp PatchOperationTests.cpp)
+add_executable(modeling_tests ModelingTests.cpp CurveTests.cpp PatchOperationTests.cpp ContinuityTests.cpp)
 target_link_libraries(modeling_tests PRIVATE patchwork_modeling GTest::gtest_main patchwork_warnings)
 gtest_discover_tests(modeling_tests DISCOVERY_TIMEOUT 120) # sanitizer builds on a busy machine list slowly

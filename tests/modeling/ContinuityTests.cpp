@@ -1,0 +1,108 @@
+// Continuity across edges on constructed pairs whose answer is known: the two halves of one
+// C2 spline (G2, found again when one half is turned round and refined), a known gap, a known
+// crease angle, a tangent join of an arc and a line (G1, curvature jump 1/r), a sphere's seam.
+#include "patchwork/core/Continuity.h"
+
+#include "patchwork/modeling/PatchOperations.h"
+#include "patchwork/modeling/Primitives.h"
+#include "patchwork/modeling/SurfaceTools.h"
+
+#include "patchwork/core/KnotVector.h"
+
+#include <glm/gtc/constants.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using core::BSplineSurface;
+using core::ParamDir;
+
+namespace {
+
+BSplineSurface smoothPatch() {
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> z(-0.5, 0.5);
+    core::SurfaceData d;
+    d.degree[0] = d.degree[1] = 3;
+    d.count[0] = 7, d.count[1] = 5;
+    d.knots[0] = core::clampedUniformKnots(3, 7);
+    d.knots[1] = core::clampedUniformKnots(3, 5);
+    for (int j = 0; j < 5; ++j)
+        for (int i = 0; i < 7; ++i)
+            d.points.push_back({double(i), double(j), z(rng)});
+    return BSplineSurface(d);
+}
+
+std::vector<core::EdgeContinuity> analyze(const std::vector<BSplineSurface>& patches) {
+    std::vector<const BSplineSurface*> p;
+    for (const auto& s : patches)
+        p.push_back(&s);
+    return core::analyzeContinuity(p);
+}
+
+} // namespace
+
+TEST(Continuity, TheHalvesOfOneC2SplineAreG2HoweverTheyAreParametrised) {
+    const auto [lower, upper] = modeling::split(smoothPatch(), ParamDir::U, 0.37);
+    auto edges = analyze({lower, upper});
+    ASSERT_EQ(edges.size(), 1u);
+    EXPECT_EQ(edges[0].edgeA, 1); // lower's u = u1 ...
+    EXPECT_EQ(edges[0].edgeB, 0); // ... against upper's u = u0
+    EXPECT_FALSE(edges[0].reversed);
+    EXPECT_LT(edges[0].gap, 1e-12);
+    EXPECT_LT(edges[0].angle, 1e-7);
+    EXPECT_LT(edges[0].relativeCurvatureJump, 1e-6);
+    EXPECT_EQ(edges[0].continuity, 2);
+    // The upper half reversed along its edge, swapped and refined: the same join.
+    const BSplineSurface turned =
+        modeling::refined(modeling::swapped(modeling::reversed(upper, ParamDir::V)), 3, 2);
+    edges = analyze({lower, turned});
+    ASSERT_EQ(edges.size(), 1u);
+    EXPECT_TRUE(edges[0].reversed);
+    EXPECT_EQ(edges[0].edgeB, 2); // swapped: its u edge is now a v edge
+    EXPECT_EQ(edges[0].continuity, 2);
+    EXPECT_LT(edges[0].gap, 1e-12);
+}
+
+TEST(Continuity, AGapAndACreaseAreMeasuredAsBuilt) {
+    const auto [lower, upper] = modeling::split(smoothPatch(), ParamDir::U, 0.5);
+    core::SurfaceData d = upper.data();
+    for (glm::dvec3& p : d.points)
+        p.z += 2e-4;
+    auto edges = analyze({lower, BSplineSurface(d)});
+    ASSERT_EQ(edges.size(), 1u);
+    // The distance to the other edge: the shift, less where the edge slopes (at most 1e-4 of it
+    // at the station where it is flattest).
+    EXPECT_LE(edges[0].gap, 2e-4 * (1 + 1e-9));
+    EXPECT_GE(edges[0].gap, 2e-4 * (1 - 1e-4));
+    EXPECT_EQ(edges[0].continuity, -1); // not even G0
+    // Two planes meeting at 10 degrees along x = 1.
+    const double theta = glm::radians(10.0);
+    const BSplineSurface flat = modeling::plane({0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+    const BSplineSurface tilted = modeling::plane({1, 0, 0}, {std::cos(theta), 0, std::sin(theta)}, {0, 1, 0});
+    edges = analyze({flat, tilted});
+    ASSERT_EQ(edges.size(), 1u);
+    EXPECT_LT(edges[0].gap, 1e-15);
+    EXPECT_NEAR(edges[0].angle, theta, 1e-12);
+    EXPECT_EQ(edges[0].continuity, 0);
+}
+
+TEST(Continuity, AnArcMeetingItsTangentLineIsG1AndASpheresSeamG2) {
+    // A quarter cylinder of radius 2 (axis y) and the plane it runs into tangentially.
+    const double r = 2;
+    const auto arc = modeling::circleArc({0, 0, r}, {0, 0, -1}, {1, 0, 0}, r, 0, glm::half_pi<double>());
+    const BSplineSurface curved = modeling::extrude(arc, {0, 3, 0}); // from (0,0,0) to (2,0,2)
+    const BSplineSurface wall = modeling::plane({r, 0, r}, {0, 0, 1.5}, {0, 3, 0});
+    auto edges = analyze({curved, wall});
+    ASSERT_EQ(edges.size(), 1u);
+    EXPECT_LT(edges[0].angle, 1e-9);
+    EXPECT_NEAR(edges[0].curvatureJump, 1 / r, 1e-9);
+    EXPECT_EQ(edges[0].continuity, 1);
+    // A sphere's seam: the patch meets itself there, smoothly; its poles are no edges.
+    edges = analyze({modeling::sphere({0, 0, 0}, 1.5)});
+    ASSERT_EQ(edges.size(), 1u);
+    EXPECT_EQ(edges[0].a, edges[0].b);
+    EXPECT_EQ(edges[0].continuity, 2);
+}
