@@ -4,6 +4,7 @@ patchwork_add_library(modeling
   SOURCES
     src/Arcs.cpp
     src/Coons.cpp
+    src/MatchEdge.cpp
     src/PatchOperations.cpp
     src/Primitives.cpp
     src/Rebuild.cpp

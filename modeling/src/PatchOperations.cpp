@@ -24,8 +24,8 @@ ParamDir other(ParamDir d) {
 
 std::vector<double> mirroredKnots(const std::vector<double>& k, double lo, double hi) {
     std::vector<double> out(k.rbegin(), k.rend());
-    for (double& x : out)
-        x = lo + hi - x;
+    for (double& x : out) // the domain's ends exactly: (lo + hi) - hi need not be lo
+        x = x == lo ? hi : x == hi ? lo : lo + hi - x;
     return out;
 }
 

@@ -3,12 +3,15 @@
 // crease angle, a tangent join of an arc and a line (G1, curvature jump 1/r), a sphere's seam.
 #include "patchwork/core/Continuity.h"
 
+#include "patchwork/modeling/MatchEdge.h"
 #include "patchwork/modeling/PatchOperations.h"
 #include "patchwork/modeling/Primitives.h"
 #include "patchwork/modeling/SurfaceTools.h"
 
+#include "patchwork/core/Evaluator.h"
 #include "patchwork/core/KnotVector.h"
 
+#include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -105,4 +108,60 @@ TEST(Continuity, AnArcMeetingItsTangentLineIsG1AndASpheresSeamG2) {
     ASSERT_EQ(edges.size(), 1u);
     EXPECT_EQ(edges[0].a, edges[0].b);
     EXPECT_EQ(edges[0].continuity, 2);
+}
+
+TEST(MatchEdge, ReachesTheContinuityAskedForAsMeasured) {
+    // Two halves of a smooth patch, the upper one's rows near the edge disturbed: a crease.
+    const auto [lower, upper] = modeling::split(smoothPatch(), ParamDir::U, 0.45);
+    core::SurfaceData d = upper.data();
+    const int nu = upper.count(ParamDir::U);
+    for (int j = 0; j < upper.count(ParamDir::V); ++j) {
+        d.points[size_t(1 + j * nu)].z += 0.3 + 0.05 * j; // row 1: the tangent plane tilts
+        d.points[size_t(2 + j * nu)].z -= 0.2;            // row 2: the curvature changes
+        d.points[size_t(0 + j * nu)].z += 1e-3;           // row 0: a small gap too
+    }
+    const BSplineSurface disturbed(d);
+    auto before = analyze({disturbed, lower});
+    ASSERT_EQ(before.size(), 1u);
+    EXPECT_EQ(before[0].continuity, -1);
+    // The disturbed patch's u0 edge onto lower's u1 edge, at each level.
+    for (int level : {0, 1, 2}) {
+        const modeling::MatchedEdge m = modeling::matchEdge(disturbed, 0, lower, 1, level);
+        EXPECT_GE(m.measured.continuity, level) << "G" << level;
+        EXPECT_LT(m.measured.gap, 1e-12);
+        if (level >= 1) {
+            EXPECT_LT(m.measured.angle, 1e-9);
+        }
+        if (level == 2) {
+            EXPECT_LT(m.measured.relativeCurvatureJump, 1e-9);
+        }
+        // And measured again from the outside, the same.
+        const auto again = analyze({m.surface, lower});
+        ASSERT_EQ(again.size(), 1u);
+        EXPECT_EQ(again[0].continuity, m.measured.continuity);
+        // The far edge did not move.
+        const auto [u0, u1] = m.surface.domain(ParamDir::U);
+        for (double v : {0.0, 0.3, 1.0})
+            EXPECT_LT(glm::length(core::evaluateDeBoor(m.surface, u1, v).position -
+                                  core::evaluateDeBoor(disturbed, u1, v).position), 1e-12);
+    }
+    // Onto an edge that is elsewhere: refused.
+    EXPECT_THROW((void)modeling::matchEdge(disturbed, 1, lower, 0, 1), core::Error);
+}
+
+TEST(MatchEdge, WorksAcrossDifferentKnotsDegreesAndDirections) {
+    const auto [lower, upper] = modeling::split(smoothPatch(), ParamDir::U, 0.6);
+    // The upper half swapped and reversed, its knots refined, and given a crease.
+    BSplineSurface other = modeling::refined(modeling::swapped(modeling::reversed(upper, ParamDir::V)), 2, 1);
+    core::SurfaceData d = other.data();
+    const int nu = other.count(ParamDir::U);
+    for (int i = 0; i < nu; ++i)
+        d.points[size_t(i + nu)].z += 0.25; // row v = 1: the crease
+    other = BSplineSurface(d);
+    const auto before = analyze({other, lower});
+    ASSERT_EQ(before.size(), 1u);
+    const modeling::MatchedEdge m = modeling::matchEdge(other, before[0].edgeA, lower, before[0].edgeB, 2);
+    EXPECT_EQ(m.measured.continuity, 2);
+    EXPECT_EQ(m.surface.domain(ParamDir::U), other.domain(ParamDir::U)); // trims would stay valid
+    EXPECT_EQ(m.surface.domain(ParamDir::V), other.domain(ParamDir::V));
 }
