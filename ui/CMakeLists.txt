@@ -30,6 +30,7 @@ patchwork_add_library(ui
     src/PatchOperationDialogs.cpp
     src/ModelingController.cpp
     src/Gizmo.cpp
+    src/AnalysisDock.cpp
   PUBLIC patchwork_editor Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent)
 # Shaders and the icon, compiled in.
 qt_add_resources(patchwork_ui "patchwork_resources"

@@ -5,6 +5,7 @@
 #include "patchwork/editor/MoveControlPointsCommand.h"
 #include "patchwork/editor/PatchEditCommand.h"
 
+#include "patchwork/modeling/MatchEdge.h"
 #include "patchwork/modeling/PatchOperations.h"
 #include "patchwork/modeling/Transform.h"
 
@@ -178,6 +179,38 @@ core::Status Editor::refinePatch(core::ObjectId patch, int divisionsU, int divis
         return {};
     } catch (const core::Error& e) {
         return refuse(tr("Refused: %1").arg(QString::fromStdString(e.message())));
+    }
+}
+
+core::Result<core::EdgeContinuity> Editor::matchEdge(core::ObjectId patch, int edge,
+                                                     core::ObjectId target, int targetEdge,
+                                                     int level) {
+    const auto a = requirePatch(patch, tr("Select the patch to match"));
+    if (!a)
+        return a.error();
+    const auto b = requirePatch(target, tr("Pick the patch to match to"));
+    if (!b)
+        return b.error();
+    if (patch == target)
+        return refuse(tr("Refused: a patch is matched to another patch")).error();
+    try {
+        const modeling::MatchedEdge m =
+            modeling::matchEdge((*a)->surface, edge, (*b)->surface, targetEdge, level);
+        core::PatchObject changed = **a;
+        changed.surface = m.surface;
+        if (!changed.trims.empty())
+            if (const QString problem = trimProblem(changed.trims, changed.surface); !problem.isEmpty())
+                return refuse(tr("Refused: %1").arg(problem), "trims").error();
+        PatchEdit e;
+        e.replaced.push_back(std::move(changed));
+        m_document->push(new PatchEditCommand(
+            m_document, std::move(e),
+            tr("Match %1 of %2 to %3 (G%4)")
+                .arg(QString::fromStdString(core::edgeName(edge)), nameOf(**a), nameOf(**b))
+                .arg(level)));
+        return m.measured;
+    } catch (const core::Error& err) {
+        return refuse(tr("Refused: %1").arg(QString::fromStdString(err.message()))).error();
     }
 }
 

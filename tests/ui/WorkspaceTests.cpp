@@ -2,6 +2,7 @@
 // on the modal dialog itself): typed transforms against the affine map computed here, copies,
 // mirror keeping normals, split/join/reverse/refine/rebuild against the surface before, exact
 // primitives against their equations; each one undo step.
+#include "patchwork/ui/AnalysisDock.h"
 #include "patchwork/ui/Gizmo.h"
 #include "GuiTestSetup.h"
 
@@ -33,6 +34,7 @@
 #include <QSurfaceFormat>
 #include <QSignalSpy>
 #include <QTableView>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -542,6 +544,54 @@ private slots:
             }
         QVERIFY(compared > 300);
         QVERIFY2(worst <= 8, qPrintable(QString("largest difference %1 of 255").arg(worst)));
+    }
+
+    void theAnalysisDockListsTheEdgesHighlightsOneAndMatchesIt() {
+        openDemo("32-patches.s3d");
+        AnalysisDock* dock = m_window->analysisDock();
+        dock->show();
+        dock->raise();
+        dock->measureNow();
+        QCOMPARE(dock->table()->rowCount(), 52); // 8 x 4 tiles: 7 x 4 + 8 x 3 shared edges
+        QCOMPARE(int(dock->edges().size()), 52);
+        for (const auto& e : dock->edges())
+            QCOMPARE(e.continuity, 0); // every one a crease (the tiles' nets do not line up)
+        // Selecting a row makes its patch current and draws its edge white in the views.
+        Viewport* top = m_window->views()->view(StandardView::Top);
+        top->setShowControlNet(false);
+        top->setShowGrid(false);
+        top->setShowTitle(false);
+        const auto e = dock->edges()[0];
+        dock->table()->selectRow(0);
+        QCOMPARE(doc()->currentPatch(), doc()->scene().patches[e.a].id);
+        QTest::qWait(50);
+        const QImage frame = top->grabFramebuffer();
+        const core::BSplineSurface& s = doc()->scene().patches[e.a].surface;
+        const auto [u0, u1] = s.domain(core::ParamDir::U);
+        const auto [v0, v1] = s.domain(core::ParamDir::V);
+        int white = 0, samples = 0;
+        for (double t = 0.1; t < 0.95; t += 0.1, ++samples) { // along the edge, in the top view
+            const double u = e.edgeA == 0 ? u0 : e.edgeA == 1 ? u1 : u0 + t * (u1 - u0);
+            const double v = e.edgeA == 2 ? v0 : e.edgeA == 3 ? v1 : v0 + t * (v1 - v0);
+            const glm::dvec2 w = *projectToWindow(top->camera(), at(s, u, v), top->width(), top->height());
+            bool found = false; // within a pixel of the projected edge
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const QRgb c = frame.pixel(int(w.x) + dx, int(w.y) + dy);
+                    found = found || (qRed(c) > 240 && qGreen(c) > 240 && qBlue(c) > 240);
+                }
+            white += found;
+        }
+        QVERIFY2(white >= samples - 1, qPrintable(QString("%1 of %2").arg(white).arg(samples)));
+        // Match it to G2: measured G2 afterwards, one undo step.
+        const int steps = doc()->historyCount();
+        dock->matchSelected(2);
+        QCOMPARE(doc()->historyCount(), steps + 1);
+        bool matched = false;
+        for (const auto& after : dock->edges())
+            if (after.a == e.a && after.b == e.b && after.edgeA == e.edgeA)
+                matched = after.continuity == 2;
+        QVERIFY(matched);
     }
 
     void primitivesFromTheCreateMenuAreExact() {

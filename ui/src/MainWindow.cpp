@@ -2,6 +2,7 @@
 
 #include "DockHelpers.h"
 
+#include "patchwork/ui/AnalysisDock.h"
 #include "patchwork/ui/CompareDialog.h"
 #include "patchwork/ui/ControlPointDock.h"
 #include "patchwork/ui/FileController.h"
@@ -55,6 +56,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     m_propertiesDock = new PropertiesDock(m_editor, this);
     m_trimDock = new TrimDock(m_editor, this);
     auto* history = new HistoryDock(m_document, this);
+    m_analysisDock = new AnalysisDock(m_editor, this);
+    connect(m_analysisDock, &AnalysisDock::edgesChanged, this,
+            [this](const std::vector<ContinuityEdgeMark>& marks) {
+                m_views->forEachView([&](Viewport& v) {
+                    v.setContinuityEdges(m_analysisDock->isVisible() ? marks : std::vector<ContinuityEdgeMark>{});
+                });
+            });
     addDockWidget(Qt::LeftDockWidgetArea, m_sceneDock);
     addDockWidget(Qt::LeftDockWidgetArea, m_propertiesDock);
     addDockWidget(Qt::LeftDockWidgetArea, m_trimDock);
@@ -70,6 +78,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     addDockWidget(Qt::RightDockWidgetArea, history);
     tabifyDockWidget(m_pointDock, m_knotDock);
     tabifyDockWidget(m_knotDock, history);
+    tabifyDockWidget(history, m_analysisDock);
+    // The edges are coloured while the dock shows; measured as it opens.
+    connect(m_analysisDock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        if (visible)
+            m_analysisDock->measureNow();
+        else
+            m_views->forEachView([](Viewport& v) { v.setContinuityEdges({}); });
+    });
     m_pointDock->raise();
     // Most of the window for the viewport; docks at useful widths.
     resizeDocks({m_sceneDock, m_pointDock}, {230, 330}, Qt::Horizontal);

@@ -68,6 +68,31 @@ void addKnotIsolines(LineList& lines, const core::BSplineSurface& s) {
     }
 }
 
+void addPatchEdge(LineList& lines, const core::BSplineSurface& s, int edge, const glm::vec3& colour) {
+    const auto [u0, u1] = s.domain(core::ParamDir::U);
+    const auto [v0, v1] = s.domain(core::ParamDir::V);
+    auto at = [&](double t) {
+        const double u = edge == 0 ? u0 : edge == 1 ? u1 : u0 + t * (u1 - u0);
+        const double v = edge == 2 ? v0 : edge == 3 ? v1 : v0 + t * (v1 - v0);
+        return core::evaluateDeBoor(s, u, v).position;
+    };
+    for (int k = 0; k < kIsolineSamples; ++k)
+        addSegment(lines, at(double(k) / kIsolineSamples), at(double(k + 1) / kIsolineSamples), colour);
+}
+
+glm::vec3 continuityColour(int continuity) {
+    switch (continuity) {
+    case 2:
+        return {0.2f, 0.85f, 1.0f}; // G2: cyan
+    case 1:
+        return {0.55f, 0.95f, 0.3f}; // G1: green
+    case 0:
+        return {1.0f, 0.6f, 0.1f}; // G0: orange, a crease
+    default:
+        return {1.0f, 0.15f, 0.15f}; // a gap: red
+    }
+}
+
 void addControlNet(LineList& lines, std::vector<ColoredVertex>& points,
                    const core::BSplineSurface& s, const glm::vec3& colour) {
     const int nu = s.count(core::ParamDir::U), nv = s.count(core::ParamDir::V);
@@ -187,6 +212,10 @@ OverlayGeometry buildOverlays(const editor::Document& document, DisplayMeshCache
             out.boxes += pieces.size();
         }
     }
+    for (const ContinuityEdgeMark& mark : options.continuityEdges)
+        if (const auto* p = document.patch(mark.patch); p && document.isVisible(mark.patch))
+            addPatchEdge(out.lines, p->surface, mark.edge,
+                         mark.highlighted ? glm::vec3(1.0f) : continuityColour(mark.continuity));
     for (const auto& c : scene.curves)
         if (document.isVisible(c.id))
             addCurve(out.lines, out.points, c.curve, options.controlNet,

@@ -154,6 +154,10 @@ void Viewport::setShowTrimCurves(bool show) {
     m_showTrimCurves = show;
     update();
 }
+void Viewport::setContinuityEdges(std::vector<ContinuityEdgeMark> edges) {
+    m_continuityEdges = std::move(edges);
+    update();
+}
 void Viewport::setShowTitle(bool show) {
     m_showTitle = show;
     update();
@@ -253,7 +257,7 @@ void Viewport::paintGL() {
     OverlayGeometry overlays = buildOverlays(
         *m_document, m_cache,
         {m_showGrid, m_showNet, m_showIsolines, m_showBoxes, m_showWireframe, m_showTrimCurves,
-         gridPlane(m_kind)},
+         gridPlane(m_kind), m_continuityEdges},
         bounds, radius);
     if (m_mode == Mode::DrawHole)
         if (const auto* p = m_document->patch(m_holePatch)) {

@@ -6,6 +6,8 @@
 #include "patchwork/core/Error.h"
 #include "patchwork/editor/Document.h"
 
+#include "patchwork/core/Continuity.h"
+
 #include <QObject>
 
 #include <functional>
@@ -81,6 +83,11 @@ public:
     // Replaces the surface by its least-squares rebuild; returns the deviation it was told.
     core::Result<double> rebuildPatch(core::ObjectId patch, int degreeU, int degreeV, int countU,
                                       int countV);
+
+    // Moves `patch`'s edge onto `target`'s at G0, G1 or G2 (modeling/MatchEdge.h); returns the
+    // continuity reached, as measured afterwards.
+    core::Result<core::EdgeContinuity> matchEdge(core::ObjectId patch, int edge,
+                                                 core::ObjectId target, int targetEdge, int level);
 
     // --- curves in space (s3d N blocks): the surface tools' input
     core::Result<core::ObjectId> addCurve(const core::NurbsCurve& curve, const QString& name);

@@ -24,6 +24,7 @@ class ControlPointDock;
 class KnotDock;
 class TrimDock;
 class PropertiesDock;
+class AnalysisDock;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -44,6 +45,7 @@ public:
     TrimDock* trimDock() const { return m_trimDock; }
     PropertiesDock* propertiesDock() const { return m_propertiesDock; }
     SceneDock* sceneDock() const { return m_sceneDock; }
+    AnalysisDock* analysisDock() const { return m_analysisDock; }
 
     // Opens a file; on failure shows the error (a dialog unless quiet) and keeps what was open.
     bool openFile(const QString& path, bool quiet = false);
@@ -83,6 +85,7 @@ private:
     KnotDock* m_knotDock;
     TrimDock* m_trimDock;
     PropertiesDock* m_propertiesDock;
+    AnalysisDock* m_analysisDock;
     editor::Editor* m_editor;
     FileController* m_files;
     ModelingController* m_modeling;

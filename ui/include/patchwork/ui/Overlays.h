@@ -59,6 +59,12 @@ void addKnotIsolines(LineList& lines, const core::BSplineSurface& surface);
 void addControlNet(LineList& lines, std::vector<ColoredVertex>& points,
                    const core::BSplineSurface& surface, const glm::vec3& colour);
 void addWireframe(LineList& lines, const core::TriangleMesh& mesh);
+// A patch edge (core::edgeName numbering) as kIsolineSamples segments: the continuity overlay.
+void addPatchEdge(LineList& lines, const core::BSplineSurface& surface, int edge,
+                  const glm::vec3& colour);
+// The colour of a continuity class (-1 none, 0 G0, 1 G1, 2 G2), as CAD systems draw them.
+glm::vec3 continuityColour(int continuity);
+
 // A curve in space, kIsolineSamples segments per knot span, and its control polygon and points.
 void addCurve(LineList& lines, std::vector<ColoredVertex>& points, const core::NurbsCurve& curve,
               bool controlPolygon, bool selected);
@@ -68,10 +74,19 @@ void addTrimCurves(LineList& lines, const core::PatchObject& patch, const glm::v
 void addBoxes(LineList& lines, const render::PatchPieces& pieces);
 glm::vec3 depthColour(int depth);
 
+// A patch edge drawn in the continuity overlay (Analysis dock); `highlighted` drawn white.
+struct ContinuityEdgeMark {
+    core::ObjectId patch;
+    int edge;
+    int continuity;
+    bool highlighted = false;
+};
+
 struct OverlayOptions {
     bool grid = true, controlNet = true, isolines = false, boxes = false, wireframe = false;
     bool trimCurves = true;
     GridPlane gridPlane;
+    std::vector<ContinuityEdgeMark> continuityEdges;
 };
 
 struct OverlayGeometry {

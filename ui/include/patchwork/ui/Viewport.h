@@ -10,6 +10,7 @@
 #include "patchwork/ui/DisplayMeshCache.h"
 #include "patchwork/ui/DragController.h"
 #include "patchwork/ui/Gizmo.h"
+#include "patchwork/ui/Overlays.h"
 
 #include "patchwork/core/Tessellator.h"
 #include "patchwork/render/PatchPieces.h"
@@ -55,6 +56,8 @@ public:
     void setShowBoxes(bool show);
     void setShowWireframe(bool show);
     void setShowTrimCurves(bool show);
+    // The continuity overlay: patch edges coloured by class (the Analysis dock fills it).
+    void setContinuityEdges(std::vector<ContinuityEdgeMark> edges);
     // The view's name in its corner and the active view's outline (off for clean grabs).
     void setShowTitle(bool show);
     void setSubdivision(const render::SubdivisionSettings& settings);
@@ -157,6 +160,7 @@ private:
     bool m_showNet = true, m_showGrid = true, m_showIsolines = false;
     bool m_showBoxes = false, m_showWireframe = false, m_showTrimCurves = true;
     bool m_showTitle = true;
+    std::vector<ContinuityEdgeMark> m_continuityEdges;
 
     Mode m_mode = Mode::None;
     HoleTool m_holeTool = HoleTool::None;
