@@ -21,6 +21,7 @@
 
 #include "patchwork/core/Evaluator.h"
 #include "patchwork/core/Lighting.h"
+#include "patchwork/render/Analysis.h"
 #include "patchwork/render/Film.h"
 #include "patchwork/render/ProgressiveRenderer.h"
 #include "patchwork/render/RenderScene.h"
@@ -592,6 +593,57 @@ private slots:
             if (after.a == e.a && after.b == e.b && after.edgeA == e.edgeA)
                 matched = after.continuity == 2;
         QVERIFY(matched);
+    }
+
+    void analysisShadingInAViewIsTheRayTracersMap() {
+        openDemo("rational-sphere.s3d");
+        doc()->setVisible(doc()->scene().patches[1].id, false); // the floor
+        doc()->setCurrentPatch(0);
+        Viewport* front = m_window->views()->view(StandardView::Front);
+        m_window->views()->setActiveView(front);
+        m_window->views()->setMaximized(true);
+        front->setShowGrid(false);
+        front->setShowControlNet(false);
+        front->setShowTitle(false);
+        front->setDisplayTessellation(32);
+        QTest::qWait(50);
+        const render::RenderScene traced(doc()->snapshot(), render::GeometrySettings{});
+        const render::RenderJob job{front->camera(), front->width(), front->height(), {}};
+        // Zebra from the menu: the stripes the ray tracer computes from the exact surface,
+        // pixel for pixel, except within a band of stripe edges (the view's normals are the
+        // tessellation's).
+        action("Zebra Stripes")->trigger();
+        QVERIFY(front->analysis() == render::AnalysisMode::Zebra);
+        QImage frame = front->grabFramebuffer();
+        render::AnalysisSettings zebra;
+        zebra.mode = render::AnalysisMode::Zebra;
+        const render::AnalysisImage exact = render::renderAnalysis(traced, job, zebra);
+        size_t compared = 0, same = 0;
+        for (int y = 0; y < job.height; y += 3)
+            for (int x = 0; x < job.width; x += 3) {
+                const float angle = exact.values[size_t(y) * job.width + x];
+                if (!std::isfinite(angle))
+                    continue;
+                const double phase = angle / 3.14159265358979323846 * zebra.stripes;
+                if (std::abs(phase - std::round(phase)) < 0.15)
+                    continue; // near a stripe's edge
+                const bool light = exact.image.linear[3 * (size_t(y) * job.width + x)] > 0.5f;
+                same += light == (qGreen(frame.pixel(x, y)) > 128);
+                ++compared;
+            }
+        QVERIFY(compared > 2000);
+        QVERIFY2(double(same) / compared > 0.99, qPrintable(QString("%1 of %2 agree").arg(same).arg(compared)));
+        // Gaussian curvature: the unit sphere's K = 1 everywhere is the top of the range: red.
+        action("Gaussian Curvature")->trigger();
+        frame = front->grabFramebuffer();
+        QVERIFY(std::abs(front->analysisRange() - 1.0) < 1e-9);
+        const glm::dvec2 centre = *projectToWindow(front->camera(), {0, -0.99, 0}, job.width, job.height);
+        const QRgb c = frame.pixel(int(centre.x), int(centre.y));
+        const glm::dvec3 red = render::divergingColour(1.0);
+        QVERIFY(std::abs(qRed(c) - int(std::lround(core::linearToSrgb(red.x) * 255))) <= 2);
+        QVERIFY(std::abs(qGreen(c) - int(std::lround(core::linearToSrgb(red.y) * 255))) <= 2);
+        action("Off (lighting)")->trigger();
+        QVERIFY(!front->analysis());
     }
 
     void primitivesFromTheCreateMenuAreExact() {

@@ -254,6 +254,26 @@ void MainWindow::createActions() {
     toggle(tr("Tessellation &Wireframe"), false, tr("Show the display mesh's triangles"),
            [this](bool on) { m_views->forEachView([on](Viewport& v) { v.setShowWireframe(on); }); })
         ->setShortcut(QKeySequence(Qt::Key_W));
+    // Analysis shading, the ray tracer's maps (render --shade), in every view.
+    auto* analysis = view->addMenu(tr("&Analysis"));
+    auto* analysisGroup = new QActionGroup(this);
+    using Mode = render::AnalysisMode;
+    for (auto [mode, text] : {std::pair(std::optional<Mode>{}, tr("&Off (lighting)")),
+                              std::pair(std::optional(Mode::Gaussian), tr("&Gaussian Curvature")),
+                              std::pair(std::optional(Mode::Mean), tr("&Mean Curvature")),
+                              std::pair(std::optional(Mode::MaxPrincipal), tr("Ma&x Principal Curvature")),
+                              std::pair(std::optional(Mode::MinPrincipal), tr("Mi&n Principal Curvature")),
+                              std::pair(std::optional(Mode::Zebra), tr("&Zebra Stripes")),
+                              std::pair(std::optional(Mode::Isophote), tr("&Isophotes")),
+                              std::pair(std::optional(Mode::Normal), tr("Nor&mals"))}) {
+        QAction* a = analysis->addAction(text);
+        a->setCheckable(true);
+        a->setChecked(!mode);
+        analysisGroup->addAction(a);
+        connect(a, &QAction::triggered, this, [this, mode = mode] {
+            m_views->forEachView([&](Viewport& v) { v.setAnalysis(mode); });
+        });
+    }
     auto* quality = view->addMenu(tr("Display &Tessellation"));
     auto* group = new QActionGroup(this);
     for (int steps : {2, 4, 8, 16, 32}) {

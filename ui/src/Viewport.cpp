@@ -6,12 +6,14 @@
 #include "patchwork/editor/Editor.h"
 #include "patchwork/ui/Overlays.h"
 
+#include "patchwork/core/Curvature.h"
 #include "patchwork/core/Lighting.h"
 #include "patchwork/modeling/Transform.h"
 
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QLinearGradient>
 #include <QPainter>
 #include <QRubberBand>
 #include <QWheelEvent>
@@ -154,6 +156,54 @@ void Viewport::setShowTrimCurves(bool show) {
     m_showTrimCurves = show;
     update();
 }
+void Viewport::setAnalysis(std::optional<render::AnalysisMode> mode, int stripes) {
+    m_analysis = mode;
+    m_stripes = std::max(1, stripes);
+    ++m_analysisEpoch;
+    m_analysisValues.clear();
+    update();
+}
+
+void Viewport::updateAnalysisValues(const std::map<core::ObjectId, core::TriangleMesh>& meshes) {
+    if (!m_analysis || !render::isCurvature(*m_analysis))
+        return;
+    bool changed = false;
+    for (const auto& [id, mesh] : meshes) {
+        auto& entry = m_analysisValues[id];
+        if (entry.first == m_cache.version(id) && entry.second.size() == mesh.positions.size())
+            continue;
+        const auto* p = m_document->patch(id);
+        entry.first = m_cache.version(id);
+        entry.second.resize(mesh.positions.size());
+        for (size_t k = 0; k < mesh.positions.size(); ++k) { // exact, at the vertex's (u, v)
+            const core::Curvature c = core::curvature(
+                core::evaluateDerivativesDeBoor(p->surface, mesh.uvs[k].x, mesh.uvs[k].y));
+            const double v = *m_analysis == render::AnalysisMode::Gaussian ? c.gaussian
+                             : *m_analysis == render::AnalysisMode::Mean   ? c.mean
+                             : *m_analysis == render::AnalysisMode::MaxPrincipal ? c.maximum
+                                                                                 : c.minimum;
+            entry.second[k] = float(v);
+        }
+        changed = true;
+    }
+    if (!changed)
+        return;
+    // The 98th percentile of |value| over every visible vertex, as the ray tracer ranges them.
+    std::vector<float> magnitudes;
+    for (const auto& [id, entry] : m_analysisValues)
+        if (meshes.count(id))
+            for (float v : entry.second)
+                if (std::isfinite(v))
+                    magnitudes.push_back(std::abs(v));
+    m_analysisRange = 1.0;
+    if (!magnitudes.empty()) {
+        const size_t k = std::min(magnitudes.size() - 1, size_t(0.98 * double(magnitudes.size())));
+        std::nth_element(magnitudes.begin(), magnitudes.begin() + long(k), magnitudes.end());
+        if (magnitudes[k] > 0)
+            m_analysisRange = magnitudes[k];
+    }
+}
+
 void Viewport::setContinuityEdges(std::vector<ContinuityEdgeMark> edges) {
     m_continuityEdges = std::move(edges);
     update();
@@ -247,9 +297,23 @@ void Viewport::paintGL() {
     // --- shaded surfaces, lit exactly as the ray tracer lights them
     const auto& meshes = displayMeshes();
     m_gl->beginSurfaces(viewProjection, camera, core::effectiveLighting(scene, camera));
-    for (const auto& [id, mesh] : meshes)
-        m_gl->drawPatch(id, mesh, m_cache.version(id), m_document->patch(id)->material,
-                        id == m_document->currentPatch());
+    updateAnalysisValues(meshes);
+    if (m_analysis)
+        m_gl->setAnalysis(render::isCurvature(*m_analysis)           ? 1
+                          : *m_analysis == render::AnalysisMode::Zebra ? 2
+                          : *m_analysis == render::AnalysisMode::Isophote ? 3
+                                                                         : 4,
+                          m_analysisRange, m_stripes);
+    static const std::vector<float> kNoValues;
+    for (const auto& [id, mesh] : meshes) {
+        const auto values = m_analysisValues.find(id);
+        const bool curvature = m_analysis && render::isCurvature(*m_analysis);
+        // The version uploaded: the mesh's, and with values the analysis epoch too.
+        const uint64_t version = curvature ? (m_cache.version(id) << 16) ^ m_analysisEpoch : m_cache.version(id);
+        m_gl->drawPatch(id, mesh, version, m_document->patch(id)->material,
+                        id == m_document->currentPatch() && !m_analysis,
+                        curvature && values != m_analysisValues.end() ? values->second.second : kNoValues);
+    }
     m_gl->drawMeshes(scene, [this](core::ObjectId id) { return m_document->isVisible(id); });
     m_gl->endSurfaces();
 
@@ -298,9 +362,28 @@ void Viewport::paintGL() {
         glEnable(GL_DEPTH_TEST);
     }
 
-    if (!m_showTitle && !m_showBoxes)
+    const bool legend = m_analysis && render::isCurvature(*m_analysis);
+    if (!m_showTitle && !m_showBoxes && !legend)
         return;
     QPainter painter(this);
+    if (legend) { // the colour map in real units, bottom left
+        const QRect bar(10, height() - 28, 160, 10);
+        QLinearGradient gradient(bar.topLeft(), bar.topRight());
+        for (double t : {-1.0, -0.5, 0.0, 0.5, 1.0}) {
+            const glm::dvec3 c = render::divergingColour(t);
+            gradient.setColorAt(0.5 * (t + 1), QColor::fromRgbF(core::linearToSrgb(c.x), core::linearToSrgb(c.y),
+                                                                core::linearToSrgb(c.z)));
+        }
+        painter.fillRect(bar, gradient);
+        painter.setPen(QColor(230, 230, 230));
+        painter.drawText(QRect(10, height() - 46, 300, 16), Qt::AlignLeft,
+                         tr("%1 curvature  -%2 · 0 · +%2 (1/length%3)")
+                             .arg(QString::fromUtf8(render::toString(*m_analysis)))
+                             .arg(m_analysisRange, 0, 'g', 3)
+                             .arg(*m_analysis == render::AnalysisMode::Gaussian ? QStringLiteral("²") : QString()));
+    }
+    if (!m_showTitle && !m_showBoxes)
+        return;
     painter.setPen(QColor(230, 230, 230));
     const QString title = m_showTitle ? QString::fromLatin1(editor::viewName(m_kind)) : QString();
     painter.drawText(QRect(8, 6, width() - 16, 20), Qt::AlignLeft,

@@ -103,13 +103,15 @@ bool ViewportRenderer::initialize(QString& problem) {
 
 void ViewportRenderer::upload(GpuMesh& gpu, const std::vector<glm::dvec3>& positions,
                               const std::vector<glm::dvec3>& normals,
-                              const std::vector<uint32_t>& indices) {
+                              const std::vector<uint32_t>& indices,
+                              const std::vector<float>& values) {
     std::vector<float> data;
-    data.reserve(positions.size() * 6);
+    data.reserve(positions.size() * 7);
     for (size_t i = 0; i < positions.size(); ++i) {
         const glm::dvec3 n = i < normals.size() ? normals[i] : glm::dvec3(0, 0, 1);
         data.insert(data.end(), {float(positions[i].x), float(positions[i].y),
-                                 float(positions[i].z), float(n.x), float(n.y), float(n.z)});
+                                 float(positions[i].z), float(n.x), float(n.y), float(n.z),
+                                 i < values.size() ? values[i] : 0.0f});
     }
     gpu.vao.create();
     gpu.vao.bind();
@@ -120,10 +122,13 @@ void ViewportRenderer::upload(GpuMesh& gpu, const std::vector<glm::dvec3>& posit
     gpu.indices.bind();
     gpu.indices.allocate(indices.data(), int(indices.size() * sizeof(uint32_t)));
     m_gl.glEnableVertexAttribArray(0);
-    m_gl.glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    m_gl.glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 7 * sizeof(float), nullptr);
     m_gl.glEnableVertexAttribArray(1);
-    m_gl.glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+    m_gl.glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 7 * sizeof(float),
                                reinterpret_cast<void*>(3 * sizeof(float)));
+    m_gl.glEnableVertexAttribArray(2);
+    m_gl.glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, 7 * sizeof(float),
+                               reinterpret_cast<void*>(6 * sizeof(float)));
     gpu.vao.release();
     gpu.indexCount = int(indices.size());
 }
@@ -137,6 +142,7 @@ void ViewportRenderer::beginSurfaces(const glm::mat4& viewProjection, const core
     surface.setUniformValue("eye", q(camera.eye));
     surface.setUniformValue("orthographic", camera.orthographic());
     surface.setUniformValue("forward", q(camera.forward()));
+    setAnalysis(0, 1.0, 12); // lighting unless the view asks for analysis
     surface.setUniformValue("ambient", q(lighting.ambient));
     // All lights, position and colour per light, in a texture buffer: no fixed maximum.
     std::vector<float> texels;
@@ -166,13 +172,22 @@ void ViewportRenderer::setMaterial(const core::Material& m, bool current) {
     surface.setUniformValue("tint", current ? kCurrentPatchTint : QVector3D());
 }
 
+void ViewportRenderer::setAnalysis(int mode, double range, int stripes) {
+    auto& surface = m_programs->surface;
+    surface.setUniformValue("analysisMode", mode);
+    surface.setUniformValue("analysisRange", float(range > 0 ? range : 1.0));
+    surface.setUniformValue("stripes", float(stripes));
+    surface.setUniformValue("stripeAxis", QVector3D(0, 0, 1));
+}
+
 void ViewportRenderer::drawPatch(core::ObjectId id, const core::TriangleMesh& mesh,
-                                 uint64_t version, const core::Material& material, bool current) {
+                                 uint64_t version, const core::Material& material, bool current,
+                                 const std::vector<float>& values) {
     m_drawn.insert(id);
     auto& gpu = m_patches[id];
     if (!gpu || m_patchVersions[id] != version) {
         gpu = std::make_unique<GpuMesh>();
-        upload(*gpu, mesh.positions, mesh.normals, mesh.indices);
+        upload(*gpu, mesh.positions, mesh.normals, mesh.indices, values);
         m_patchVersions[id] = version;
     }
     setMaterial(material, current);

@@ -34,9 +34,14 @@ public:
     // everywhere in an orthographic view (as the ray tracer's parallel rays see them).
     void beginSurfaces(const glm::mat4& viewProjection, const core::Camera& camera,
                        const core::Lighting& lighting);
-    // `version` tells whether the mesh changed since it was uploaded.
+    // `version` tells whether the mesh (or its per-vertex analysis values) changed since it
+    // was uploaded; `values` (one per vertex, or empty) feed the curvature maps.
     void drawPatch(core::ObjectId id, const core::TriangleMesh& mesh, uint64_t version,
-                   const core::Material& material, bool current);
+                   const core::Material& material, bool current,
+                   const std::vector<float>& values = {});
+    // 0 lighting, 1 curvature over +-range, 2 zebra, 3 isophotes, 4 normals (between
+    // beginSurfaces and endSurfaces).
+    void setAnalysis(int mode, double range, int stripes);
     // s3d P/M geometry, uploaded once per scene (after forgetMeshes()).
     void drawMeshes(const core::Scene& scene, const std::function<bool(core::ObjectId)>& visible);
     void forgetMeshes();
@@ -50,7 +55,8 @@ private:
     struct Programs;
     void setMaterial(const core::Material& m, bool current);
     void upload(GpuMesh& gpu, const std::vector<glm::dvec3>& positions,
-                const std::vector<glm::dvec3>& normals, const std::vector<uint32_t>& indices);
+                const std::vector<glm::dvec3>& normals, const std::vector<uint32_t>& indices,
+                const std::vector<float>& values = {});
 
     QOpenGLFunctions_3_3_Core& m_gl;
     std::unique_ptr<Programs> m_programs;

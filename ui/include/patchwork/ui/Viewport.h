@@ -13,6 +13,7 @@
 #include "patchwork/ui/Overlays.h"
 
 #include "patchwork/core/Tessellator.h"
+#include "patchwork/render/Analysis.h"
 #include "patchwork/render/PatchPieces.h"
 
 #include <QOpenGLFunctions_3_3_Core>
@@ -56,6 +57,12 @@ public:
     void setShowBoxes(bool show);
     void setShowWireframe(bool show);
     void setShowTrimCurves(bool show);
+    // Analysis shading (View > Analysis), the ray tracer's colour maps: curvature per vertex of
+    // the display tessellation from the exact surface at the vertex, zebra and isophotes per
+    // fragment from the interpolated normal. nullopt: lighting.
+    void setAnalysis(std::optional<render::AnalysisMode> mode, int stripes = 12);
+    std::optional<render::AnalysisMode> analysis() const { return m_analysis; }
+    double analysisRange() const { return m_analysisRange; }
     // The continuity overlay: patch edges coloured by class (the Analysis dock fills it).
     void setContinuityEdges(std::vector<ContinuityEdgeMark> edges);
     // The view's name in its corner and the active view's outline (off for clean grabs).
@@ -161,6 +168,13 @@ private:
     bool m_showBoxes = false, m_showWireframe = false, m_showTrimCurves = true;
     bool m_showTitle = true;
     std::vector<ContinuityEdgeMark> m_continuityEdges;
+    std::optional<render::AnalysisMode> m_analysis;
+    int m_stripes = 12;
+    double m_analysisRange = 1.0;
+    // Per patch: the mesh version the values were computed for, and the values.
+    std::map<core::ObjectId, std::pair<uint64_t, std::vector<float>>> m_analysisValues;
+    uint64_t m_analysisEpoch = 1; // bumped when the mode changes: every value list goes stale
+    void updateAnalysisValues(const std::map<core::ObjectId, core::TriangleMesh>& meshes);
 
     Mode m_mode = Mode::None;
     HoleTool m_holeTool = HoleTool::None;
