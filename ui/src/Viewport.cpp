@@ -376,7 +376,7 @@ void Viewport::paintGL() {
         }
         painter.fillRect(bar, gradient);
         painter.setPen(QColor(230, 230, 230));
-        painter.drawText(QRect(10, height() - 46, 300, 16), Qt::AlignLeft,
+        painter.drawText(QRect(10, height() - 46, width() - 20, 16), Qt::AlignLeft,
                          tr("%1 curvature  -%2 · 0 · +%2 (1/length%3)")
                              .arg(QString::fromUtf8(render::toString(*m_analysis)))
                              .arg(m_analysisRange, 0, 'g', 3)
