@@ -1,4 +1,5 @@
 #include "patchwork/modeling/SurfaceTools.h"
+#include "patchwork/modeling/PatchOperations.h"
 
 #include "patchwork/core/KnotVector.h"
 #include "patchwork/core/SurfaceEdits.h"
@@ -11,18 +12,6 @@
 namespace modeling {
 
 namespace {
-
-// Raises the surface to `degree` along dir and inserts the interior knots of `knots` it lacks.
-core::BSplineSurface conform(core::BSplineSurface s, core::ParamDir dir, int degree,
-                             const std::vector<double>& knots) {
-    while (s.degree(dir) < degree)
-        s = core::elevateDegree(s, dir);
-    for (const core::KnotRun& run : core::knotRuns(knots))
-        if (run.value > 0 && run.value < 1)
-            if (const int have = core::multiplicity(s.knots(dir), run.value); have < run.multiplicity)
-                s = core::insertKnot(s, dir, run.value, run.multiplicity - have);
-    return s;
-}
 
 // A degree-1 direction between two rows (or columns) of points.
 core::BSplineSurface blend(const core::NurbsCurve& first, const core::NurbsCurve& second,
@@ -75,16 +64,16 @@ core::BSplineSurface coons(const core::NurbsCurve& bottom, const core::NurbsCurv
     const std::vector<double>& uk = u[0].knots();
     const std::vector<double>& vk = v[0].knots();
     const core::BSplineSurface alongU =
-        conform(blend(u[0], u[1], core::ParamDir::U), core::ParamDir::V, dv, vk);
+        modeling::conformed(blend(u[0], u[1], core::ParamDir::U), core::ParamDir::V, dv, vk);
     const core::BSplineSurface alongV =
-        conform(blend(v[0], v[1], core::ParamDir::V), core::ParamDir::U, du, uk);
+        modeling::conformed(blend(v[0], v[1], core::ParamDir::V), core::ParamDir::U, du, uk);
     core::SurfaceData b;
     b.degree[0] = b.degree[1] = 1;
     b.count[0] = b.count[1] = 2;
     b.knots[0] = b.knots[1] = {0, 0, 1, 1};
     b.points = {p00, p10, p01, p11};
-    const core::BSplineSurface bilinear = conform(
-        conform(core::BSplineSurface(std::move(b)), core::ParamDir::U, du, uk), core::ParamDir::V, dv, vk);
+    const core::BSplineSurface bilinear = modeling::conformed(
+        modeling::conformed(core::BSplineSurface(std::move(b)), core::ParamDir::U, du, uk), core::ParamDir::V, dv, vk);
     core::SurfaceData d = alongU.data();
     for (const core::BSplineSurface* s : {&alongV, &bilinear})
         if (s->knots(core::ParamDir::U) != d.knots[0] || s->knots(core::ParamDir::V) != d.knots[1])

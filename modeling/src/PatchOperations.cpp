@@ -52,20 +52,7 @@ BSplineSurface withKnots(const BSplineSurface& s, ParamDir dir, std::vector<doub
 }
 
 BSplineSurface raisedTo(BSplineSurface s, ParamDir dir, int degree) {
-    while (s.degree(dir) < degree)
-        s = core::elevateDegree(s, dir);
-    return s;
-}
-
-// Inserts into s the knots of `knots` it lacks (by multiplicity) inside its domain.
-BSplineSurface withKnotsOf(BSplineSurface s, ParamDir dir, const std::vector<double>& knots) {
-    const auto [lo, hi] = s.domain(dir);
-    for (const core::KnotRun& run : core::knotRuns(knots))
-        if (run.value > lo && run.value < hi)
-            if (const int have = core::multiplicity(s.knots(dir), run.value);
-                have < run.multiplicity)
-                s = core::insertKnot(s, dir, run.value, run.multiplicity - have);
-    return s;
+    return conformed(std::move(s), dir, degree, {});
 }
 
 glm::dvec3 edgePoint(const BSplineSurface& s, ParamDir dir, bool high, double fraction) {
@@ -78,6 +65,18 @@ glm::dvec3 edgePoint(const BSplineSurface& s, ParamDir dir, bool high, double fr
 }
 
 } // namespace
+
+BSplineSurface conformed(BSplineSurface s, ParamDir dir, int degree, const std::vector<double>& knots) {
+    while (s.degree(dir) < degree)
+        s = core::elevateDegree(s, dir);
+    const auto [lo, hi] = s.domain(dir);
+    for (const core::KnotRun& run : core::knotRuns(knots))
+        if (run.value > lo && run.value < hi)
+            if (const int have = core::multiplicity(s.knots(dir), run.value);
+                have < run.multiplicity)
+                s = core::insertKnot(s, dir, run.value, run.multiplicity - have);
+    return s;
+}
 
 BSplineSurface reversed(const BSplineSurface& s, ParamDir dir) {
     core::SurfaceData d = s.data();
@@ -175,7 +174,7 @@ std::pair<BSplineSurface, BSplineSurface> compatibleAlong(const BSplineSurface& 
     const int degree = std::max(a.degree(dir), b.degree(dir));
     a = raisedTo(a, dir, degree), b = raisedTo(b, dir, degree);
     const std::vector<double> ak = a.knots(dir), bk = b.knots(dir);
-    return {withKnotsOf(a, dir, bk), withKnotsOf(b, dir, ak)};
+    return {conformed(a, dir, degree, bk), conformed(b, dir, degree, ak)};
 }
 
 BSplineSurface join(const BSplineSurface& a0, const BSplineSurface& b0, ParamDir dir,

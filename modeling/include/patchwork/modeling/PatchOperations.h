@@ -57,6 +57,11 @@ struct Rebuilt {
 Rebuilt rebuild(const core::BSplineSurface& surface, int degreeU, int degreeV, int countU,
                 int countV);
 
+// The surface raised to `degree` along `dir` and given the knots of `knots` (by multiplicity)
+// it lacks inside its domain: exact, the step every compatibility here is made of.
+core::BSplineSurface conformed(core::BSplineSurface surface, core::ParamDir dir, int degree,
+                               const std::vector<double>& knots);
+
 // The two surfaces with the same degrees and knot vectors in `dir` (b's domain there mapped
 // onto a's first), by exact degree elevation and knot insertion.
 std::pair<core::BSplineSurface, core::BSplineSurface>
