@@ -27,7 +27,10 @@ cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_R
   -DPATCHWORK_WITH_OPENCASCADE=OFF >/dev/null
 cmake --build build-tsan --target render_tests io_tests patchwork-cli
 export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/tests/sanitizers/tsan.supp"
-build-tsan/tests/render/render_tests
+# The single-threaded audits (every pixel against the reference) only repeat under TSan what
+# the threaded tests already cover, at minutes of cost: left to the other two suites.
+build-tsan/tests/render/render_tests \
+  --gtest_filter='-Audit.*:Scenes/Audit.*:Scenes/Holes.*:ReferenceAudit.*:ReferenceIntersector.*:Poles.*'
 build-tsan/tests/io/io_tests
 # (the command fails as it should: capture its words first, pipefail would count its status)
 without=$(build-tsan/app/patchwork-cli info scenes/bracket.step 2>&1 || true)

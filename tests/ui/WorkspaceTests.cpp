@@ -125,7 +125,9 @@ private slots:
         QSettings().remove("snap"); // snapping is remembered: no test leaves it on for others
     }
 
+    // Whole pixels throughout (QTest presses at integer positions): a drag of 37 pixels is 37.
     void drag(Viewport* v, QPointF from, QPointF to) {
+        from = QPointF(from.toPoint()), to = QPointF(to.toPoint());
         QTest::mousePress(v, Qt::LeftButton, {}, from.toPoint());
         for (double f : {0.3, 1.0}) { // past the drag threshold, then to the end
             const QPointF p = from + f * (to - from);
@@ -151,7 +153,7 @@ private slots:
         const glm::dvec2 o = *projectToWindow(camera, start, W, H);
         const glm::dvec2 tip = *projectToWindow(camera, start + glm::dvec3(g->length, 0, 0), W, H);
         QVERIFY(std::abs(glm::length(tip - o) - kGizmoPixels) < 1e-6); // its size on screen
-        const QPointF grab(o.x + 0.7 * (tip.x - o.x), o.y + 0.7 * (tip.y - o.y));
+        const QPointF grab(QPoint(int(std::lround(o.x + 0.7 * (tip.x - o.x))), int(std::lround(o.y + 0.7 * (tip.y - o.y)))));
         QCOMPARE(pickGizmoAxis(*g, camera, {grab.x(), grab.y()}, W, H), 0);
         // Snapped to the grid: x lands on the grid line nearest 37 pixels further right; y and
         // z do not move at all, though the cursor drifted 9 pixels down too.
@@ -515,7 +517,7 @@ private slots:
         // Highlights in an orthographic view come from one view direction, as the ray tracer's
         // parallel rays see them; from the eye point they would sit elsewhere on the sphere.
         openDemo("rational-sphere.s3d");
-        doc()->setVisible(doc()->scene().patches[1].id, false); // the floor
+        QCOMPARE(doc()->scene().patches.size(), size_t(1)); // the sphere alone
         Viewport* front = m_window->views()->view(StandardView::Front);
         m_window->views()->setActiveView(front);
         m_window->views()->setMaximized(true);
@@ -597,7 +599,7 @@ private slots:
 
     void analysisShadingInAViewIsTheRayTracersMap() {
         openDemo("rational-sphere.s3d");
-        doc()->setVisible(doc()->scene().patches[1].id, false); // the floor
+        QCOMPARE(doc()->scene().patches.size(), size_t(1)); // the sphere alone
         doc()->setCurrentPatch(0);
         Viewport* front = m_window->views()->view(StandardView::Front);
         m_window->views()->setActiveView(front);

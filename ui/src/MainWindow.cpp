@@ -138,6 +138,9 @@ MainWindow::~MainWindow() {
     // The document (a child) outlives our members; its last signals must not reach them.
     m_document->disconnect(this);
     m_document->disconnect(m_files);
+    // Closing hides the docks after this body: the Analysis dock's visibilityChanged must not
+    // reach the views then (UBSan caught it calling into a half-destroyed window).
+    m_analysisDock->disconnect(this);
 }
 
 void MainWindow::createActions() {
