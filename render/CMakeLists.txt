@@ -8,6 +8,7 @@ patchwork_add_library(render
     src/BezierClip.cpp
     src/BlockingRender.cpp
     src/Comparison.cpp
+    src/AnalysisComparison.cpp
     src/NewtonIntersector.cpp
     src/PacketNewton.cpp
     src/PatchPieces.cpp

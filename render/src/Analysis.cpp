@@ -49,8 +49,38 @@ glm::dvec3 divergingColour(double t) {
 core::Curvature curvatureAt(const RenderScene& scene, const Hit& hit, core::EvaluatorKind kind) {
     if (hit.patchIndex < 0)
         return {};
-    const auto& patch = scene.scene().patches[size_t(hit.patchIndex)];
-    return core::curvature(core::evaluateDerivatives(kind, patch.surface, hit.u, hit.v));
+    const auto& surface = scene.scene().patches[size_t(hit.patchIndex)].surface;
+    if (!hit.onTriangle)
+        return core::curvature(core::evaluateDerivatives(kind, surface, hit.u, hit.v));
+    // A mesh knows curvature at its vertices only: exact there, blended across the triangle
+    // (as the viewport shows it, and what the comparison measures against the exact map).
+    // A vertex where Su x Sv vanishes (a pole) has no curvature of its own: left out, the
+    // others' weights renormalised.
+    const double w[3] = {1.0 - hit.b1 - hit.b2, hit.b1, hit.b2};
+    core::Curvature blended;
+    double weight = 0;
+    for (int k = 0; k < 3; ++k) {
+        const glm::dvec2 uv = hit.triangleUv[k];
+        const core::Curvature c = core::curvature(core::evaluateDerivatives(kind, surface, uv.x, uv.y));
+        if (!c.regular)
+            continue;
+        weight += w[k];
+        blended.gaussian += w[k] * c.gaussian;
+        blended.mean += w[k] * c.mean;
+        blended.maximum += w[k] * c.maximum;
+        blended.minimum += w[k] * c.minimum;
+        blended.normal += w[k] * c.normal;
+    }
+    if (!(std::abs(weight) > 1e-12)) // only singular vertices, or weights cancelling: the hit's own
+        return core::curvature(core::evaluateDerivatives(kind, surface, hit.u, hit.v));
+    blended.gaussian /= weight;
+    blended.mean /= weight;
+    blended.maximum /= weight;
+    blended.minimum /= weight;
+    blended.regular = true;
+    if (glm::length(blended.normal) > 0)
+        blended.normal = glm::normalize(blended.normal);
+    return blended;
 }
 
 AnalysisImage renderAnalysis(const RenderScene& scene, const RenderJob& job,

@@ -5,12 +5,15 @@
 #include "patchwork/io/ImageFile.h"
 #include "patchwork/render/RenderScene.h"
 
+#include "patchwork/core/Text.h"
+
 #include <QByteArray>
 #include <QFile>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 #include <sstream>
 
@@ -39,18 +42,6 @@ std::vector<uint8_t> coverage(const RenderScene& scene, const core::Camera& came
                                                      std::numeric_limits<double>::infinity(), stats)
                                           .has_value();
     return mask;
-}
-
-// Black (equal) through red and yellow to white (a difference of 0.1 or more).
-std::vector<uint8_t> heatMap(const std::vector<float>& error) {
-    std::vector<uint8_t> rgb(error.size() * 3);
-    for (size_t i = 0; i < error.size(); ++i) {
-        const double t = std::clamp(error[i] / 0.1, 0.0, 1.0);
-        rgb[3 * i] = uint8_t(std::lround(255 * std::min(1.0, 3 * t)));
-        rgb[3 * i + 1] = uint8_t(std::lround(255 * std::clamp(3 * t - 1, 0.0, 1.0)));
-        rgb[3 * i + 2] = uint8_t(std::lround(255 * std::clamp(3 * t - 2, 0.0, 1.0)));
-    }
-    return rgb;
 }
 
 std::string join(const std::string& folder, const std::string& name) {
@@ -88,6 +79,52 @@ std::string csvReport(const ComparisonResult& r) {
         row(c);
     row(r.reference);
     return out.str();
+}
+
+std::string analysisCsvReport(const ComparisonResult& r) {
+    std::ostringstream out;
+    out << "curvature,tessellation_steps,range,rmse,relative_rmse,largest_error,pixels,"
+           "coverage_mismatch_pixels\n";
+    for (const AnalysisRow& a : r.analysis)
+        out << toString(a.mode) << ',' << a.tessellationLevel << ',' << number(a.range, 6) << ','
+            << number(a.difference.rmse, 6) << ',' << number(a.difference.rmse / a.range, 6) << ','
+            << number(a.difference.largest, 6) << ',' << a.difference.pixels << ','
+            << a.difference.coverageMismatch << '\n';
+    return out.str();
+}
+
+void htmlAnalysis(std::ostringstream& h, const ComparisonResult& r, const std::string& folder) {
+    if (r.analysis.empty())
+        return;
+    h << "<h2>Curvature analysis: tessellated against exact</h2><p>The direct method computes "
+         "curvature exactly at every hit from the patch's second derivatives. A mesh knows it at "
+         "its vertices only (here even exact there) and blends it across each triangle, as mesh "
+         "viewers do. Errors in curvature units (1 / scene length) over the pixels both maps "
+         "cover; relative to the exact map's colour range (its 98th percentile of |value|).</p>"
+         "<table><tr><th class=l>curvature</th><th>steps/span</th><th>range</th><th>RMSE</th>"
+         "<th>RMSE / range</th><th>largest</th><th>pixels</th><th>coverage px</th></tr>";
+    for (const AnalysisRow& a : r.analysis)
+        h << "<tr><td class=l>" << toString(a.mode) << "</td><td>" << a.tessellationLevel
+          << "</td><td>" << number(a.range) << "</td><td>" << number(a.difference.rmse)
+          << "</td><td>" << number(100 * a.difference.rmse / a.range) << " %</td><td>"
+          << number(a.difference.largest) << "</td><td>" << a.difference.pixels << "</td><td>"
+          << a.difference.coverageMismatch << "</td></tr>";
+    h << "</table>";
+    const int shown = std::min(r.width, 300);
+    auto figure = [&](const std::string& file, const std::string& caption) {
+        h << "<figure><img src=\"" << dataUri(join(folder, file)) << "\" width=\"" << shown
+          << "\"><figcaption>" << caption << "</figcaption></figure>";
+    };
+    for (size_t i = 0; i < r.analysis.size(); ++i) {
+        const AnalysisRow& a = r.analysis[i];
+        h << "<div>";
+        if (i == 0 || r.analysis[i - 1].exactImage != a.exactImage)
+            figure(a.exactImage, core::cat("exact ", toString(a.mode), " (blue -", number(a.range),
+                                           ", white 0, red +", number(a.range), ")"));
+        figure(a.image, core::cat("tessellated ", a.tessellationLevel, "/span"));
+        figure(a.heatMap, "difference (black = equal, white &ge; 10% of the range)");
+        h << "</div>";
+    }
 }
 
 std::string htmlReport(const ComparisonResult& r, const std::string& folder) {
@@ -158,6 +195,7 @@ std::string htmlReport(const ComparisonResult& r, const std::string& folder) {
     figures(r.reference);
     for (const auto& c : r.rows)
         figures(c);
+    htmlAnalysis(h, r, folder);
     h << "</body></html>\n";
     return h.str();
 }
@@ -188,6 +226,17 @@ ComparisonVariant referenceVariant(int threads) {
     return variant("reference",
                    "reference (independent subdivision, within 1e-9 of the scene size, 16 spp)",
                    Method::Reference, core::EvaluatorKind::DeBoor, 8, 16, threads);
+}
+
+std::vector<uint8_t> differenceHeatMap(const std::vector<float>& error, double full) {
+    std::vector<uint8_t> rgb(error.size() * 3);
+    for (size_t i = 0; i < error.size(); ++i) {
+        const double t = std::clamp(error[i] / full, 0.0, 1.0);
+        rgb[3 * i] = uint8_t(std::lround(255 * std::min(1.0, 3 * t)));
+        rgb[3 * i + 1] = uint8_t(std::lround(255 * std::clamp(3 * t - 1, 0.0, 1.0)));
+        rgb[3 * i + 2] = uint8_t(std::lround(255 * std::clamp(3 * t - 2, 0.0, 1.0)));
+    }
+    return rgb;
 }
 
 ImageDifference compareImages(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
@@ -223,7 +272,8 @@ ComparisonResult compare(std::shared_ptr<const core::Scene> scene, const core::C
     const std::vector<ComparisonVariant> variants = standardVariants(threads);
     const ComparisonVariant reference = referenceVariant(threads);
     // The reference costs about as much as all the others together: weight progress so.
-    const double total = double(variants.size()) + 4.0;
+    const double analysisSteps = std::size(kAnalysisModes) * (1 + std::size(kAnalysisLevels));
+    const double total = double(variants.size()) + 4.0 + 0.5 * analysisSteps;
     double done = 0;
     auto step = [&](const ComparisonVariant& v, double weight, ComparisonRow& row) {
         if (progress)
@@ -256,13 +306,22 @@ ComparisonResult compare(std::shared_ptr<const core::Scene> scene, const core::C
         for (size_t i = 0; i < cover.size(); ++i)
             row.silhouetteMismatch += cover[i] != referenceCoverage[i];
         row.heatMap = v.name + "-difference.png";
-        io::writeRgb8(join(folder, row.heatMap), width, height, heatMap(row.difference.error));
+        io::writeRgb8(join(folder, row.heatMap), width, height, differenceHeatMap(row.difference.error, 0.1));
         row.difference.error.clear();
         result.rows.push_back(std::move(row));
     }
+    result.analysis = compareAnalysis(scene, camera, width, height, folder,
+                                      [&](const std::string& what) {
+                                          if (progress)
+                                              progress(done / total, what);
+                                          done += 0.5;
+                                      },
+                                      cancel);
     result.csv = "report.csv";
+    result.analysisCsv = "analysis.csv";
     result.html = "report.html";
     io::writeFileAtomically(join(folder, result.csv), csvReport(result));
+    io::writeFileAtomically(join(folder, result.analysisCsv), analysisCsvReport(result));
     io::writeFileAtomically(join(folder, result.html), htmlReport(result, folder));
     if (progress)
         progress(1.0, "done");

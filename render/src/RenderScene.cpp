@@ -593,6 +593,8 @@ std::optional<Hit> RenderScene::hitFrom(const core::Ray& ray, unsigned geomID, u
         }
     }
     const double b0 = 1.0 - b1 - b2;
+    hit.b1 = b1;
+    hit.b2 = b2;
     hit.position = b0 * p0 + b1 * p1 + b2 * p2;
     glm::dvec3 ng = glm::cross(p1 - p0, p2 - p0);
     const double lng = glm::length(ng);
@@ -608,6 +610,9 @@ std::optional<Hit> RenderScene::hitFrom(const core::Ray& ray, unsigned geomID, u
         const glm::dvec2 uv = b0 * (*g.uvs)[tri[0]] + b1 * (*g.uvs)[tri[1]] + b2 * (*g.uvs)[tri[2]];
         hit.u = uv.x;
         hit.v = uv.y;
+        hit.onTriangle = true;
+        for (int k = 0; k < 3; ++k)
+            hit.triangleUv[k] = (*g.uvs)[tri[k]];
     }
     return hit;
 }

@@ -3,6 +3,7 @@
 // with stripes computed from the analytic ray/sphere intersection wherever a pixel is not on a
 // stripe's edge.
 #include "patchwork/render/Analysis.h"
+#include "patchwork/render/AnalysisComparison.h"
 
 #include "patchwork/core/S3dReader.h"
 
@@ -11,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 namespace {
 
@@ -80,4 +82,44 @@ TEST(Analysis, ZebraStripesOfTheSphereAreTheAnalyticStripes) {
         }
     EXPECT_GT(compared, 5000u);
     EXPECT_EQ(wrong, 0u);
+}
+
+// The tessellated method's curvature is the exact vertex curvature blended across triangles.
+// On the sphere every vertex has K = 1 and H = -1, so the blend is exact too; on the vase it
+// is a linear interpolation, whose error falls as the square of the step (16 x from 4 to 16
+// steps per span; at least 4 x asked, silhouettes aside).
+TEST(Analysis, TessellatedCurvatureIsTheVertexValuesBlended) {
+    const auto sphere = sphereAlone();
+    const render::RenderJob job{sphere->effectiveCamera(4.0 / 3.0), 160, 120, {}};
+    render::GeometrySettings tessellated;
+    tessellated.method = render::Method::Tessellated;
+    tessellated.tessellationLevel = 4;
+    render::AnalysisSettings settings;
+    settings.mode = render::AnalysisMode::Gaussian;
+    const render::AnalysisImage exact =
+        render::renderAnalysis(render::RenderScene(sphere, render::GeometrySettings{}), job, settings);
+    const render::AnalysisImage mesh =
+        render::renderAnalysis(render::RenderScene(sphere, tessellated), job, settings);
+    const render::CurvatureDifference d = render::compareCurvature(exact, mesh, exact.range);
+    EXPECT_GT(d.pixels, 3000u);
+    EXPECT_LT(d.largest, 1e-6); // float storage
+    EXPECT_LT(d.coverageMismatch, d.pixels / 20) << "only the chords' silhouette differs";
+
+    const auto vase = std::make_shared<const core::Scene>(
+        core::readS3dFile(kScenes + "/bezier-vase.s3d").scene);
+    const render::RenderJob vaseJob{vase->effectiveCamera(4.0 / 3.0), 160, 120, {}};
+    settings.mode = render::AnalysisMode::Mean;
+    const render::AnalysisImage vaseExact =
+        render::renderAnalysis(render::RenderScene(vase, render::GeometrySettings{}), vaseJob, settings);
+    double rmse[2];
+    for (int k = 0; k < 2; ++k) {
+        tessellated.tessellationLevel = k == 0 ? 4 : 16;
+        const render::AnalysisImage m =
+            render::renderAnalysis(render::RenderScene(vase, tessellated), vaseJob, settings);
+        rmse[k] = render::compareCurvature(vaseExact, m, vaseExact.range).rmse;
+    }
+    std::printf("vase mean curvature RMSE: 4/span %.4g, 16/span %.4g (range %.4g)\n", rmse[0],
+                rmse[1], vaseExact.range);
+    EXPECT_GT(rmse[1], 0.0);
+    EXPECT_GT(rmse[0], 4 * rmse[1]);
 }

@@ -58,10 +58,24 @@ TEST(Comparison, ReportOnASmallImageHasEveryRowWithFiniteNumbers) {
     while (std::getline(csv, line))
         ++lines;
     EXPECT_EQ(lines, 1 + 8 + 1);
+    // Curvature maps: Gaussian and mean, each at 4 and 16 steps, their images on disk.
+    ASSERT_EQ(r.analysis.size(), 4u);
+    for (const AnalysisRow& a : r.analysis) {
+        EXPECT_TRUE(std::isfinite(a.difference.rmse) && a.range > 0);
+        EXPECT_GT(a.difference.pixels, 100u);
+        for (const std::string& f : {a.exactImage, a.image, a.heatMap})
+            EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+    }
+    std::ifstream analysisCsv(dir / r.analysisCsv);
+    lines = 0;
+    while (std::getline(analysisCsv, line))
+        ++lines;
+    EXPECT_EQ(lines, 1 + 4);
     std::ifstream html(dir / "report.html");
     std::stringstream text;
     text << html.rdbuf();
     EXPECT_NE(text.str().find("<svg"), std::string::npos);
+    EXPECT_NE(text.str().find("Curvature analysis"), std::string::npos);
     EXPECT_NE(text.str().find("data:image/png;base64,"), std::string::npos);
     for (const ComparisonRow& row : r.rows)
         EXPECT_NE(text.str().find(row.variant.label), std::string::npos);

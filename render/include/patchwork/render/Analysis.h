@@ -43,7 +43,9 @@ struct AnalysisImage {
 AnalysisImage renderAnalysis(const RenderScene& scene, const RenderJob& job,
                              const AnalysisSettings& settings);
 
-// The curvature of the patch at a hit (exact: its second derivatives at the hit's (u, v)).
+// The curvature at a hit: exact (the patch's second derivatives at the hit's (u, v)) for the
+// direct and reference methods; on triangles, the exact values at the three vertices blended
+// by the barycentric weights, as a mesh has it.
 core::Curvature curvatureAt(const RenderScene& scene, const Hit& hit, core::EvaluatorKind kind);
 
 } // namespace render

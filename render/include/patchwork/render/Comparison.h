@@ -1,6 +1,7 @@
 #pragma once
 // The comparison the project exists for: tessellation (coarse, fine) and direct intersection,
 // with either evaluator, against a converged reference, in quality and time.
+#include "patchwork/render/AnalysisComparison.h"
 #include "patchwork/render/TileRenderer.h"
 
 #include "patchwork/core/Error.h"
@@ -33,6 +34,9 @@ struct ImageDifference {
 };
 inline constexpr double kVisibleDifference = 0.02; // about 5 of 255 levels
 
+// Black (0) through red and yellow to white (`full` or more), three bytes per pixel.
+std::vector<uint8_t> differenceHeatMap(const std::vector<float>& error, double full);
+
 ImageDifference compareImages(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b);
 
 struct ComparisonRow {
@@ -47,12 +51,14 @@ struct ComparisonResult {
     int width = 0, height = 0;
     ComparisonRow reference;
     std::vector<ComparisonRow> rows;
-    std::string csv, html; // file names inside the output folder
+    std::vector<AnalysisRow> analysis; // tessellated curvature maps against the exact ones
+    std::string csv, analysisCsv, html; // file names inside the output folder
 };
 
 using ComparisonProgress = std::function<void(double fraction, const std::string& step)>;
 
-// Renders every variant and the reference, writes images, heat maps, report.csv and a
+// Renders every variant and the reference, and the curvature maps (AnalysisComparison.h);
+// writes images, heat maps, report.csv, analysis.csv and a
 // self-contained report.html into `folder` (which must exist). Throws core::Error on a write
 // failure; Error::cancelled() when `cancel` is set before the end.
 core::Result<ComparisonResult> runComparison(std::shared_ptr<const core::Scene> scene,

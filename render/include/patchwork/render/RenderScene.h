@@ -38,6 +38,11 @@ struct Hit {
     glm::dvec3 normal;          // unit shading normal (not yet turned towards the ray)
     glm::dvec3 geometricNormal; // unit, for offsetting secondary rays
     const core::Material* material;
+    // Hits on a patch's triangles: its vertices' parameters and the barycentric weights of the
+    // second and third, for analysis per vertex as a mesh shows it (onTriangle false otherwise).
+    bool onTriangle = false;
+    glm::dvec2 triangleUv[3]{};
+    double b1 = 0, b2 = 0;
 };
 
 // Derived geometry of one patch, reusable across snapshots while the patch is unchanged.
