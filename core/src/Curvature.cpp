@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 namespace core {
 
@@ -94,8 +93,8 @@ glm::dvec4 weighted(const BSplineSurface& s, int idx) {
 struct CurveJet {
     glm::dvec4 c, d1, d2;
 };
-CurveJet deBoorJet(std::vector<glm::dvec4> pts, const double* U, int p, int k, double t) {
-    // Levels 1..p-2 in place: pts[c] for c = r..p.
+CurveJet deBoorJet(glm::dvec4* pts, const double* U, int p, int k, double t) {
+    // Levels 1..p-2 in place (pts is overwritten): pts[c] for c = r..p.
     for (int r = 1; r <= p - 2; ++r)
         for (int c = p; c >= r; --c) {
             const int i = k - p + c;
@@ -161,13 +160,13 @@ SurfaceDerivatives evaluateDerivativesDeBoor(const BSplineSurface& s, double u, 
     const int ku = findSpan(uk, p, nu, u), kv = findSpan(vk, q, nv, v);
     // Along u, each row of the span's q + 1 rows to its value and two derivatives; then along v,
     // each of those three columns the same way.
-    std::vector<glm::dvec4> values(size_t(q) + 1), firsts(size_t(q) + 1), seconds(size_t(q) + 1);
+    // Fixed arrays: no allocation per call (this runs per pixel in analysis renders).
+    glm::dvec4 values[kMaxOrder], firsts[kMaxOrder], seconds[kMaxOrder], row[kMaxOrder];
     for (int j = 0; j <= q; ++j) {
-        std::vector<glm::dvec4> row;
         for (int i = 0; i <= p; ++i)
-            row.push_back(weighted(s, (ku - p + i) + (kv - q + j) * nu));
-        const CurveJet jet = deBoorJet(std::move(row), uk.data(), p, ku, u);
-        values[size_t(j)] = jet.c, firsts[size_t(j)] = jet.d1, seconds[size_t(j)] = jet.d2;
+            row[i] = weighted(s, (ku - p + i) + (kv - q + j) * nu);
+        const CurveJet jet = deBoorJet(row, uk.data(), p, ku, u);
+        values[j] = jet.c, firsts[j] = jet.d1, seconds[j] = jet.d2;
     }
     const CurveJet c0 = deBoorJet(values, vk.data(), q, kv, v);
     const CurveJet c1 = deBoorJet(firsts, vk.data(), q, kv, v);

@@ -3,6 +3,7 @@
 // non-uniform knots, for random and for coherent (scan-line) parameters; and on one Bezier
 // piece of that surface, the scalar Bezier evaluator and the SIMD batch (items = points).
 #include "patchwork/core/BezierPatch.h"
+#include "patchwork/core/Curvature.h"
 #include "patchwork/core/Evaluator.h"
 #include "patchwork/render/BezierBatch.h"
 
@@ -113,7 +114,50 @@ void BM_BezierBatch(benchmark::State& state) {
                    render::bezierBatchTarget());
 }
 
+// The same with the second partials (analysis per pixel, curvature at Newton's hits), beside
+// the scalar second-derivative evaluators on the whole surface.
+void BM_BezierBatchSecond(benchmark::State& state) {
+    const core::BezierPatch piece = middlePiece(static_cast<int>(state.range(0)));
+    const auto st = parameters(false);
+    const size_t batch = static_cast<size_t>(state.range(1));
+    std::vector<double> s(st.size()), t(st.size());
+    for (size_t k = 0; k < st.size(); ++k)
+        std::tie(s[k], t[k]) = st[k];
+    std::vector<double> out[18];
+    for (auto& o : out)
+        o.resize(batch);
+    const render::PointBatch into{out[0].data(), out[1].data(), out[2].data(),
+                                  out[3].data(), out[4].data(), out[5].data(),
+                                  out[6].data(), out[7].data(), out[8].data()};
+    const render::SecondPartialsBatch second{{out[9].data(), out[10].data(), out[11].data()},
+                                             {out[12].data(), out[13].data(), out[14].data()},
+                                             {out[15].data(), out[16].data(), out[17].data()}};
+    size_t k = 0;
+    for (auto _ : state) {
+        render::evaluateBezierBatch(piece.view(), s.data() + k, t.data() + k, batch, into, second);
+        benchmark::DoNotOptimize(out[9].data());
+        k = (k + batch) % (st.size() - batch);
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(batch));
+    state.SetLabel(render::bezierBatchTarget());
+}
+
+template <core::EvaluatorKind Kind> void BM_SecondDerivatives(benchmark::State& state) {
+    const auto surface = makeSurface(static_cast<int>(state.range(0)));
+    const auto uv = parameters(false);
+    size_t k = 0;
+    for (auto _ : state) {
+        const auto [u, v] = uv[k++ % uv.size()];
+        benchmark::DoNotOptimize(core::evaluateDerivatives(Kind, surface, u, v));
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+
 } // namespace
+
+BENCHMARK(BM_BezierBatchSecond)->ArgNames({"degree", "batch"})->ArgsProduct({{3, 5}, {8, 64}});
+BENCHMARK(BM_SecondDerivatives<core::EvaluatorKind::DeBoor>)->ArgNames({"degree"})->Arg(3)->Arg(5);
+BENCHMARK(BM_SecondDerivatives<core::EvaluatorKind::Basis>)->ArgNames({"degree"})->Arg(3)->Arg(5);
 
 BENCHMARK(BM_BezierScalar)->ArgNames({"degree", "coherent"})->ArgsProduct({{3, 5}, {0, 1}});
 BENCHMARK(BM_BezierBatch)
