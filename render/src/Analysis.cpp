@@ -5,6 +5,8 @@
 
 #include <glm/geometric.hpp>
 
+#include <QThreadPool>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -84,52 +86,73 @@ core::Curvature curvatureAt(const RenderScene& scene, const Hit& hit, core::Eval
 }
 
 AnalysisImage renderAnalysis(const RenderScene& scene, const RenderJob& job,
-                             const AnalysisSettings& settings) {
+                             const AnalysisSettings& settings, const AnalysisControl& control) {
     AnalysisImage out;
     const size_t n = size_t(job.width) * size_t(job.height);
     out.values.assign(n, std::numeric_limits<float>::quiet_NaN());
-    std::vector<glm::dvec3> normals(n), directions(n);
+    std::vector<glm::dvec3> normals(n);
+    std::vector<uint8_t> hit(n, 0);
     const core::CameraRays rays(job.camera, job.width, job.height);
-    RayStats stats;
-    for (int y = 0; y < job.height; ++y)
+    const glm::dvec3 stripeAxis = glm::normalize(settings.stripeAxis);
+    auto shadeRow = [&](int y) {
+        RayStats stats;
         for (int x = 0; x < job.width; ++x) {
             const size_t i = size_t(y) * size_t(job.width) + size_t(x);
             const core::Ray ray = rays.ray(x + 0.5, y + 0.5);
-            directions[i] = ray.direction;
-            const auto hit = scene.intersect(ray, 0, std::numeric_limits<double>::infinity(), stats);
-            if (!hit || hit->patchIndex < 0)
+            const auto h = scene.intersect(ray, 0, std::numeric_limits<double>::infinity(), stats);
+            if (!h || h->patchIndex < 0)
                 continue;
-            ++out.hits;
-            const core::Curvature c = curvatureAt(scene, *hit, job.settings.geometry.evaluator);
+            hit[i] = 1;
             // The side the viewer sees: normals (and so curvature signs) turned towards the eye.
-            const double side = glm::dot(hit->normal, ray.direction) > 0 ? -1.0 : 1.0;
-            normals[i] = side * hit->normal;
+            const double side = glm::dot(h->normal, ray.direction) > 0 ? -1.0 : 1.0;
+            normals[i] = side * h->normal;
             switch (settings.mode) {
-            case AnalysisMode::Gaussian:
-                out.values[i] = float(c.gaussian);
-                break;
-            case AnalysisMode::Mean:
-                out.values[i] = float(c.mean);
-                break;
-            case AnalysisMode::MaxPrincipal:
-                out.values[i] = float(c.maximum);
-                break;
-            case AnalysisMode::MinPrincipal:
-                out.values[i] = float(c.minimum);
-                break;
             case AnalysisMode::Zebra: { // the reflected direction's angle about the stripe axis
                 const glm::dvec3 r = glm::reflect(ray.direction, normals[i]);
-                out.values[i] = float(std::acos(std::clamp(glm::dot(r, glm::normalize(settings.stripeAxis)), -1.0, 1.0)));
+                out.values[i] = float(std::acos(std::clamp(glm::dot(r, stripeAxis), -1.0, 1.0)));
                 break;
             }
             case AnalysisMode::Isophote:
                 out.values[i] = float(glm::dot(normals[i], -ray.direction));
                 break;
             case AnalysisMode::Normal:
-                out.values[i] = float(hit->normal.z);
+                out.values[i] = float(h->normal.z);
+                break;
+            default: {
+                const core::Curvature c = curvatureAt(scene, *h, job.settings.geometry.evaluator);
+                out.values[i] = float(settings.mode == AnalysisMode::Gaussian ? c.gaussian
+                                      : settings.mode == AnalysisMode::Mean   ? c.mean
+                                      : settings.mode == AnalysisMode::MaxPrincipal ? c.maximum
+                                                                                    : c.minimum);
                 break;
             }
+            }
         }
+    };
+    std::atomic<int> nextRow{0};
+    std::atomic<bool> stopped{false};
+    auto worker = [&] {
+        for (int y = nextRow++; y < job.height; y = nextRow++) {
+            if (control.cancel && control.cancel->load(std::memory_order_relaxed)) {
+                stopped = true;
+                return;
+            }
+            shadeRow(y);
+            if (control.rowsDone)
+                ++*control.rowsDone;
+        }
+    };
+    const int threads = std::min(effectiveThreads(job.settings.threads), std::max(1, job.height));
+    {
+        QThreadPool pool;
+        pool.setMaxThreadCount(threads);
+        for (int k = 1; k < threads; ++k)
+            pool.start(worker);
+        worker(); // this thread works too
+        pool.waitForDone();
+    }
+    out.cancelled = stopped;
+    out.hits = size_t(std::count(hit.begin(), hit.end(), uint8_t(1)));
     if (isCurvature(settings.mode)) {
         out.range = settings.range;
         if (!(out.range > 0)) { // the 98th percentile of |value|

@@ -28,6 +28,8 @@
 #include "patchwork/render/Shading.h"
 
 #include <QAction>
+#include <QComboBox>
+#include <QLabel>
 #include <QApplication>
 #include <QMouseEvent>
 #include <QSettings>
@@ -646,6 +648,56 @@ private slots:
         QVERIFY(std::abs(qGreen(c) - int(std::lround(core::linearToSrgb(red.y) * 255))) <= 2);
         action("Off (lighting)")->trigger();
         QVERIFY(!front->analysis());
+    }
+
+    void theRenderWindowShadesAnalysisFromTheExactSurface() {
+        // The unit sphere's H = -1 at every hit (normals outward): with the range by percentile
+        // (1), every pixel on the sphere is the map's full blue, the background untouched.
+        openDemo("rational-sphere.s3d");
+        Viewport* front = m_window->views()->view(StandardView::Front);
+        m_window->views()->setActiveView(front);
+        RenderWindow* rw = m_window->renderWindow();
+        rw->show();
+        rw->shadingBox()->setCurrentIndex(rw->shadingBox()->findText("Mean curvature"));
+        QVERIFY(rw->analysis() && rw->analysis()->mode == render::AnalysisMode::Mean);
+        QSignalSpy done(rw, &RenderWindow::renderFinished);
+        rw->startRender();
+        QVERIFY(rw->isRendering());
+        QVERIFY(done.wait(60000));
+        QVERIFY(!rw->isRendering());
+        QVERIFY(std::abs(rw->analysisRange() - 1.0) < 1e-6);
+        const QImage image = rw->image();
+        QCOMPARE(image.width(), front->width());
+        const glm::dvec3 blue = render::divergingColour(-1.0);
+        const glm::dvec2 centre = *projectToWindow(front->camera(), {0, -0.99, 0}, image.width(), image.height());
+        const QRgb c = image.pixel(int(centre.x), int(centre.y));
+        QVERIFY(std::abs(qRed(c) - int(std::lround(core::linearToSrgb(blue.x) * 255))) <= 1);
+        QVERIFY(std::abs(qGreen(c) - int(std::lround(core::linearToSrgb(blue.y) * 255))) <= 1);
+        QVERIFY(std::abs(qBlue(c) - int(std::lround(core::linearToSrgb(blue.z) * 255))) <= 1);
+        const QRgb corner = image.pixel(1, 1);
+        QCOMPARE(qRed(corner), int(std::lround(core::linearToSrgb(core::kBackground.x) * 255)));
+        QVERIFY(rw->findChild<QLabel*>("legend")->isVisible()); // the legend in real units
+        // Zebra: the window shows the stripes the analysis renderer computes, pixel for pixel.
+        rw->shadingBox()->setCurrentIndex(rw->shadingBox()->findText("Zebra stripes"));
+        rw->startRender();
+        rw->stopRender(); // a stopped render delivers nothing
+        rw->startRender();
+        QVERIFY(done.wait(60000));
+        QCOMPARE(done.count(), 2);
+        const render::RenderScene traced(doc()->snapshot(), render::GeometrySettings{});
+        render::RenderJob job{front->camera(), front->width(), front->height(), rw->settings()};
+        render::AnalysisSettings zebra;
+        zebra.mode = render::AnalysisMode::Zebra;
+        const render::AnalysisImage exact = render::renderAnalysis(traced, job, zebra);
+        const QImage stripes = rw->image();
+        for (int y = 0; y < job.height; y += 7)
+            for (int x = 0; x < job.width; x += 7) {
+                const int want = int(std::lround(core::linearToSrgb(exact.image.linear[3 * (size_t(y) * job.width + x)]) * 255));
+                QCOMPARE(qRed(stripes.pixel(x, y)), want);
+            }
+        QVERIFY(!rw->findChild<QLabel*>("legend")->isVisible());
+        rw->shadingBox()->setCurrentIndex(0);
+        rw->close();
     }
 
     void primitivesFromTheCreateMenuAreExact() {

@@ -10,6 +10,7 @@
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -97,7 +98,39 @@ RenderWindow::RenderWindow(editor::Document* document, ViewLayout* views, QWidge
     form->addRow(tr("Tessellation"), m_tess);
     form->addRow(tr("Flatness"), m_flatness);
     form->addRow(tr("Depth"), m_depth);
+    m_shading = new QComboBox(this);
+    m_shading->setObjectName("shading");
+    m_shading->addItem(tr("Lighting"), -1);
+    m_shading->addItem(tr("Gaussian curvature"), int(render::AnalysisMode::Gaussian));
+    m_shading->addItem(tr("Mean curvature"), int(render::AnalysisMode::Mean));
+    m_shading->addItem(tr("Max. principal curvature"), int(render::AnalysisMode::MaxPrincipal));
+    m_shading->addItem(tr("Min. principal curvature"), int(render::AnalysisMode::MinPrincipal));
+    m_shading->addItem(tr("Zebra stripes"), int(render::AnalysisMode::Zebra));
+    m_shading->addItem(tr("Isophotes"), int(render::AnalysisMode::Isophote));
+    m_shading->addItem(tr("Normal direction"), int(render::AnalysisMode::Normal));
+    m_shading->setToolTip(tr("Lighting, or analysis of the surface at each pixel: exact (from the "
+                             "patch's second derivatives) with the direct method, per vertex "
+                             "with the tessellated one"));
+    m_range = new QDoubleSpinBox(this);
+    m_range->setObjectName("range");
+    m_range->setRange(0, 1e9);
+    m_range->setDecimals(6);
+    m_range->setSpecialValueText(tr("auto (98th percentile)"));
+    m_range->setToolTip(tr("Curvature shown at full colour (1 / length units); 0: the 98th "
+                           "percentile of |value| in the image"));
+    m_stripes = new QSpinBox(this);
+    m_stripes->setObjectName("stripes");
+    m_stripes->setRange(1, 1000);
+    m_stripes->setValue(render::AnalysisSettings{}.stripes);
+    m_stripes->setToolTip(tr("Zebra stripes and isophote bands"));
+    form->addRow(tr("Shading"), m_shading);
+    form->addRow(tr("Range"), m_range);
+    form->addRow(tr("Stripes"), m_stripes);
     side->addLayout(form);
+    m_legend = new QLabel(this);
+    m_legend->setObjectName("legend");
+    m_legend->setVisible(false);
+    side->addWidget(m_legend);
     m_live = new QCheckBox(tr("Live: re-render on every edit"), this);
     side->addWidget(m_live);
     auto* buttons = new QHBoxLayout;
@@ -153,6 +186,23 @@ RenderWindow::RenderWindow(editor::Document* document, ViewLayout* views, QWidge
             m_liveTimer.start();
     };
     connect(m_flatness, &QDoubleSpinBox::valueChanged, this, subdivisionChanged);
+    auto analysisChanged = [this] {
+        const bool curvature = analysis() && render::isCurvature(analysis()->mode);
+        m_range->setEnabled(curvature);
+        m_stripes->setEnabled(analysis() && !curvature && analysis()->mode != render::AnalysisMode::Normal);
+        if (m_live->isChecked())
+            m_liveTimer.start();
+    };
+    connect(m_shading, &QComboBox::currentIndexChanged, this, analysisChanged);
+    connect(m_range, &QDoubleSpinBox::valueChanged, this, analysisChanged);
+    connect(m_stripes, &QSpinBox::valueChanged, this, analysisChanged);
+    analysisChanged();
+    m_analysisPool.setMaxThreadCount(1);
+    m_analysisProgress.setInterval(50);
+    connect(&m_analysisProgress, &QTimer::timeout, this, [this] {
+        if (m_analysisRows && m_analysisHeight > 0)
+            m_progress->setValue(int(1000.0 * m_analysisRows->load() / m_analysisHeight));
+    });
     connect(m_depth, &QSpinBox::valueChanged, this, subdivisionChanged);
 
     // Edits posted in one turn of the event loop (a drag's moves) start one render; a render
@@ -197,6 +247,124 @@ RenderWindow::RenderWindow(editor::Document* document, ViewLayout* views, QWidge
     resize(1100, 700);
 }
 
+RenderWindow::~RenderWindow() {
+    cancelAnalysis();
+    m_analysisPool.waitForDone(); // its task posts to this window
+}
+
+std::optional<render::AnalysisSettings> RenderWindow::analysis() const {
+    const int mode = m_shading->currentData().toInt();
+    if (mode < 0)
+        return std::nullopt;
+    render::AnalysisSettings a;
+    a.mode = render::AnalysisMode(mode);
+    a.range = m_range->value();
+    a.stripes = m_stripes->value();
+    return a;
+}
+
+void RenderWindow::cancelAnalysis() {
+    if (m_analysisCancel)
+        m_analysisCancel->store(true);
+    m_analysisRunning = false;
+    m_analysisProgress.stop();
+}
+
+void RenderWindow::startAnalysis(const render::RenderJob& job, const render::AnalysisSettings& analysis) {
+    m_renderer.cancel();
+    cancelAnalysis();
+    auto cancel = std::make_shared<std::atomic<bool>>(false);
+    auto rows = std::make_shared<std::atomic<int>>(0);
+    m_analysisCancel = cancel;
+    m_analysisRows = rows;
+    m_analysisHeight = job.height;
+    m_analysisRunning = true;
+    const quint64 generation = ++m_analysisGeneration;
+    const auto snapshot = m_document->snapshot();
+    m_analysisProgress.start();
+    m_analysisPool.start([this, job, analysis, snapshot, cancel, rows, generation] {
+        QElapsedTimer clock;
+        clock.start();
+        auto built = render::RenderScene::build(snapshot, job.settings.geometry, nullptr, *cancel);
+        if (!built)
+            return; // cancelled
+        render::AnalysisImage image =
+            render::renderAnalysis(**built, job, analysis, {cancel.get(), rows.get()});
+        if (image.cancelled)
+            return;
+        const double seconds = clock.nsecsElapsed() * 1e-9;
+        // Queued: runs on the window's thread, or never if the window is gone by then.
+        QMetaObject::invokeMethod(
+            this, [this, generation, seconds, image = std::move(image)] {
+                m_analysisSeconds = seconds;
+                showAnalysis(generation, image);
+            },
+            Qt::QueuedConnection);
+    });
+}
+
+void RenderWindow::showAnalysis(quint64 generation, const render::AnalysisImage& image) {
+    if (generation != m_analysisGeneration || !m_analysisRunning)
+        return; // a newer render started, or this one was stopped
+    m_analysisRunning = false;
+    m_analysisProgress.stop();
+    m_analysisImage = image.image;
+    m_analysisRange = image.range;
+    m_image = QImage(image.image.width, image.image.height, QImage::Format_RGB888);
+    for (int y = 0; y < image.image.height; ++y) {
+        uchar* line = m_image.scanLine(y);
+        for (int x = 0; x < image.image.width; ++x)
+            for (int k = 0; k < 3; ++k)
+                line[3 * x + k] = uchar(std::lround(
+                    core::linearToSrgb(image.image.linear[3 * (size_t(y) * image.image.width + x) + k]) * 255.0));
+    }
+    m_view->setImage(m_image);
+    m_progress->setValue(1000);
+    m_stats->setText(tr("<b>%1</b> by the %2 method<br>%3 x %4, one ray per pixel<br>%5 s, %6 pixels on patches")
+                         .arg(m_shading->currentText(), m_method->currentText().toLower())
+                         .arg(image.image.width)
+                         .arg(image.image.height)
+                         .arg(m_analysisSeconds, 0, 'f', 3)
+                         .arg(qulonglong(image.hits)));
+    updateLegend();
+    m_stopButton->setEnabled(false);
+    m_saveButton->setEnabled(true);
+    emit renderFinished();
+}
+
+void RenderWindow::updateLegend() {
+    const auto a = analysis();
+    if (!a || !render::isCurvature(a->mode) || m_analysisRange <= 0) {
+        m_legend->setVisible(false);
+        return;
+    }
+    // The diverging map from -range to +range, its ends and middle labelled in real units.
+    const int w = 220, h = 14;
+    QImage bar(w, h, QImage::Format_RGB888);
+    for (int x = 0; x < w; ++x) {
+        const glm::dvec3 c = render::divergingColour(2.0 * (x + 0.5) / w - 1.0);
+        const QColor q = QColor::fromRgbF(float(core::linearToSrgb(c.x)), float(core::linearToSrgb(c.y)),
+                                          float(core::linearToSrgb(c.z)));
+        for (int y = 0; y < h; ++y)
+            bar.setPixelColor(x, y, q);
+    }
+    const QString range = QString::number(m_analysisRange, 'g', 4);
+    QPixmap legend(w, h + 18);
+    legend.fill(palette().window().color());
+    QPainter painter(&legend);
+    painter.drawImage(0, 0, bar);
+    painter.setPen(palette().windowText().color());
+    const QRect text(0, h + 2, w, 16);
+    painter.drawText(text, Qt::AlignLeft, "-" + range);
+    painter.drawText(text, Qt::AlignHCenter, "0");
+    painter.drawText(text, Qt::AlignRight, "+" + range);
+    painter.end();
+    m_legend->setPixmap(legend);
+    m_legend->setToolTip(tr("%1 in 1 / length units of the scene: blue negative, white 0, red "
+                            "positive (signs towards Su x Sv)").arg(m_shading->currentText()));
+    m_legend->setVisible(true);
+}
+
 render::RenderSettings RenderWindow::settings() const {
     render::RenderSettings s;
     s.geometry.method = render::Method(m_method->currentData().toInt());
@@ -220,6 +388,15 @@ void RenderWindow::startRender() {
     job.width = std::max(1, view->width());
     job.height = std::max(1, view->height());
     job.settings = settings();
+    if (const auto a = analysis()) {
+        startAnalysis(job, *a);
+        m_stopButton->setEnabled(true);
+        m_saveButton->setEnabled(false);
+        m_progress->setValue(0);
+        return;
+    }
+    cancelAnalysis();
+    m_legend->setVisible(false);
     if (m_image.size() != QSize(job.width, job.height)) {
         m_image = QImage(job.width, job.height, QImage::Format_RGB888);
         m_image.fill(QColor(30, 31, 34));
@@ -232,6 +409,7 @@ void RenderWindow::startRender() {
 
 void RenderWindow::stopRender() {
     m_renderer.cancel();
+    cancelAnalysis();
     m_stopButton->setEnabled(false);
     m_stats->setText(m_stats->text() + tr("<br><i>stopped</i>"));
 }
@@ -283,10 +461,12 @@ void RenderWindow::saveImage() {
         this, tr("Save Image"),
         m_lastSaveDir.isEmpty() ? QString("render.png") : m_lastSaveDir + "/render.png",
         tr("PNG image (*.png);;OpenEXR (*.exr);;TIFF (*.tif *.tiff)"));
-    if (path.isEmpty() || !m_renderer.film())
+    const bool analysed = analysis() && !m_analysisImage.linear.empty();
+    if (path.isEmpty() || (!analysed && !m_renderer.film()))
         return;
     try {
-        io::writeImage(path.toStdString(), render::toImage(*m_renderer.film()));
+        io::writeImage(path.toStdString(),
+                       analysed ? m_analysisImage : render::toImage(*m_renderer.film()));
     } catch (const core::Error& e) {
         QMessageBox::warning(this, tr("Save Image"), QString::fromStdString(e.what()));
         return;
@@ -297,6 +477,7 @@ void RenderWindow::saveImage() {
 
 void RenderWindow::closeEvent(QCloseEvent* event) {
     m_renderer.cancel(); // never render for a window nobody sees
+    cancelAnalysis();
     m_live->setChecked(false);
     event->accept();
 }

@@ -10,6 +10,7 @@
 
 #include "patchwork/io/ImageFile.h"
 
+#include <atomic>
 #include <optional>
 #include <string_view>
 
@@ -37,11 +38,20 @@ struct AnalysisImage {
     std::vector<float> values; // per pixel: the analysed value (curvature, n . l, ...), NaN off patches
     double range = 0;          // the range the colours span (curvature maps), in 1 / length units
     size_t hits = 0;
+    bool cancelled = false;
 };
 
-// One primary ray per pixel centre through the job's camera.
+// For long renders: set *cancel to stop (the image is then incomplete and says so by
+// `cancelled`); *rowsDone counts finished rows, for progress. Either may be null.
+struct AnalysisControl {
+    const std::atomic<bool>* cancel = nullptr;
+    std::atomic<int>* rowsDone = nullptr;
+};
+
+// One primary ray per pixel centre through the job's camera, rows shared among
+// job.settings.threads threads (each pixel on its own, so any thread count gives the same image).
 AnalysisImage renderAnalysis(const RenderScene& scene, const RenderJob& job,
-                             const AnalysisSettings& settings);
+                             const AnalysisSettings& settings, const AnalysisControl& control = {});
 
 // The curvature at a hit: exact (the patch's second derivatives at the hit's (u, v)) for the
 // direct and reference methods; on triangles, the exact values at the three vertices blended
