@@ -320,8 +320,8 @@ void RenderWindow::showAnalysis(quint64 generation, const render::AnalysisImage&
     }
     m_view->setImage(m_image);
     m_progress->setValue(1000);
-    m_stats->setText(tr("<b>%1</b> by the %2 method<br>%3 x %4, one ray per pixel<br>%5 s, %6 pixels on patches")
-                         .arg(m_shading->currentText(), m_method->currentText().toLower())
+    m_stats->setText(tr("<b>%1</b>, %2<br>%3 x %4, one ray per pixel<br>%5 s, %6 pixels on patches")
+                         .arg(m_shading->currentText(), m_method->currentText())
                          .arg(image.image.width)
                          .arg(image.image.height)
                          .arg(m_analysisSeconds, 0, 'f', 3)
