@@ -42,6 +42,33 @@ bool isCurvature(AnalysisMode mode) {
            mode == AnalysisMode::MaxPrincipal || mode == AnalysisMode::MinPrincipal;
 }
 
+double curvatureValue(AnalysisMode mode, const core::Curvature& c) {
+    switch (mode) {
+    case AnalysisMode::Gaussian:
+        return c.gaussian;
+    case AnalysisMode::Mean:
+        return c.mean;
+    case AnalysisMode::MaxPrincipal:
+        return c.maximum;
+    case AnalysisMode::MinPrincipal:
+        return c.minimum;
+    default:
+        return 0;
+    }
+}
+
+double percentileRange(const std::vector<float>& values) {
+    std::vector<float> magnitudes;
+    for (float v : values)
+        if (std::isfinite(v))
+            magnitudes.push_back(std::abs(v));
+    if (magnitudes.empty())
+        return 1.0;
+    const size_t k = std::min(magnitudes.size() - 1, size_t(0.98 * double(magnitudes.size())));
+    std::nth_element(magnitudes.begin(), magnitudes.begin() + long(k), magnitudes.end());
+    return magnitudes[k] > 0 ? double(magnitudes[k]) : 1.0;
+}
+
 glm::dvec3 divergingColour(double t) {
     t = std::clamp(t, -1.0, 1.0);
     const glm::dvec3 white(1.0), blue(0.05, 0.25, 0.9), red(0.9, 0.08, 0.05);
@@ -119,11 +146,8 @@ AnalysisImage renderAnalysis(const RenderScene& scene, const RenderJob& job,
                 out.values[i] = float(h->normal.z);
                 break;
             default: {
-                const core::Curvature c = curvatureAt(scene, *h, job.settings.geometry.evaluator);
-                out.values[i] = float(settings.mode == AnalysisMode::Gaussian ? c.gaussian
-                                      : settings.mode == AnalysisMode::Mean   ? c.mean
-                                      : settings.mode == AnalysisMode::MaxPrincipal ? c.maximum
-                                                                                    : c.minimum);
+                out.values[i] = float(curvatureValue(
+                    settings.mode, curvatureAt(scene, *h, job.settings.geometry.evaluator)));
                 break;
             }
             }
@@ -154,20 +178,7 @@ AnalysisImage renderAnalysis(const RenderScene& scene, const RenderJob& job,
     out.cancelled = stopped;
     out.hits = size_t(std::count(hit.begin(), hit.end(), uint8_t(1)));
     if (isCurvature(settings.mode)) {
-        out.range = settings.range;
-        if (!(out.range > 0)) { // the 98th percentile of |value|
-            std::vector<float> magnitudes;
-            for (float v : out.values)
-                if (std::isfinite(v))
-                    magnitudes.push_back(std::abs(v));
-            if (!magnitudes.empty()) {
-                const size_t k = std::min(magnitudes.size() - 1, size_t(0.98 * double(magnitudes.size())));
-                std::nth_element(magnitudes.begin(), magnitudes.begin() + long(k), magnitudes.end());
-                out.range = magnitudes[k];
-            }
-            if (!(out.range > 0))
-                out.range = 1.0; // flat everywhere: any scale shows white
-        }
+        out.range = settings.range > 0 ? settings.range : percentileRange(out.values);
     }
     out.image = {job.width, job.height, {}};
     out.image.linear.reserve(n * 3);

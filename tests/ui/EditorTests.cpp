@@ -159,16 +159,8 @@ private:
     }
 
 private slots:
-    void init() {
-        m_window = std::make_unique<MainWindow>();
-        m_window->resize(1280, 800);
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-    }
-    void cleanup() {
-        doc()->markClean(); // no "unsaved changes" question on close
-        m_window.reset();
-    }
+    void init() { m_window = gui_tests::showMainWindow(); }
+    void cleanup() { gui_tests::closeMainWindow(m_window); }
 
     void pickingReturnsThePointUnderTheCursor() {
         openDemo();
@@ -427,12 +419,7 @@ private slots:
         QVERIFY(std::abs(doc()->viewCamera().fovyDegrees - perspective.fovyDegrees) < 1e-9);
     }
 
-    QAction* actionNamed(const QString& text) {
-        for (QAction* a : m_window->findChildren<QAction*>())
-            if (a->text().remove('&') == text)
-                return a;
-        return nullptr;
-    }
+    QAction* actionNamed(const QString& text) { return gui_tests::findAction(*m_window, text); }
 
     void fourViewsEachWithItsCameraOneMaximisedAndBack() {
         openDemo("32-patches.s3d");

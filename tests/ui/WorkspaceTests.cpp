@@ -93,10 +93,10 @@ private:
         QVERIFY(m_window->openFile(kScenes + "/" + name, true));
     }
     QAction* action(const QString& text) {
-        for (QAction* a : m_window->findChildren<QAction*>())
-            if (a->text().remove('&') == text)
-                return a;
-        qFatal("no action %s", qPrintable(text));
+        QAction* a = gui_tests::findAction(*m_window, text);
+        if (!a)
+            qFatal("no action %s", qPrintable(text));
+        return a;
     }
     // Triggers the action and answers the modal dialog it opens with `answer` (then OK).
     template <class Dialog>
@@ -115,15 +115,9 @@ private:
     const core::PatchObject& current() { return *doc()->patch(doc()->currentPatch()); }
 
 private slots:
-    void init() {
-        m_window = std::make_unique<MainWindow>();
-        m_window->resize(1280, 800);
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-    }
+    void init() { m_window = gui_tests::showMainWindow(); }
     void cleanup() {
-        doc()->markClean();
-        m_window.reset();
+        gui_tests::closeMainWindow(m_window);
         QSettings().remove("snap"); // snapping is remembered: no test leaves it on for others
     }
 

@@ -25,6 +25,12 @@ double gridStep(double radius) {
     return std::pow(10.0, std::floor(std::log10(std::max(radius, 1e-12))));
 }
 
+double sceneGridStep(core::Bounds bounds) {
+    if (bounds.empty())
+        bounds.add(glm::dvec3(-1.0)), bounds.add(glm::dvec3(1.0));
+    return gridStep(std::max(0.5 * glm::length(bounds.extent()), 1e-3));
+}
+
 void addGrid(LineList& lines, const core::Bounds& bounds, double radius, GridPlane plane) {
     const double step = gridStep(radius);
     const int n = int(std::ceil(2.0 * radius / step)) + 1;

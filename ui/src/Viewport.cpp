@@ -178,30 +178,18 @@ void Viewport::updateAnalysisValues(const std::map<core::ObjectId, core::Triangl
         for (size_t k = 0; k < mesh.positions.size(); ++k) { // exact, at the vertex's (u, v)
             const core::Curvature c = core::curvature(
                 core::evaluateDerivativesDeBoor(p->surface, mesh.uvs[k].x, mesh.uvs[k].y));
-            const double v = *m_analysis == render::AnalysisMode::Gaussian ? c.gaussian
-                             : *m_analysis == render::AnalysisMode::Mean   ? c.mean
-                             : *m_analysis == render::AnalysisMode::MaxPrincipal ? c.maximum
-                                                                                 : c.minimum;
-            entry.second[k] = float(v);
+            entry.second[k] = float(render::curvatureValue(*m_analysis, c));
         }
         changed = true;
     }
     if (!changed)
         return;
     // The 98th percentile of |value| over every visible vertex, as the ray tracer ranges them.
-    std::vector<float> magnitudes;
+    std::vector<float> values;
     for (const auto& [id, entry] : m_analysisValues)
         if (meshes.count(id))
-            for (float v : entry.second)
-                if (std::isfinite(v))
-                    magnitudes.push_back(std::abs(v));
-    m_analysisRange = 1.0;
-    if (!magnitudes.empty()) {
-        const size_t k = std::min(magnitudes.size() - 1, size_t(0.98 * double(magnitudes.size())));
-        std::nth_element(magnitudes.begin(), magnitudes.begin() + long(k), magnitudes.end());
-        if (magnitudes[k] > 0)
-            m_analysisRange = magnitudes[k];
-    }
+            values.insert(values.end(), entry.second.begin(), entry.second.end());
+    m_analysisRange = render::percentileRange(values);
 }
 
 void Viewport::setContinuityEdges(std::vector<ContinuityEdgeMark> edges) {
@@ -665,8 +653,7 @@ void Viewport::beginDrag() {
     m_snapCue.reset();
     // The grid as drawn now: the spacing does not change under the drag as the scene grows.
     const core::Bounds b = m_document->scene().bounds();
-    m_drag.setGridSnap(m_snapGrid && !b.empty() ? gridStep(std::max(0.5 * glm::length(b.extent()), 1e-3))
-                                                : 0.0);
+    m_drag.setGridSnap(m_snapGrid && !b.empty() ? sceneGridStep(b) : 0.0);
     std::vector<glm::dvec3> start;
     for (const auto& ref : m_document->selectedPoints())
         start.push_back(*m_document->pointPosition(ref));
@@ -747,7 +734,7 @@ void Viewport::dragHandle(const QPointF& position) {
     double amount = 0;
     const auto m = handleDrag(m_handle, m_handleGizmo, m_handlePress, cursorRay(position),
                               m_snapGrid ? (m_handle.kind == GizmoPick::Plane
-                                                ? gridStep(std::max(0.5 * glm::length(m_document->scene().bounds().extent()), 1e-3))
+                                                ? sceneGridStep(m_document->scene().bounds())
                                                 : 1.0)
                                          : 0.0,
                               &amount);

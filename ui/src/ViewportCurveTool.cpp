@@ -59,8 +59,7 @@ std::optional<glm::dvec3> Viewport::onConstructionPlane(const QPointF& position)
                                                        width(), height(), 7.0, {}))
             return target->position;
     if (m_snapGrid) {
-        const core::Bounds b = m_document->scene().bounds();
-        const double step = gridStep(b.empty() ? 1.0 : std::max(0.5 * glm::length(b.extent()), 1e-3));
+        const double step = sceneGridStep(m_document->scene().bounds());
         glm::bvec3 which(true);
         which[axis] = false;
         p = ui::snapToGrid(p, step, which);

@@ -12,6 +12,7 @@
 
 #include <atomic>
 #include <optional>
+#include <vector>
 #include <string_view>
 
 namespace render {
@@ -29,6 +30,12 @@ struct AnalysisSettings {
     int stripes = 12;             // zebra and isophote bands across the sphere of directions
     glm::dvec3 stripeAxis{0, 0, 1}; // zebra: stripes run around this axis
 };
+
+// The value a curvature mode shows (Gaussian, mean, k1 or k2 of `c`).
+double curvatureValue(AnalysisMode mode, const core::Curvature& c);
+// The colour range of a curvature map: the 98th percentile of |value| over the finite values
+// (so a few extreme pixels or vertices do not wash it out); 1 when all are 0 or none is finite.
+double percentileRange(const std::vector<float>& values);
 
 // The diverging map of curvature maps: blue (-1) through white (0) to red (+1), as linear RGB.
 glm::dvec3 divergingColour(double t);

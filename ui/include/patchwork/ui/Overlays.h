@@ -43,6 +43,9 @@ void addSegment(LineList& out, const glm::dvec3& a, const glm::dvec3& b, const g
 
 // The grid's spacing for a scene of this radius: a power of ten (what grid snapping uses).
 double gridStep(double radius);
+// The spacing of the grid the views draw around a scene of these bounds (an empty scene as
+// the cube [-1, 1]^3): what snapping to the grid uses, so points land on lines the user sees.
+double sceneGridStep(core::Bounds bounds);
 // Where a view's grid lies: perpendicular to world axis `normalAxis` (2: the ground), at 0 or
 // just behind the scene as the view sees it (side -1: below its lowest point, +1: beyond its
 // highest), so no grid line cuts a surface.
