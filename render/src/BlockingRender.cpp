@@ -13,13 +13,15 @@ RenderResult render(const RenderScene& scene, const RenderJob& job,
                     const std::function<void(double)>& progress, const std::atomic<bool>* cancel,
                     bool& cancelled) {
     RenderResult result;
-    result.film = Film(job.width, job.height);
+    const PixelWindow window = job.window();
+    result.film = Film(window.width, window.height, window.x, window.y);
     result.stats.buildSeconds = scene.buildSeconds();
     result.stats.boxes = scene.boxCount();
     result.stats.triangles = scene.triangleCount();
     const core::Lighting lighting = core::effectiveLighting(scene.scene(), job.camera);
     const int threads = effectiveThreads(job.settings.threads);
-    const std::vector<Tile> tiles = makeTiles(job.width, job.height, threads);
+    const std::vector<Tile> tiles =
+        makeTiles(Tile{window.x, window.y, window.width, window.height}, threads);
     const std::vector<Pass> passes = makePasses(job.settings.samplesPerPixel, false);
 
     QThreadPool pool;

@@ -96,23 +96,33 @@ bool renderTile(const RenderScene& scene, const RenderJob& job, const core::Ligh
     int xs[RenderScene::kPacketSize], ys[RenderScene::kPacketSize];
     const size_t lights = lighting.lights.size();
     std::vector<uint8_t> visible(RenderScene::kPacketSize * std::max<size_t>(lights, 1));
-    for (int by = tile.y; by < tile.y + tile.height; by += kBlockH) {
+    // Packets are the frame's 4 x 2 blocks, whatever the tile, so a crop traces exactly the
+    // whole frame's packets: packets and single rays agree to the bit today (PacketTests), and
+    // this keeps crops exact even where a packet's traversal might decide otherwise. Pixels of
+    // a block outside the tile ride along and are dropped.
+    const int blockX0 = tile.x - tile.x % kBlockW, blockY0 = tile.y - tile.y % kBlockH;
+    bool inTile[RenderScene::kPacketSize];
+    for (int by = blockY0; by < tile.y + tile.height; by += kBlockH) {
         if (cancel && cancel->load(std::memory_order_relaxed))
             return false;
-        for (int bx = tile.x; bx < tile.x + tile.width; bx += kBlockW)
+        for (int bx = blockX0; bx < tile.x + tile.width; bx += kBlockW)
             for (int s = pass.firstSample; s < pass.firstSample + pass.sampleCount; ++s) {
                 int count = 0;
-                for (int y = by; y < std::min(by + kBlockH, tile.y + tile.height); ++y)
-                    for (int x = bx; x < std::min(bx + kBlockW, tile.x + tile.width); ++x) {
-                        const glm::dvec2 p = samplePosition(x, y, s, n);
+                for (int y = by; y < std::min(by + kBlockH, H); ++y)
+                    for (int x = bx; x < std::min(bx + kBlockW, W); ++x) {
+                        const glm::dvec2 p = samplePosition(x, y, s, n, job.settings.seed);
                         rays[count] = cameraRays.ray(x + p.x, y + p.y);
                         xs[count] = x;
                         ys[count] = y;
+                        inTile[count] = x >= tile.x && x < tile.x + tile.width && y >= tile.y &&
+                                        y < tile.y + tile.height;
                         ++count;
                     }
                 scene.intersectPacket(rays, count, eps, kInfinity, hits, stats);
                 traceShadowPackets(ctx, rays, hits, count, visible, stats);
                 for (int k = 0; k < count; ++k) {
+                    if (!inTile[k])
+                        continue;
                     ++stats.primaryRays;
                     stats.primaryHits += hits[k] ? 1 : 0;
                     film.add(xs[k], ys[k],

@@ -25,6 +25,13 @@ std::vector<Tile> makeTiles(int width, int height, int threads) {
     return tiles;
 }
 
+std::vector<Tile> makeTiles(const Tile& window, int threads) {
+    std::vector<Tile> tiles = makeTiles(window.width, window.height, threads);
+    for (Tile& t : tiles)
+        t.x += window.x, t.y += window.y;
+    return tiles;
+}
+
 std::vector<Pass> makePasses(int samplesPerPixel, bool preview) {
     std::vector<Pass> passes;
     if (preview)
@@ -54,14 +61,15 @@ double unit(uint32_t h) {
 }
 } // namespace
 
-glm::dvec2 samplePosition(int x, int y, int s, int n) {
+glm::dvec2 samplePosition(int x, int y, int s, int n, uint32_t sceneSeed) {
     if (n <= 1)
         return {0.5, 0.5};
     const int columns = static_cast<int>(std::ceil(std::sqrt(double(n))));
     const int rows = (n + columns - 1) / columns;
-    const uint32_t seed = hash(uint32_t(x) * 73856093u ^ hash(uint32_t(y) * 19349663u) ^
-                               hash(uint32_t(s) + 0x9e3779b9u));
-    const double jx = unit(seed), jy = unit(hash(seed));
+    const uint32_t mixed = sceneSeed ? hash(sceneSeed ^ 0x85ebca6bu) : 0u;
+    const uint32_t h = hash(uint32_t(x) * 73856093u ^ hash(uint32_t(y) * 19349663u) ^
+                            hash(uint32_t(s) + 0x9e3779b9u) ^ mixed);
+    const double jx = unit(h), jy = unit(hash(h));
     return {((s % columns) + jx) / columns, ((s / columns) + jy) / rows};
 }
 

@@ -6,6 +6,7 @@
 #include "patchwork/core/Scene.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string_view>
 
@@ -54,6 +55,7 @@ struct RenderSettings {
     int threads = 0; // 0: one per core
     int maxReflectionDepth = 4;
     bool shadows = true;
+    uint32_t seed = 0; // the samples' jitter (spp > 1); 0: the default sequence
 };
 
 // Memory the direct method may spend, process-wide, on refinement made on first use (the

@@ -8,14 +8,25 @@
 #include "patchwork/core/Camera.h"
 
 #include <atomic>
+#include <optional>
 
 namespace render {
 
+// A window of the frame, in pixels from its top-left corner.
+struct PixelWindow {
+    int x = 0, y = 0, width = 0, height = 0;
+    bool operator==(const PixelWindow&) const = default;
+};
+
 struct RenderJob {
     core::Camera camera;
-    int width = 800;
+    int width = 800; // the whole frame's size (the camera's aspect)
     int height = 600;
     RenderSettings settings;
+    // Render only this window of the frame: its pixels are bit for bit those of the whole
+    // frame's render (samples depend on the pixel alone, packets are aligned to the frame).
+    std::optional<PixelWindow> crop;
+    PixelWindow window() const { return crop ? *crop : PixelWindow{0, 0, width, height}; }
 };
 
 struct RenderStats {

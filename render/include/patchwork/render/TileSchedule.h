@@ -24,8 +24,12 @@ struct Pass {
 std::vector<Pass> makePasses(int samplesPerPixel, bool preview);
 
 // Position of sample `s` of `n` in pixel (x, y), in [0,1)^2: the centre for n = 1, otherwise
-// jittered in a stratified grid. Depends only on its arguments, so any thread count and any
-// tile order give the same picture.
-glm::dvec2 samplePosition(int x, int y, int s, int n);
+// jittered in a stratified grid, the jitter drawn from `seed` (0: the default sequence).
+// Depends only on its arguments, so any thread count, tile layout or machine gives the same
+// picture.
+glm::dvec2 samplePosition(int x, int y, int s, int n, uint32_t seed = 0);
+
+// The tiles of a window of the frame (makeTiles over the window, placed at its corner).
+std::vector<Tile> makeTiles(const Tile& window, int threads);
 
 } // namespace render
