@@ -10,6 +10,7 @@ add_executable(patchwork-cli
   cli/CompareCommand.cpp
   cli/MakeCommand.cpp
   cli/AnalyzeCommand.cpp
+  cli/StitchCommand.cpp
 )
 target_link_libraries(patchwork-cli PRIVATE patchwork_render patchwork_io patchwork_modeling Qt6::Core
                       patchwork_warnings)

@@ -9,6 +9,7 @@ patchwork_add_library(render
     src/BlockingRender.cpp
     src/Comparison.cpp
     src/AnalysisComparison.cpp
+    src/FrameSplit.cpp
     src/NewtonIntersector.cpp
     src/PacketNewton.cpp
     src/PatchPieces.cpp

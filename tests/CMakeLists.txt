@@ -30,6 +30,8 @@ else()
 endif()
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh
          $<TARGET_FILE:patchwork-cli> ${PROJECT_SOURCE_DIR}/scenes ${cad_formats})
+add_test(NAME cli_farm_split COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/farm_split_test.sh
+         $<TARGET_FILE:patchwork-cli> ${PROJECT_SOURCE_DIR}/scenes)
 
 # Installing and packaging, as users do (not in sanitizer builds: nobody installs those).
 if(PATCHWORK_BUILD_GUI AND NOT PATCHWORK_SANITIZE)

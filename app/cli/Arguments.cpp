@@ -26,6 +26,11 @@ void Arguments::positional(const QString& name, const QString& description) {
     ++m_positionals;
 }
 
+void Arguments::positionals(const QString& name, const QString& description) {
+    m_parser.addPositionalArgument(name, description, name + "...");
+    m_many = true;
+}
+
 bool Arguments::parse(const QStringList& args) {
     if (!m_parser.parse(QStringList{m_command} + args))
         throw core::Error::usage(m_parser.errorText().toStdString());
@@ -34,7 +39,9 @@ bool Arguments::parse(const QStringList& args) {
         return false;
     }
     const qsizetype given = m_parser.positionalArguments().size();
-    if (given != m_positionals)
+    if (m_many && given == 0)
+        throw core::Error::usage(core::cat(m_command.toStdString(), " takes one or more file arguments"));
+    if (!m_many && given != m_positionals)
         throw core::Error::usage(core::cat(m_command.toStdString(), " takes exactly ",
                                            m_positionals, " file argument(s), ", given,
                                            " given"));

@@ -18,6 +18,9 @@ public:
 
     // Required positional arguments, in order.
     void positional(const QString& name, const QString& description);
+    // Instead: one or more positional arguments of one kind ("TILE...").
+    void positionals(const QString& name, const QString& description);
+    QStringList files() const { return m_parser.positionalArguments(); }
     void option(const QCommandLineOption& option) { m_parser.addOption(option); }
     void options(const QList<QCommandLineOption>& options) { m_parser.addOptions(options); }
 
@@ -41,6 +44,7 @@ public:
 private:
     QString m_command;
     int m_positionals = 0;
+    bool m_many = false;
     QCommandLineParser m_parser;
 };
 

@@ -20,6 +20,7 @@ int runExport(const QStringList& args);
 int runCompare(const QStringList& args);
 int runMake(const QStringList& args);
 int runAnalyze(const QStringList& args);
+int runStitch(const QStringList& args);
 
 // Reads a scene (s3d, STEP or IGES), printing the reader's warnings to stderr.
 core::Scene loadScene(const QString& path);

@@ -8,8 +8,11 @@
 #include "patchwork/core/S3dReader.h"
 #include "patchwork/core/Text.h"
 #include "patchwork/render/BlockingRender.h"
+#include "patchwork/render/FrameSplit.h"
 #include "patchwork/io/ImageFile.h"
 
+#include <QCryptographicHash>
+#include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
 
@@ -23,19 +26,21 @@ namespace cli {
 
 namespace {
 
-// One ray through each pixel centre: distance, patch index, parameters, unit normal.
+// One ray through each pixel centre of the job's window: distance, patch index, parameters,
+// unit normal, curvature.
 void writeAov(const std::string& path, const render::RenderScene& scene,
-              const render::RenderJob& job) {
-    const size_t n = size_t(job.width) * job.height;
+              const render::RenderJob& job, const io::ImagePlacement& placement) {
+    const render::PixelWindow w = job.window();
+    const size_t n = size_t(w.width) * w.height;
     std::vector<io::Channel> ch = {{"Z", std::vector<float>(n)},  {"id", std::vector<float>(n)},
                                        {"u", std::vector<float>(n)},  {"v", std::vector<float>(n)},
                                        {"Nx", std::vector<float>(n)}, {"Ny", std::vector<float>(n)},
                                        {"Nz", std::vector<float>(n)}, {"K", std::vector<float>(n)},
                                        {"H", std::vector<float>(n)}};
     render::RayStats stats;
-    for (int y = 0; y < job.height; ++y)
-        for (int x = 0; x < job.width; ++x) {
-            const size_t i = size_t(y) * job.width + x;
+    for (int y = w.y; y < w.y + w.height; ++y)
+        for (int x = w.x; x < w.x + w.width; ++x) {
+            const size_t i = size_t(y - w.y) * w.width + (x - w.x);
             const core::Ray ray = job.camera.ray(x + 0.5, y + 0.5, job.width, job.height);
             const auto hit =
                 scene.intersect(ray, 0, std::numeric_limits<double>::infinity(), stats);
@@ -51,7 +56,48 @@ void writeAov(const std::string& path, const render::RenderScene& scene,
             ch[7].values[i] = float(c.gaussian);
             ch[8].values[i] = float(c.mean);
         }
-    io::writeExrChannels(path, job.width, job.height, ch);
+    io::writeExrChannels(path, w.width, w.height, ch, placement);
+}
+
+// "X,Y,W,H" inside the frame.
+render::PixelWindow parseCrop(const QString& text, int width, int height) {
+    const QStringList parts = text.split(',');
+    bool ok = parts.size() == 4;
+    int v[4] = {};
+    for (int k = 0; ok && k < 4; ++k)
+        v[k] = parts[k].trimmed().toInt(&ok);
+    if (!ok)
+        throw core::Error::usage("--crop takes X,Y,W,H (four whole numbers, pixels)", "--crop");
+    const render::PixelWindow crop{v[0], v[1], v[2], v[3]};
+    if (crop.x < 0 || crop.y < 0 || crop.width < 1 || crop.height < 1 ||
+        crop.x + crop.width > width || crop.y + crop.height > height)
+        throw core::Error::usage(core::cat("--crop ", text.toStdString(), " is not inside the ",
+                                           width, " x ", height, " frame"),
+                                 "--crop");
+    return crop;
+}
+
+// What decides every pixel, in words: two renders with equal strings (and equal scene files)
+// give identical pixels, so tiles agree when their hashes do.
+std::string settingsText(const render::RenderJob& job, int frame, int frames) {
+    const auto& g = job.settings.geometry;
+    // (commas: ImageDescription keeps attributes as name=value pairs separated by ';')
+    return core::cat("patchwork ", PATCHWORK_VERSION, ", method ", render::toString(g.method),
+                     ", evaluator ", core::toString(g.evaluator), ", frame ", job.width, "x",
+                     job.height, ", spp ", job.settings.samplesPerPixel, ", seed ",
+                     job.settings.seed, ", tess ", g.tessellationLevel, ", flatness ",
+                     g.subdivision.flatness, ", depth ", g.subdivision.maxDepth, ", tolerance ",
+                     g.newtonTolerance, ", turntable ", frames, " frame ", frame);
+}
+
+std::string renderHash(const QString& scenePath, const std::string& settings) {
+    QFile file(scenePath);
+    if (!file.open(QIODevice::ReadOnly))
+        throw core::Error::io("cannot read the scene again to hash it", scenePath.toStdString());
+    QCryptographicHash hash(QCryptographicHash::Sha256);
+    hash.addData(file.readAll());
+    hash.addData(QByteArray::fromStdString(settings));
+    return hash.result().toHex().toStdString();
 }
 
 } // namespace
@@ -99,6 +145,11 @@ int runRender(const QStringList& args) {
         {"range", "Curvature shown at full colour (default: the 98th percentile of |value|).", "R"},
         {"stripes", "Zebra and isophote bands (default 12).", "N"},
         {"stats", "Print one JSON object of statistics to stdout."},
+        {"seed", "Seed of the samples' jitter (spp > 1; default 0). Equal seeds, equal pixels.", "S"},
+        {"crop", "Render only this window of the frame, in pixels (EXR: its data window).", "X,Y,W,H"},
+        {"tile", "Render tile I of N equal tiles (0 .. N-1, row by row from the top left).", "I/N"},
+        {"turntable", "The camera orbits its target about its up axis in N frames.", "N"},
+        {"frame", "Frame K of the turntable (0 .. N-1); '#' runs in OUT become K, zero-padded.", "K"},
     });
     if (!arguments.parse(args))
         return kSuccess;
@@ -118,10 +169,51 @@ int runRender(const QStringList& args) {
         arguments.integer("max-depth", 1, render::kMaxSubdivisionDepth);
     settings.geometry.newtonTolerance = arguments.number("tolerance", 0, 1e30);
 
+    if (arguments.isSet("seed"))
+        settings.seed = uint32_t(arguments.number("seed", 0, 4294967295.0));
+    std::string tileName; // "I/N" of --tile, kept in the file so stitch can name a missing one
+    if (arguments.isSet("crop") && arguments.isSet("tile"))
+        throw core::Error::usage("give --crop or --tile, not both", "--tile");
+    if (arguments.isSet("crop"))
+        job.crop = parseCrop(arguments.value("crop"), job.width, job.height);
+    if (arguments.isSet("tile")) {
+        const auto tile = render::parseTileSpec(arguments.value("tile").toStdString());
+        if (!tile)
+            throw core::Error::usage("--tile takes I/N with 0 <= I < N (0/16 is the first of 16)",
+                                     "--tile");
+        job.crop = render::tileWindow(tile->first, tile->second, job.width, job.height);
+        tileName = arguments.value("tile").toStdString();
+        if (job.crop->width < 1 || job.crop->height < 1)
+            throw core::Error::usage(core::cat("a ", job.width, " x ", job.height,
+                                               " frame has no room for ", tile->second, " tiles"),
+                                     "--tile");
+    }
+    if (arguments.isSet("frame") && !arguments.isSet("turntable"))
+        throw core::Error::usage("--frame K needs --turntable N (the frames of the orbit)", "--frame");
+    const int frames = arguments.isSet("turntable") ? arguments.integer("turntable", 1, 1000000) : 0;
+    const int frame = frames ? (arguments.isSet("frame") ? arguments.integer("frame", 0, frames - 1) : 0) : 0;
+    const std::string output = frames ? render::frameFileName(out, frame) : out;
+    if (job.crop && arguments.isSet("shade"))
+        throw core::Error::usage("--shade renders whole frames (its colour range is the frame's)",
+                                 "--crop");
+
     const QString path = arguments.file(0);
     auto scene = std::make_shared<const core::Scene>(loadScene(path));
     job.camera = scene->effectiveCamera(double(job.width) / job.height);
+    if (frames)
+        job.camera = core::turntable(job.camera, frame, frames);
     const render::RenderScene renderScene(scene, settings.geometry);
+    // Where the pixels sit in the frame and what made them, for stitching and for compositors.
+    const render::PixelWindow window = job.window();
+    const std::string words = settingsText(job, frame, frames);
+    io::ImagePlacement placement{window.x, window.y, job.width, job.height,
+                                 {{"patchwork:crop", core::cat(window.x, ",", window.y, ",",
+                                                               window.width, ",", window.height)},
+                                  {"patchwork:frame", core::cat(job.width, ",", job.height)},
+                                  {"patchwork:render", renderHash(path, words)},
+                                  {"patchwork:settings", words}}};
+    if (!tileName.empty())
+        placement.attributes.push_back({"patchwork:tile", tileName});
 
     if (arguments.isSet("shade")) {
         const auto mode = render::analysisFromString(arguments.value("shade").toStdString());
@@ -135,13 +227,13 @@ int runRender(const QStringList& args) {
         if (arguments.isSet("stripes"))
             analysis.stripes = arguments.integer("stripes", 1, 1000);
         const render::AnalysisImage shaded = render::renderAnalysis(renderScene, job, analysis);
-        io::writeImage(out, shaded.image);
+        io::writeImage(output, shaded.image);
         if (render::isCurvature(*mode))
             std::printf("%s curvature: white 0, full red +%.6g, full blue -%.6g (%s), %zu pixels on patches\n",
                         arguments.value("shade").toUtf8().constData(), shaded.range, shaded.range,
                         analysis.range > 0 ? "--range" : "98th percentile of |value|", shaded.hits);
         if (arguments.isSet("aov"))
-            writeAov(arguments.value("aov").toStdString(), renderScene, job);
+            writeAov(arguments.value("aov").toStdString(), renderScene, job, placement);
         return kSuccess;
     }
     const bool terminal = isatty(fileno(stderr));
@@ -151,15 +243,19 @@ int runRender(const QStringList& args) {
     });
     if (terminal)
         std::fputs("\n", stderr);
-    io::writeImage(out, render::toImage(result.film));
+    io::writeImage(output, render::toImage(result.film), placement);
     if (arguments.isSet("aov"))
-        writeAov(arguments.value("aov").toStdString(), renderScene, job);
+        writeAov(frames ? render::frameFileName(arguments.value("aov").toStdString(), frame)
+                        : arguments.value("aov").toStdString(),
+                 renderScene, job, placement);
     if (arguments.isSet("stats")) {
         const auto& s = result.stats;
         QJsonObject o{{"method", QString::fromUtf8(render::toString(settings.geometry.method))},
                       {"evaluator", QString::fromUtf8(core::toString(settings.geometry.evaluator))},
                       {"width", job.width},
                       {"height", job.height},
+                      {"crop", QString::fromStdString(placement.attributes[0].second)},
+                      {"output", QString::fromStdString(output)},
                       {"spp", settings.samplesPerPixel},
                       {"threads", render::effectiveThreads(settings.threads)},
                       {"seconds", s.seconds},

@@ -21,8 +21,10 @@ void printUsage(FILE* out) {
                "                              point and partials of patch I\n"
                "  render FILE -o OUT [--method direct|tessellated|reference] [--evaluator deboor|basis]\n"
                "         [--size WxH] [--spp N] [--threads N] [--tess N] [--flatness F]\n"
-               "         [--max-depth D] [--aov AOV.exr] [--shade MODE] [--stats]\n"
+               "         [--max-depth D] [--aov AOV.exr] [--shade MODE] [--stats] [--seed S]\n"
+               "         [--crop X,Y,W,H | --tile I/N] [--turntable N --frame K]\n"
                "                              ray-trace the scene from its camera\n"
+               "  stitch -o OUT TILE...       assemble the crops of a frame (bit for bit)\n"
                "  export FILE -o OUT.(obj|ply|stl|off) [--tess N | --tolerance E] [--patch I]\n"
                "                              write the tessellated surfaces as a mesh\n"
                "  compare FILE --out DIR [--size WxH] [--threads N]\n"
@@ -66,6 +68,8 @@ int main(int argc, char** argv) {
             return cli::runMake(args);
         if (command == "analyze")
             return cli::runAnalyze(args);
+        if (command == "stitch")
+            return cli::runStitch(args);
         if (command == "export")
             return cli::runExport(args);
         if (command == "compare")

@@ -102,4 +102,26 @@ Camera frameBounds(const Bounds& bounds, double fovyDegrees, double aspect) {
     return c;
 }
 
+Camera turntable(const Camera& camera, int frame, int frames) {
+    if (frames <= 0)
+        return camera;
+    frame %= frames;
+    // Exact sine and cosine where the turn is a multiple of 90 degrees.
+    double c, s;
+    if ((4 * frame) % frames == 0) {
+        static constexpr double kCos[] = {1, 0, -1, 0}, kSin[] = {0, 1, 0, -1};
+        c = kCos[4 * frame / frames];
+        s = kSin[4 * frame / frames];
+    } else {
+        const double angle = 2.0 * 3.14159265358979323846 * frame / frames;
+        c = std::cos(angle);
+        s = std::sin(angle);
+    }
+    const glm::dvec3 k = glm::normalize(camera.up), d = camera.eye - camera.target;
+    // Rodrigues: d cos + (k x d) sin + k (k . d)(1 - cos).
+    Camera turned = camera;
+    turned.eye = camera.target + d * c + glm::cross(k, d) * s + k * glm::dot(k, d) * (1.0 - c);
+    return turned;
+}
+
 } // namespace core

@@ -11,13 +11,14 @@
 
 namespace io::detail {
 
-enum class PixelType { UInt8, UInt16, Half, Float };
+using PixelType = io::PixelType;
 
 struct ImageLayout {
     int width = 0, height = 0;
     std::vector<std::string> channelNames; // their count is the number of channels
     PixelType stored = PixelType::UInt8;
     bool zipCompression = false;
+    ImagePlacement placement; // a crop's place in its frame, and string metadata
 };
 
 class ImageCodec {
@@ -28,6 +29,8 @@ public:
                               const ImageLayout& layout, PixelType given, const void* data) = 0;
     // The first three channels as 8-bit values; returns the problem or an empty string.
     virtual std::string readRgb8(const std::string& path, Rgb8Image& image) = 0;
+    // Every channel as stored (no colour conversion), its placement and string metadata.
+    virtual std::string readStored(const std::string& path, StoredImage& image) = 0;
 
 protected:
     ~ImageCodec() = default;

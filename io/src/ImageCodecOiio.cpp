@@ -25,6 +25,19 @@ public:
         spec.channelnames = layout.channelNames;
         if (layout.zipCompression)
             spec.attribute("compression", "zip");
+        const io::ImagePlacement& place = layout.placement;
+        spec.x = place.x;
+        spec.y = place.y;
+        spec.full_x = spec.full_y = 0;
+        spec.full_width = place.fullWidth > 0 ? place.fullWidth : layout.width;
+        spec.full_height = place.fullHeight > 0 ? place.fullHeight : layout.height;
+        std::string description;
+        for (const auto& [name, value] : place.attributes) {
+            spec.attribute(name, value);
+            description += (description.empty() ? "" : ";") + name + "=" + value;
+        }
+        if (!description.empty())
+            spec.attribute("ImageDescription", description);
         auto out = OIIO::ImageOutput::create(formatPath);
         if (!out)
             return "cannot write this image format (" + OIIO::geterror() + ")";
@@ -46,6 +59,34 @@ public:
         image = {spec.width, spec.height, {}};
         image.rgb.resize(size_t(spec.width) * spec.height * 3);
         const bool ok = in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, image.rgb.data());
+        const std::string problem = ok ? std::string() : in->geterror();
+        in->close();
+        return ok || !problem.empty() ? problem : "the image could not be read";
+    }
+
+    std::string readStored(const std::string& path, io::StoredImage& image) override {
+        auto in = OIIO::ImageInput::open(path);
+        if (!in)
+            return OIIO::geterror();
+        const OIIO::ImageSpec& spec = in->spec();
+        image = {};
+        image.width = spec.width;
+        image.height = spec.height;
+        image.channelNames = spec.channelnames;
+        const OIIO::TypeDesc f = spec.format;
+        image.stored = f == OIIO::TypeDesc::UINT8    ? io::PixelType::UInt8
+                       : f == OIIO::TypeDesc::UINT16 ? io::PixelType::UInt16
+                       : f == OIIO::TypeDesc::HALF   ? io::PixelType::Half
+                                                     : io::PixelType::Float;
+        image.placement.x = spec.x;
+        image.placement.y = spec.y;
+        image.placement.fullWidth = spec.full_width;
+        image.placement.fullHeight = spec.full_height;
+        for (const OIIO::ParamValue& p : spec.extra_attribs)
+            if (p.type() == OIIO::TypeDesc::STRING)
+                image.placement.attributes.push_back({p.name().string(), p.get_string()});
+        image.pixels.resize(size_t(spec.width) * spec.height * spec.nchannels);
+        const bool ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data());
         const std::string problem = ok ? std::string() : in->geterror();
         in->close();
         return ok || !problem.empty() ? problem : "the image could not be read";

@@ -62,8 +62,9 @@ void writePixels(const std::string& path, const ImageLayout& layout, PixelType g
     });
 }
 
-ImageLayout rgbLayout(int width, int height, PixelType stored, bool zip = false) {
-    return {width, height, {"R", "G", "B"}, stored, zip};
+ImageLayout rgbLayout(int width, int height, PixelType stored, bool zip = false,
+                      const ImagePlacement& placement = {}) {
+    return {width, height, {"R", "G", "B"}, stored, zip, placement};
 }
 template <class T> std::vector<T> quantisedSrgb(const RgbImage& image, double scale) {
     std::vector<T> out(image.linear.size());
@@ -83,15 +84,20 @@ void writeRgb8(const std::string& path, int width, int height, const std::vector
 }
 
 void writeImage(const std::string& path, const RgbImage& image) {
+    writeImage(path, image, ImagePlacement{});
+}
+
+void writeImage(const std::string& path, const RgbImage& image, const ImagePlacement& placement) {
     const std::string ext = lowercaseExtension(path);
     const int W = image.width, H = image.height;
     if (ext == ".png") {
-        writeRgb8(path, W, H, toSrgb8(image));
+        const auto rgb = toSrgb8(image);
+        writePixels(path, rgbLayout(W, H, PixelType::UInt8, false, placement), PixelType::UInt8, rgb.data());
     } else if (ext == ".tif" || ext == ".tiff") {
         const auto rgb = quantisedSrgb<uint16_t>(image, 65535.0);
-        writePixels(path, rgbLayout(W, H, PixelType::UInt16), PixelType::UInt16, rgb.data());
+        writePixels(path, rgbLayout(W, H, PixelType::UInt16, false, placement), PixelType::UInt16, rgb.data());
     } else if (ext == ".exr") {
-        writePixels(path, rgbLayout(W, H, PixelType::Half, true), PixelType::Float,
+        writePixels(path, rgbLayout(W, H, PixelType::Half, true, placement), PixelType::Float,
                     image.linear.data());
     } else {
         throw core::Error::badInput("unknown image type '" + ext + "' (use .png, .exr, .tif)",
@@ -99,12 +105,50 @@ void writeImage(const std::string& path, const RgbImage& image) {
     }
 }
 
+std::string StoredImage::attribute(const std::string& name) const {
+    for (const auto& [key, value] : placement.attributes)
+        if (key == name)
+            return value;
+    return {};
+}
+
+StoredImage readStoredImage(const std::string& path) {
+    StoredImage image;
+    const std::string problem = codec().readStored(path, image);
+    if (!problem.empty())
+        throw core::Error::io("cannot read the image (" + problem + ")", path);
+    // TIFF keeps our attributes only in ImageDescription: "name=value;name=value".
+    const std::string description = image.attribute("ImageDescription");
+    size_t start = 0;
+    while (start < description.size()) {
+        const size_t end = std::min(description.find(';', start), description.size());
+        const std::string pair = description.substr(start, end - start);
+        const size_t equals = pair.find('=');
+        if (equals != std::string::npos && image.attribute(pair.substr(0, equals)).empty())
+            image.placement.attributes.push_back({pair.substr(0, equals), pair.substr(equals + 1)});
+        start = end + 1;
+    }
+    return image;
+}
+
+void writeStoredImage(const std::string& path, const StoredImage& image) {
+    std::vector<std::pair<std::string, std::string>> kept;
+    for (const auto& a : image.placement.attributes)
+        if (a.first.rfind("patchwork:", 0) == 0) // ours; the format's own are the writer's to set
+            kept.push_back(a);
+    ImagePlacement placement = image.placement;
+    placement.attributes = kept;
+    const ImageLayout layout{image.width, image.height, image.channelNames, image.stored,
+                             lowercaseExtension(path) == ".exr", placement};
+    writePixels(path, layout, PixelType::Float, image.pixels.data());
+}
+
 void writeExrChannels(const std::string& path, int width, int height,
-                      const std::vector<Channel>& channels) {
+                      const std::vector<Channel>& channels, const ImagePlacement& placement) {
     if (lowercaseExtension(path) != ".exr")
         throw core::Error::badInput("AOVs are written as EXR (.exr)", path);
     const int n = static_cast<int>(channels.size());
-    ImageLayout layout{width, height, {}, PixelType::Float, true};
+    ImageLayout layout{width, height, {}, PixelType::Float, true, placement};
     for (const auto& c : channels)
         layout.channelNames.push_back(c.name);
     std::vector<float> interleaved(size_t(width) * height * n);

@@ -71,4 +71,9 @@ private:
 
 Camera frameBounds(const Bounds& bounds, double fovyDegrees, double aspect);
 
+// Frame `frame` of a `frames`-frame turntable: the eye turned about the up axis through the
+// target by 360 frame / frames degrees (counter-clockwise seen from above), up and lens kept.
+// Quarter turns are exact.
+Camera turntable(const Camera& camera, int frame, int frames);
+
 } // namespace core
