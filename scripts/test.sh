@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Builds Patchwork and runs every test: the Release suite (GUI tests under Xvfb), then the
-# suite again under AddressSanitizer + UndefinedBehaviorSanitizer, the renderer's and io's tests
-# under ThreadSanitizer in a build without Open CASCADE (the optional build, built once), and
-# the s3d reader fuzzer for a minute. PATCHWORK_QUICK=1 runs only the
-# Release suite (for quick local iterations; CI runs everything).
+# Builds Patchwork and runs every test: the Release suite (GUI tests under Xvfb), the render
+# farm on a single-node Slurm cluster, the suite again under AddressSanitizer +
+# UndefinedBehaviorSanitizer, the renderer's and io's tests under ThreadSanitizer in a build
+# without Open CASCADE (the optional build, built once), and the s3d reader fuzzer for a
+# minute. PATCHWORK_QUICK=1 runs only the Release suite (quick local iterations; CI runs all).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
@@ -11,6 +11,9 @@ mkdir -p -m 700 /tmp/patchwork-xdg
 export XDG_RUNTIME_DIR=/tmp/patchwork-xdg
 xvfb-run -a -s "-screen 0 1280x800x24" ctest --test-dir build --output-on-failure -j2
 [ "${PATCHWORK_QUICK:-0}" = 1 ] && exit 0
+
+echo "== Render farm: a single-node Slurm cluster, 16 tiles and a turntable through scripts/render-slurm.sh"
+bash tests/farm/slurm_farm_test.sh build/app/patchwork-cli scenes
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \

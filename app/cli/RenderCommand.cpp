@@ -7,6 +7,7 @@
 
 #include "patchwork/core/S3dReader.h"
 #include "patchwork/core/Text.h"
+#include "patchwork/render/BezierBatch.h"
 #include "patchwork/render/BlockingRender.h"
 #include "patchwork/render/FrameSplit.h"
 #include "patchwork/io/ImageFile.h"
@@ -214,6 +215,9 @@ int runRender(const QStringList& args) {
                                   {"patchwork:settings", words}}};
     if (!tileName.empty())
         placement.attributes.push_back({"patchwork:tile", tileName});
+    // The instruction set the direct method's SIMD ran on: nodes that choose different ones
+    // may round differently in the last bit, so stitch refuses to mix them.
+    placement.attributes.push_back({"patchwork:simd", render::bezierBatchTarget()});
 
     if (arguments.isSet("shade")) {
         const auto mode = render::analysisFromString(arguments.value("shade").toStdString());

@@ -85,6 +85,13 @@ int runStitch(const QStringList& args) {
                                 " (patchwork:render differs)\n  this:  ", mine, "\n  first: ", theirs),
                 t.path);
         }
+        if (t.image.attribute("patchwork:simd") != first.image.attribute("patchwork:simd"))
+            throw core::Error::badInput(
+                core::cat("rendered with ", t.image.attribute("patchwork:simd"), " SIMD, ", first.path,
+                          " with ", first.image.attribute("patchwork:simd"),
+                          ": different instruction sets may round differently in the last bit. "
+                          "Render every tile on one kind of node (Slurm: --constraint)"),
+                t.path);
         if (t.image.channelNames != first.image.channelNames || t.image.stored != first.image.stored ||
             extension(t.path) != extension(first.path))
             throw core::Error::badInput(core::cat("its pixel format differs from ", first.path), t.path);
@@ -157,7 +164,8 @@ int runStitch(const QStringList& args) {
                             {{"patchwork:crop", core::cat("0,0,", W, ",", H)},
                              {"patchwork:frame", frame},
                              {"patchwork:render", hash},
-                             {"patchwork:settings", first.image.attribute("patchwork:settings")}}};
+                             {"patchwork:settings", first.image.attribute("patchwork:settings")},
+                             {"patchwork:simd", first.image.attribute("patchwork:simd")}}};
     io::writeStoredImage(out, frameImage);
     std::printf("stitched %zu tile(s) into %s (%d x %d)\n", tiles.size(), out.c_str(), W, H);
     return kSuccess;
