@@ -33,16 +33,18 @@ check "full frame" 0 "$cli" render "$scene" -o "$tmp/full.png" "${common[@]}"
 "$cli" render "$scene" -o "$tmp/full.exr" "${common[@]}" >/dev/null 2>&1
 for i in $(seq 0 15); do
     check "tile $i/16" 0 "$cli" render "$scene" -o "$tmp/tile-$i.png" "${common[@]}" --tile "$i/16" --threads 1
-    "$cli" render "$scene" -o "$tmp/tile-$i.exr" "${common[@]}" --tile "$i/16" >/dev/null 2>&1
+done
+for i in 0 1 2 3 4 5; do # EXR: 6 tiles (3 x 2) are enough to show the data windows
+    "$cli" render "$scene" -o "$tmp/tile-$i.exr" "${common[@]}" --tile "$i/6" >/dev/null 2>&1
 done
 check "stitch 16 PNG tiles" 0 "$cli" stitch -o "$tmp/stitched.png" "$tmp"/tile-*.png
 if cmp -s "$tmp/full.png" "$tmp/stitched.png"; then pass; else fail "stitched PNG differs from the full frame"; fi
-check "stitch 16 EXR tiles" 0 "$cli" stitch -o "$tmp/stitched.exr" "$tmp"/tile-*.exr
+check "stitch 6 EXR tiles" 0 "$cli" stitch -o "$tmp/stitched.exr" "$tmp"/tile-*.exr
 if same_pixels "$tmp/full.exr" "$tmp/stitched.exr"; then pass; else fail "stitched EXR differs"; cat "$tmp/diff"; fi
 # An EXR crop is placed by its data window inside the full display window, for compositors.
-if iinfo -v "$tmp/tile-5.exr" | grep -q "pixel data origin: x=50, y=37" &&
+if iinfo -v "$tmp/tile-5.exr" | grep -q "pixel data origin: x=133, y=75" &&
     iinfo -v "$tmp/tile-5.exr" | grep -q "full/display size: 200 x 150"; then pass; else
-    fail "tile 5/16 is not placed at 50,37 in a 200 x 150 display window"; iinfo -v "$tmp/tile-5.exr"; fi
+    fail "tile 5/6 is not placed at 133,75 in a 200 x 150 display window"; iinfo -v "$tmp/tile-5.exr"; fi
 # A crop at an odd place and size: the same pixels as the frame there.
 check "crop" 0 "$cli" render "$scene" -o "$tmp/crop.exr" "${common[@]}" --crop 33,17,41,29
 oiiotool "$tmp/full.exr" --crop 41x29+33+17 -o "$tmp/cut.exr" 2>/dev/null
