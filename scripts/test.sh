@@ -6,29 +6,34 @@
 # minute. PATCHWORK_QUICK=1 runs only the Release suite (quick local iterations; CI runs all).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+stage() { echo "== $* (at $((SECONDS / 60)) min $((SECONDS % 60)) s)"; }
+stage "Release build"
 bash scripts/build.sh
+stage "Release suite"
 mkdir -p -m 700 /tmp/patchwork-xdg
 export XDG_RUNTIME_DIR=/tmp/patchwork-xdg
 xvfb-run -a -s "-screen 0 1280x800x24" ctest --test-dir build --output-on-failure -j2
 [ "${PATCHWORK_QUICK:-0}" = 1 ] && exit 0
 
-echo "== Render farm: a single-node Slurm cluster, 16 tiles and a turntable through scripts/render-slurm.sh"
+stage "Render farm: a single-node Slurm cluster, 16 tiles and a turntable through scripts/render-slurm.sh"
 bash tests/farm/slurm_farm_test.sh build/app/patchwork-cli scenes
 
-echo "== AddressSanitizer + UndefinedBehaviorSanitizer"
+stage "AddressSanitizer + UndefinedBehaviorSanitizer"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
   -DPATCHWORK_SANITIZE=address,undefined -DPATCHWORK_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-asan
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+stage "AddressSanitizer suite"
 xvfb-run -a -s "-screen 0 1280x800x24" ctest --test-dir build-asan --output-on-failure -j2
 
-echo "== ThreadSanitizer (renderer), built without Open CASCADE (the optional build, once)"
+stage "ThreadSanitizer (renderer), built without Open CASCADE (the optional build, once)"
 cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
   -DPATCHWORK_SANITIZE=thread -DPATCHWORK_BUILD_GUI=OFF -DPATCHWORK_BUILD_BENCHMARKS=OFF \
   -DPATCHWORK_WITH_OPENCASCADE=OFF >/dev/null
 cmake --build build-tsan --target render_tests io_tests patchwork-cli
+stage "ThreadSanitizer tests"
 export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/tests/sanitizers/tsan.supp"
 # The single-threaded audits (every pixel against the reference) only repeat under TSan what
 # the threaded tests already cover, at minutes of cost: left to the other two suites.
@@ -43,7 +48,7 @@ else
   echo "FAIL: a build without Open CASCADE does not say why STEP does not open"; exit 1
 fi
 
-echo "== Fuzzing the s3d reader (libFuzzer, 60 s)"
+stage "Fuzzing the s3d reader (libFuzzer, 60 s)"
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" -DPATCHWORK_FUZZ=ON \
   -DCMAKE_CXX_COMPILER=clang++ >/dev/null
 cmake --build build-fuzz
@@ -58,3 +63,4 @@ if ls "$corpus"/crash-* "$corpus"/leak-* "$corpus"/timeout-* "$corpus"/oom-* >/d
 fi
 rm -rf "$corpus"
 echo "sanitizers and fuzzer: 3 passed, 0 failed"
+stage "done"
