@@ -2,6 +2,8 @@
 // tensor sum over the (p+1) x (q+1) supporting control points.
 #include "patchwork/core/Evaluator.h"
 
+#include "BasisFunctions.h"
+
 #include <glm/vec4.hpp>
 
 #include <algorithm>
@@ -10,25 +12,12 @@ namespace core {
 
 namespace {
 
-constexpr int kMaxOrder = kMaxDegree + 1;
+using detail::kMaxOrder;
 
 // N[0][r] = N_{k-p+r,p}(t), N[1][r] = its derivative.
 void basisWithDerivative(const double* knots, int p, int k, double t, double N[2][kMaxOrder]) {
     double ndu[kMaxOrder][kMaxOrder]; // upper triangle: basis values; lower: knot differences
-    double left[kMaxOrder], right[kMaxOrder];
-    ndu[0][0] = 1.0;
-    for (int j = 1; j <= p; ++j) {
-        left[j] = t - knots[k + 1 - j];
-        right[j] = knots[k + j] - t;
-        double saved = 0.0;
-        for (int r = 0; r < j; ++r) {
-            ndu[j][r] = right[r + 1] + left[j - r];
-            const double temp = ndu[r][j - 1] / ndu[j][r];
-            ndu[r][j] = saved + right[r + 1] * temp;
-            saved = left[j - r] * temp;
-        }
-        ndu[j][j] = saved;
-    }
+    detail::basisTable(knots, p, k, t, ndu);
     for (int r = 0; r <= p; ++r)
         N[0][r] = ndu[r][p];
     // First derivative (A2.3 with n = 1): p * (N_{r,p-1}/(...) - N_{r+1,p-1}/(...)).
@@ -46,13 +35,11 @@ void basisWithDerivative(const double* knots, int p, int k, double t, double N[2
 
 SurfacePoint evaluateBasis(const BSplineSurface& s, double u, double v) {
     const int p = s.degree(ParamDir::U), q = s.degree(ParamDir::V);
-    const int nu = s.count(ParamDir::U), nv = s.count(ParamDir::V);
+    const int nu = s.count(ParamDir::U);
+    const auto [cu, cv, ku, kv] = detail::locateSpans(s, u, v);
+    u = cu, v = cv;
     const auto& uk = s.knots(ParamDir::U);
     const auto& vk = s.knots(ParamDir::V);
-    u = std::clamp(u, uk[p], uk[nu]);
-    v = std::clamp(v, vk[q], vk[nv]);
-    const int ku = findSpan(uk, p, nu, u);
-    const int kv = findSpan(vk, q, nv, v);
     double Nu[2][kMaxOrder], Nv[2][kMaxOrder];
     basisWithDerivative(uk.data(), p, ku, u, Nu);
     basisWithDerivative(vk.data(), q, kv, v, Nv);

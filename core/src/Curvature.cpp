@@ -1,5 +1,7 @@
 #include "patchwork/core/Curvature.h"
 
+#include "BasisFunctions.h"
+
 #include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
 
@@ -10,24 +12,12 @@ namespace core {
 
 namespace {
 
-constexpr int kMaxOrder = kMaxDegree + 1;
+using detail::kMaxOrder;
 
 // N[n][r] = the n-th derivative of N_{k-p+r,p} at t, n = 0..2 (Piegl & Tiller A2.3).
 void basisDerivatives(const double* knots, int p, int k, double t, double N[3][kMaxOrder]) {
-    double ndu[kMaxOrder][kMaxOrder], left[kMaxOrder], right[kMaxOrder];
-    ndu[0][0] = 1.0;
-    for (int j = 1; j <= p; ++j) {
-        left[j] = t - knots[k + 1 - j];
-        right[j] = knots[k + j] - t;
-        double saved = 0.0;
-        for (int r = 0; r < j; ++r) {
-            ndu[j][r] = right[r + 1] + left[j - r];
-            const double temp = ndu[r][j - 1] / ndu[j][r];
-            ndu[r][j] = saved + right[r + 1] * temp;
-            saved = left[j - r] * temp;
-        }
-        ndu[j][j] = saved;
-    }
+    double ndu[kMaxOrder][kMaxOrder];
+    detail::basisTable(knots, p, k, t, ndu);
     for (int r = 0; r <= p; ++r) {
         N[0][r] = ndu[r][p];
         N[1][r] = N[2][r] = 0.0;
@@ -123,12 +113,11 @@ CurveJet deBoorJet(glm::dvec4* pts, const double* U, int p, int k, double t) {
 
 SurfaceDerivatives evaluateDerivativesBasis(const BSplineSurface& s, double u, double v) {
     const int p = s.degree(ParamDir::U), q = s.degree(ParamDir::V);
-    const int nu = s.count(ParamDir::U), nv = s.count(ParamDir::V);
+    const int nu = s.count(ParamDir::U);
+    const auto [cu, cv, ku, kv] = detail::locateSpans(s, u, v);
+    u = cu, v = cv;
     const auto& uk = s.knots(ParamDir::U);
     const auto& vk = s.knots(ParamDir::V);
-    u = std::clamp(u, uk[size_t(p)], uk[size_t(nu)]);
-    v = std::clamp(v, vk[size_t(q)], vk[size_t(nv)]);
-    const int ku = findSpan(uk, p, nu, u), kv = findSpan(vk, q, nv, v);
     double Nu[3][kMaxOrder], Nv[3][kMaxOrder];
     basisDerivatives(uk.data(), p, ku, u, Nu);
     basisDerivatives(vk.data(), q, kv, v, Nv);
@@ -152,12 +141,11 @@ SurfaceDerivatives evaluateDerivativesBasis(const BSplineSurface& s, double u, d
 
 SurfaceDerivatives evaluateDerivativesDeBoor(const BSplineSurface& s, double u, double v) {
     const int p = s.degree(ParamDir::U), q = s.degree(ParamDir::V);
-    const int nu = s.count(ParamDir::U), nv = s.count(ParamDir::V);
+    const int nu = s.count(ParamDir::U);
+    const auto [cu, cv, ku, kv] = detail::locateSpans(s, u, v);
+    u = cu, v = cv;
     const auto& uk = s.knots(ParamDir::U);
     const auto& vk = s.knots(ParamDir::V);
-    u = std::clamp(u, uk[size_t(p)], uk[size_t(nu)]);
-    v = std::clamp(v, vk[size_t(q)], vk[size_t(nv)]);
-    const int ku = findSpan(uk, p, nu, u), kv = findSpan(vk, q, nv, v);
     // Along u, each row of the span's q + 1 rows to its value and two derivatives; then along v,
     // each of those three columns the same way.
     // Fixed arrays: no allocation per call (this runs per pixel in analysis renders).

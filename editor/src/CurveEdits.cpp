@@ -39,7 +39,7 @@ core::Status Editor::removeCurve(core::ObjectId curve) {
 }
 
 core::Status Editor::replaceCurve(core::ObjectId curve, const std::function<core::NurbsCurve(const core::NurbsCurve&)>& edit,
-                                  const QString& text) {
+                                  const std::function<QString(const QString& name)>& describe) {
     const auto* c = m_document->curve(curve);
     if (!c)
         return refuse(tr("Select a curve first"));
@@ -48,7 +48,7 @@ core::Status Editor::replaceCurve(core::ObjectId curve, const std::function<core
         changed.curve = edit(c->curve);
         PatchEdit e;
         e.replacedCurves.push_back(std::move(changed));
-        m_document->push(new PatchEditCommand(m_document, std::move(e), text.arg(nameOf(*c))));
+        m_document->push(new PatchEditCommand(m_document, std::move(e), describe(nameOf(*c))));
         return {};
     } catch (const core::Error& error) {
         return refuse(tr("Refused: %1").arg(QString::fromStdString(error.message())));
@@ -58,13 +58,13 @@ core::Status Editor::replaceCurve(core::ObjectId curve, const std::function<core
 core::Status Editor::insertCurveKnot(core::ObjectId curve, double t) {
     return replaceCurve(
         curve, [t](const core::NurbsCurve& c) { return core::insertKnot(c, t); },
-        tr("Insert knot %1 into %2").arg(t).replace("%2", "%1"));
+        [t](const QString& name) { return tr("Insert knot %1 into %2").arg(t).arg(name); });
 }
 
 core::Status Editor::raiseCurveDegree(core::ObjectId curve) {
     return replaceCurve(
         curve, [](const core::NurbsCurve& c) { return core::elevateDegree(c); },
-        tr("Raise the degree of %1"));
+        [](const QString& name) { return tr("Raise the degree of %1").arg(name); });
 }
 
 core::Status Editor::setCurveWeight(core::ObjectId curve, int index, double weight) {
@@ -81,7 +81,7 @@ core::Status Editor::setCurveWeight(core::ObjectId curve, int index, double weig
             d.weights[size_t(index)] = weight;
             return core::NurbsCurve(std::move(d));
         },
-        tr("Set weight of point %1 of %2").arg(index).replace("%2", "%1"));
+        [index](const QString& name) { return tr("Set weight of point %1 of %2").arg(index).arg(name); });
 }
 
 core::Status Editor::setCurveKnot(core::ObjectId curve, int index, double value) {
@@ -96,7 +96,9 @@ core::Status Editor::setCurveKnot(core::ObjectId curve, int index, double value)
                 throw core::Error::refused(*problem);
             return core::NurbsCurve(std::move(d));
         },
-        tr("Set knot %1 of %2 to %3").arg(index).arg(value).replace("%2", "%1"));
+        [index, value](const QString& name) {
+            return tr("Set knot %1 of %2 to %3").arg(index).arg(name).arg(value);
+        });
 }
 
 core::Result<core::ObjectId> Editor::addSurfaceFromCurves(SurfaceTool tool,

@@ -232,6 +232,7 @@ void EvaluateBatch(const core::BezierNetView& net, const double* s, const double
 }
 
 size_t Lanes() { return hn::Lanes(D()); }
+const char* Target() { return hwy::TargetName(HWY_TARGET); }
 
 } // namespace HWY_NAMESPACE
 } // namespace render
@@ -242,6 +243,7 @@ namespace render {
 
 HWY_EXPORT(EvaluateBatch);
 HWY_EXPORT(Lanes);
+HWY_EXPORT(Target);
 
 void evaluateBezierBatch(const core::BezierNetView& net, const double* s, const double* t,
                          size_t count, const PointBatch& out) {
@@ -254,8 +256,9 @@ void evaluateBezierBatch(const core::BezierNetView& net, const double* s, const 
 }
 
 const char* bezierBatchTarget() {
-    // The target the dispatch picks: the best one compiled in that the CPU supports.
-    return hwy::TargetName(hwy::SupportedAndGeneratedTargets()[0]);
+    // The target the dispatch picks (the best one compiled in that the CPU supports), asked of
+    // the dispatch itself.
+    return HWY_DYNAMIC_DISPATCH(Target)();
 }
 
 size_t bezierBatchLanes() { return HWY_DYNAMIC_DISPATCH(Lanes)(); }

@@ -416,10 +416,18 @@ private slots:
         QVERIFY(points);
         QCOMPARE(points->model()->rowCount(), 4);
         QVERIFY(edits()->insertCurveKnot(drawn.id, 0.3).ok());
+        const QString name = QString::fromStdString(drawn.name);
+        QCOMPARE(doc()->undoText(), QString("Insert knot 0.3 into %1").arg(name));
         const core::NurbsCurve refined = doc()->curve(drawn.id)->curve;
         QCOMPARE(points->model()->rowCount(), 5);
         for (double t : {0.0, 0.2, 0.55, 0.9, 1.0})
             QVERIFY(glm::length(refined.evaluate(t) - drawn.curve.evaluate(t)) < 1e-12);
+        QVERIFY(edits()->setCurveKnot(drawn.id, 4, 0.35).ok()); // the inserted knot, moved
+        QCOMPARE(doc()->undoText(), QString("Set knot 4 of %1 to 0.35").arg(name));
+        doc()->undo();
+        QVERIFY(edits()->setCurveWeight(drawn.id, 1, 2.0).ok());
+        QCOMPARE(doc()->undoText(), QString("Set weight of point 1 of %1").arg(name));
+        doc()->undo();
         doc()->undo();
         // A second curve above it, and a loft through both from the Surface menu.
         core::CurveData d = drawn.curve.data();

@@ -126,9 +126,10 @@ private:
     static QString trimProblem(const std::vector<core::TrimLoop>& loops,
                                const core::BSplineSurface& surface);
 
+    // `describe` turns the curve's name into the undo step's text.
     core::Status replaceCurve(core::ObjectId curve,
                               const std::function<core::NurbsCurve(const core::NurbsCurve&)>& edit,
-                              const QString& text); // text: %1 is the curve's name
+                              const std::function<QString(const QString& name)>& describe);
 
     Document* m_document;
     double m_lastDeviation = 0;

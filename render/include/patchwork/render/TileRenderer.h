@@ -25,7 +25,7 @@ struct RenderJob {
     RenderSettings settings;
     // Render only this window of the frame: its pixels are bit for bit those of the whole
     // frame's render (samples depend on the pixel alone, packets are aligned to the frame).
-    std::optional<PixelWindow> crop;
+    std::optional<PixelWindow> crop = std::nullopt;
     PixelWindow window() const { return crop ? *crop : PixelWindow{0, 0, width, height}; }
 };
 
