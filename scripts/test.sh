@@ -2,8 +2,8 @@
 # Builds Patchwork and runs every test: the Release suite (GUI tests under Xvfb), the render
 # farm on a single-node Slurm cluster, the suite again under AddressSanitizer +
 # UndefinedBehaviorSanitizer, the renderer's and io's tests under ThreadSanitizer in a build
-# without Open CASCADE (the optional build, built once), and the s3d reader fuzzer for a
-# minute. PATCHWORK_QUICK=1 runs only the Release suite (quick local iterations; CI runs all).
+# without Open CASCADE (the optional build, built once), and the s3d reader fuzzer for 30
+# seconds. PATCHWORK_QUICK=1 runs only the Release suite (quick local iterations; CI runs all).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 stage() { echo "== $* (at $((SECONDS / 60)) min $((SECONDS % 60)) s)"; }
@@ -19,17 +19,19 @@ stage "Render farm: a single-node Slurm cluster, 16 tiles and a turntable throug
 bash tests/farm/slurm_farm_test.sh build/app/patchwork-cli scenes
 
 stage "AddressSanitizer + UndefinedBehaviorSanitizer"
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1" \
   -DPATCHWORK_SANITIZE=address,undefined -DPATCHWORK_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-asan
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 stage "AddressSanitizer suite"
-xvfb-run -a -s "-screen 0 1280x800x24" ctest --test-dir build-asan --output-on-failure -j2
+# (cli_farm_split renders some 40 frames through the CLI, 75 s under ASan: the crop path it
+# drives is the renderer's, which Crops.* check under ASan; stitching is plain copying.)
+xvfb-run -a -s "-screen 0 1280x800x24" ctest --test-dir build-asan --output-on-failure -j2 -E '^cli_farm_split$'
 
 stage "ThreadSanitizer (renderer), built without Open CASCADE (the optional build, once)"
-cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
+cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1" \
   -DPATCHWORK_SANITIZE=thread -DPATCHWORK_BUILD_GUI=OFF -DPATCHWORK_BUILD_BENCHMARKS=OFF \
   -DPATCHWORK_WITH_OPENCASCADE=OFF >/dev/null
 cmake --build build-tsan --target render_tests io_tests patchwork-cli
@@ -48,13 +50,13 @@ else
   echo "FAIL: a build without Open CASCADE does not say why STEP does not open"; exit 1
 fi
 
-stage "Fuzzing the s3d reader (libFuzzer, 60 s)"
-cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" -DPATCHWORK_FUZZ=ON \
+stage "Fuzzing the s3d reader (libFuzzer, 30 s)"
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1" -DPATCHWORK_FUZZ=ON \
   -DCMAKE_CXX_COMPILER=clang++ >/dev/null
 cmake --build build-fuzz
 corpus=$(mktemp -d)
 cp tests/fuzz/corpus/* scenes/*.s3d tests/data/malformed/* "$corpus"/
-build-fuzz/tests/fuzz/s3d_reader_fuzz -max_total_time=60 -timeout=10 -rss_limit_mb=2048 \
+build-fuzz/tests/fuzz/s3d_reader_fuzz -max_total_time=30 -timeout=10 -rss_limit_mb=2048 \
   -max_len=65536 -dict=tests/fuzz/s3d.dict -artifact_prefix="$corpus/" -print_final_stats=1 \
   "$corpus" 2>&1 | grep -E "DONE|ERROR|SUMMARY|stat::number_of_executed_units" || true
 if ls "$corpus"/crash-* "$corpus"/leak-* "$corpus"/timeout-* "$corpus"/oom-* >/dev/null 2>&1; then

@@ -163,15 +163,19 @@ HWY_INLINE void Group(D d, int du, int dv, const double* q, const double* s, con
 using GroupFunction = void (*)(D, int, int, const double*, const double*, const double*,
                                const PointBatch&, const SecondPartialsBatch*, size_t);
 
-// Bicubic (the common case) and bilinear/biquadratic nets unrolled; others at run time.
+// Bicubic (the common case) and bilinear/biquadratic nets unrolled for Newton's point and
+// partials; the second partials (analysis, not the hot path) at run-time degrees only, which
+// keeps this file's compile time (every Highway target) in bounds.
 template <int C, bool SECOND>
 GroupFunction groupFor(int du, int dv) {
-    if (du == 3 && dv == 3)
-        return &Group<3, 3, C, SECOND>;
-    if (du == 2 && dv == 2)
-        return &Group<2, 2, C, SECOND>;
-    if (du == 1 && dv == 1)
-        return &Group<1, 1, C, SECOND>;
+    if constexpr (!SECOND) {
+        if (du == 3 && dv == 3)
+            return &Group<3, 3, C, false>;
+        if (du == 2 && dv == 2)
+            return &Group<2, 2, C, false>;
+        if (du == 1 && dv == 1)
+            return &Group<1, 1, C, false>;
+    }
     return &Group<-1, -1, C, SECOND>;
 }
 
