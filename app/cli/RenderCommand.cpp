@@ -194,6 +194,9 @@ int runRender(const QStringList& args) {
     const int frames = arguments.isSet("turntable") ? arguments.integer("turntable", 1, 1000000) : 0;
     const int frame = frames ? (arguments.isSet("frame") ? arguments.integer("frame", 0, frames - 1) : 0) : 0;
     const std::string output = frames ? render::frameFileName(out, frame) : out;
+    const std::string aov = !arguments.isSet("aov") ? std::string()
+                            : frames ? render::frameFileName(arguments.value("aov").toStdString(), frame)
+                                     : arguments.value("aov").toStdString();
     if (job.crop && arguments.isSet("shade"))
         throw core::Error::usage("--shade renders whole frames (its colour range is the frame's)",
                                  "--crop");
@@ -237,7 +240,7 @@ int runRender(const QStringList& args) {
                         arguments.value("shade").toUtf8().constData(), shaded.range, shaded.range,
                         analysis.range > 0 ? "--range" : "98th percentile of |value|", shaded.hits);
         if (arguments.isSet("aov"))
-            writeAov(arguments.value("aov").toStdString(), renderScene, job, placement);
+            writeAov(aov, renderScene, job, placement);
         return kSuccess;
     }
     const bool terminal = isatty(fileno(stderr));
@@ -249,9 +252,7 @@ int runRender(const QStringList& args) {
         std::fputs("\n", stderr);
     io::writeImage(output, render::toImage(result.film), placement);
     if (arguments.isSet("aov"))
-        writeAov(frames ? render::frameFileName(arguments.value("aov").toStdString(), frame)
-                        : arguments.value("aov").toStdString(),
-                 renderScene, job, placement);
+        writeAov(aov, renderScene, job, placement);
     if (arguments.isSet("stats")) {
         const auto& s = result.stats;
         QJsonObject o{{"method", QString::fromUtf8(render::toString(settings.geometry.method))},

@@ -6,10 +6,9 @@
 #include "Arguments.h"
 
 #include "patchwork/core/Text.h"
+#include "patchwork/io/AtomicFile.h"
 #include "patchwork/io/ImageFile.h"
 #include "patchwork/render/FrameSplit.h"
-
-#include <QFileInfo>
 
 #include <cstdio>
 #include <set>
@@ -43,10 +42,6 @@ Tile readTile(const std::string& path) {
                                               t.image.width, " x ", t.image.height, " pixels"),
                                     path);
     return t;
-}
-
-std::string extension(const std::string& path) {
-    return QFileInfo(QString::fromStdString(path)).suffix().toLower().toStdString();
 }
 
 } // namespace
@@ -93,14 +88,14 @@ int runStitch(const QStringList& args) {
                           "Render every tile on one kind of node (Slurm: --constraint)"),
                 t.path);
         if (t.image.channelNames != first.image.channelNames || t.image.stored != first.image.stored ||
-            extension(t.path) != extension(first.path))
+            io::lowercaseExtension(t.path) != io::lowercaseExtension(first.path))
             throw core::Error::badInput(core::cat("its pixel format differs from ", first.path), t.path);
         if (t.x < 0 || t.y < 0 || t.x + t.width > W || t.y + t.height > H)
             throw core::Error::badInput(core::cat("its crop lies outside the ", W, " x ", H, " frame"), t.path);
     }
-    if (extension(out) != extension(first.path))
-        throw core::Error::usage(core::cat("the tiles are ." , extension(first.path),
-                                           ": write the frame as ." , extension(first.path),
+    const std::string format = io::lowercaseExtension(first.path);
+    if (io::lowercaseExtension(out) != format)
+        throw core::Error::usage(core::cat("the tiles are ", format, ": write the frame as ", format,
                                            " too (convert it afterwards, e.g. with oiiotool)"),
                                  "-o");
 

@@ -38,9 +38,7 @@ std::vector<AnalysisRow> compareAnalysis(std::shared_ptr<const core::Scene> scen
                                          const std::string& folder,
                                          const std::function<void(const std::string&)>& step,
                                          const std::atomic<bool>& cancel) {
-    auto path = [&](const std::string& name) {
-        return folder.empty() || folder.back() == '/' ? folder + name : folder + "/" + name;
-    };
+    auto path = [&](const std::string& name) { return pathInFolder(folder, name); };
     auto build = [&](Method method, int level) {
         GeometrySettings g;
         g.method = method;

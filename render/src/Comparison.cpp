@@ -44,9 +44,6 @@ std::vector<uint8_t> coverage(const RenderScene& scene, const core::Camera& came
     return mask;
 }
 
-std::string join(const std::string& folder, const std::string& name) {
-    return folder.empty() || folder.back() == '/' ? folder + name : folder + "/" + name;
-}
 
 std::string number(double v, int precision = 4) {
     if (std::isinf(v))
@@ -112,7 +109,7 @@ void htmlAnalysis(std::ostringstream& h, const ComparisonResult& r, const std::s
     h << "</table>";
     const int shown = std::min(r.width, 300);
     auto figure = [&](const std::string& file, const std::string& caption) {
-        h << "<figure><img src=\"" << dataUri(join(folder, file)) << "\" width=\"" << shown
+        h << "<figure><img src=\"" << dataUri(pathInFolder(folder, file)) << "\" width=\"" << shown
           << "\"><figcaption>" << caption << "</figcaption></figure>";
     };
     for (size_t i = 0; i < r.analysis.size(); ++i) {
@@ -182,11 +179,11 @@ std::string htmlReport(const ComparisonResult& r, const std::string& folder) {
     bar(r.reference);
     h << "</svg><h2>Images and differences</h2>";
     auto figures = [&](const ComparisonRow& c) {
-        h << "<div><figure><img src=\"" << dataUri(join(folder, c.image)) << "\" width=\""
+        h << "<div><figure><img src=\"" << dataUri(pathInFolder(folder, c.image)) << "\" width=\""
           << std::min(r.width, 400) << "\"><figcaption>" << c.variant.label
           << "</figcaption></figure>";
         if (!c.heatMap.empty())
-            h << "<figure><img src=\"" << dataUri(join(folder, c.heatMap)) << "\" width=\""
+            h << "<figure><img src=\"" << dataUri(pathInFolder(folder, c.heatMap)) << "\" width=\""
               << std::min(r.width, 400)
               << "\"><figcaption>difference (black = equal, white "
                  "&ge; 0.1)</figcaption></figure>";
@@ -226,6 +223,10 @@ ComparisonVariant referenceVariant(int threads) {
     return variant("reference",
                    "reference (independent subdivision, within 1e-9 of the scene size, 16 spp)",
                    Method::Reference, core::EvaluatorKind::DeBoor, 8, 16, threads);
+}
+
+std::string pathInFolder(const std::string& folder, const std::string& name) {
+    return folder.empty() || folder.back() == '/' ? folder + name : folder + "/" + name;
 }
 
 std::vector<uint8_t> differenceHeatMap(const std::vector<float>& error, double full) {
@@ -292,7 +293,7 @@ ComparisonResult compare(std::shared_ptr<const core::Scene> scene, const core::C
         row.stats = r.stats;
         row.image = v.name + ".png";
         const io::RgbImage image = toImage(r.film);
-        io::writeImage(join(folder, row.image), image);
+        io::writeImage(pathInFolder(folder, row.image), image);
         done += weight;
         return std::make_pair(io::toSrgb8(image), coverage(rs, camera, width, height));
     };
@@ -306,7 +307,7 @@ ComparisonResult compare(std::shared_ptr<const core::Scene> scene, const core::C
         for (size_t i = 0; i < cover.size(); ++i)
             row.silhouetteMismatch += cover[i] != referenceCoverage[i];
         row.heatMap = v.name + "-difference.png";
-        io::writeRgb8(join(folder, row.heatMap), width, height, differenceHeatMap(row.difference.error, 0.1));
+        io::writeRgb8(pathInFolder(folder, row.heatMap), width, height, differenceHeatMap(row.difference.error, 0.1));
         row.difference.error.clear();
         result.rows.push_back(std::move(row));
     }
@@ -320,9 +321,9 @@ ComparisonResult compare(std::shared_ptr<const core::Scene> scene, const core::C
     result.csv = "report.csv";
     result.analysisCsv = "analysis.csv";
     result.html = "report.html";
-    io::writeFileAtomically(join(folder, result.csv), csvReport(result));
-    io::writeFileAtomically(join(folder, result.analysisCsv), analysisCsvReport(result));
-    io::writeFileAtomically(join(folder, result.html), htmlReport(result, folder));
+    io::writeFileAtomically(pathInFolder(folder, result.csv), csvReport(result));
+    io::writeFileAtomically(pathInFolder(folder, result.analysisCsv), analysisCsvReport(result));
+    io::writeFileAtomically(pathInFolder(folder, result.html), htmlReport(result, folder));
     if (progress)
         progress(1.0, "done");
     return result;

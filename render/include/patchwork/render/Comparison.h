@@ -34,6 +34,9 @@ struct ImageDifference {
 };
 inline constexpr double kVisibleDifference = 0.02; // about 5 of 255 levels
 
+// `name` inside `folder` (the report's files).
+std::string pathInFolder(const std::string& folder, const std::string& name);
+
 // Black (0) through red and yellow to white (`full` or more), three bytes per pixel.
 std::vector<uint8_t> differenceHeatMap(const std::vector<float>& error, double full);
 
