@@ -3,7 +3,6 @@
 #include "patchwork/core/BezierEvaluation.h"
 
 #include <new>
-#include <optional>
 
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "PacketNewton.cpp"
@@ -17,6 +16,64 @@ namespace hn = hwy::HWY_NAMESPACE;
 using D = hn::ScalableTag<double>;
 using V = hn::Vec<D>;
 using core::bezier::kMaxOrder;
+
+// PlaneRay's constructor for every lane, operation for operation, into both layouts.
+void MakeRays(const core::Ray* in, PlaneRay* planes, PacketRays& out) {
+    const D d;
+    const size_t n = hn::Lanes(d);
+    const V zero = hn::Zero(d), one = hn::Set(d, 1.0);
+    for (size_t l = 0; l < size_t(kPacketLanes); l += n) {
+        double c[6][kPacketLanes];
+        for (size_t k = 0; k < n; ++k)
+            for (int a = 0; a < 3; ++a) {
+                c[a][k] = in[l + k].origin[a];
+                c[3 + a][k] = in[l + k].direction[a];
+            }
+        const V ox = hn::LoadU(d, c[0]), oy = hn::LoadU(d, c[1]), oz = hn::LoadU(d, c[2]);
+        const V dx = hn::LoadU(d, c[3]), dy = hn::LoadU(d, c[4]), dz = hn::LoadU(d, c[5]);
+        // Drop the smaller of |d.x|, |d.y|: n1 = (d.z, 0, -d.x) or (0, d.z, -d.y), unit.
+        const auto alongX = hn::Gt(hn::Abs(dx), hn::Abs(dy));
+        const V length = hn::Sqrt(hn::Add(hn::Mul(dz, dz), hn::IfThenElse(alongX, hn::Mul(dx, dx),
+                                                                          hn::Mul(dy, dy))));
+        const V n1x = hn::Div(hn::IfThenElse(alongX, dz, zero), length);
+        const V n1y = hn::Div(hn::IfThenElse(alongX, zero, dz), length);
+        const V n1z = hn::Div(hn::IfThenElse(alongX, hn::Neg(dx), hn::Neg(dy)), length);
+        // glm::cross(d, n1), glm::dot's order.
+        const V n2x = hn::Sub(hn::Mul(dy, n1z), hn::Mul(n1y, dz));
+        const V n2y = hn::Sub(hn::Mul(dz, n1x), hn::Mul(n1z, dx));
+        const V n2z = hn::Sub(hn::Mul(dx, n1y), hn::Mul(n1x, dy));
+        const V d1 = hn::Neg(hn::Add(hn::Add(hn::Mul(n1x, ox), hn::Mul(n1y, oy)), hn::Mul(n1z, oz)));
+        const V d2 = hn::Neg(hn::Add(hn::Add(hn::Mul(n2x, ox), hn::Mul(n2y, oy)), hn::Mul(n2z, oz)));
+        const V ix = hn::Div(one, dx), iy = hn::Div(one, dy), iz = hn::Div(one, dz);
+        hn::Store(ox, d, out.rays.ox + l);
+        hn::Store(oy, d, out.rays.oy + l);
+        hn::Store(oz, d, out.rays.oz + l);
+        hn::Store(dx, d, out.rays.dx + l);
+        hn::Store(dy, d, out.rays.dy + l);
+        hn::Store(dz, d, out.rays.dz + l);
+        hn::Store(ix, d, out.rays.ix + l);
+        hn::Store(iy, d, out.rays.iy + l);
+        hn::Store(iz, d, out.rays.iz + l);
+        hn::Store(n1x, d, out.planes.n1x + l);
+        hn::Store(n1y, d, out.planes.n1y + l);
+        hn::Store(n1z, d, out.planes.n1z + l);
+        hn::Store(d1, d, out.planes.d1 + l);
+        hn::Store(n2x, d, out.planes.n2x + l);
+        hn::Store(n2y, d, out.planes.n2y + l);
+        hn::Store(n2z, d, out.planes.n2z + l);
+        hn::Store(d2, d, out.planes.d2 + l);
+    }
+    for (int l = 0; l < kPacketLanes; ++l) {
+        PlaneRay& r = planes[l];
+        r.origin = {out.rays.ox[l], out.rays.oy[l], out.rays.oz[l]};
+        r.direction = {out.rays.dx[l], out.rays.dy[l], out.rays.dz[l]};
+        r.inverseDirection = {out.rays.ix[l], out.rays.iy[l], out.rays.iz[l]};
+        r.n1 = {out.planes.n1x[l], out.planes.n1y[l], out.planes.n1z[l]};
+        r.n2 = {out.planes.n2x[l], out.planes.n2y[l], out.planes.n2z[l]};
+        r.d1 = out.planes.d1[l];
+        r.d2 = out.planes.d2[l];
+    }
+}
 
 // (f1, f2) of every control point for every lane, as glm::dot(n, p) + d computes them:
 // ((n.x p.x + n.y p.y) + n.z p.z) + d.
@@ -46,12 +103,12 @@ void ProjectNet(const LanePlanes& planes, const glm::dvec3* points, int count, L
 // missesBoxOrSlab for every lane, operation for operation: a lane is culled when a clip
 // interval empties (lo and hi only move towards each other, so the end decides) or a
 // direction component that is zero leaves the origin outside the slab.
-void BoxOrSlab(const PatchPiece& piece, const LaneRays& rays, double tolerance,
-               LaneTests& out) {
+void BoxOrSlab(const PatchPiece& piece, const LaneRays& rays, const double* tMin,
+               const double* tMax, double tolerance, LaneTests& out) {
     const D d;
     const V zero = hn::Zero(d), one = hn::Set(d, 1.0);
     for (size_t l = 0; l < size_t(kPacketLanes); l += hn::Lanes(d)) {
-        V lo = hn::Load(d, rays.tMin + l), hi = hn::Load(d, rays.tMax + l);
+        V lo = hn::LoadU(d, tMin + l), hi = hn::LoadU(d, tMax + l);
         auto outside = hn::Lt(zero, zero); // all false
         auto clip = [&](V origin, V direction, V inverse, double a, double b) {
             const V va = hn::Set(d, a), vb = hn::Set(d, b);
@@ -212,86 +269,203 @@ HWY_INLINE void Bernstein(D d, int n, V x, V* b, V* db) {
     db[n] = hn::Mul(degree, lower[n - 1]);
 }
 
-// core::bezier::evaluate on the lanes' projected nets at their own (s, t), operation for
-// operation; writes position and the s and t partials.
-template <int DU, int DV>
-void EvaluateT(int du, int dv, const LaneNet& net, const double* weights, LaneSamples& io) {
+// The Bezier sums of core::bezier::evaluate, operation for operation, for one vector of lanes
+// at its own (s, t): on the lanes' projected nets (two coordinates per control point, one
+// column per lane: Load) or, with Broadcast, on the piece's 3D net (the same points for every
+// lane: Set). C coordinates out: position, s and t partials.
+template <int DU, int DV, int C, bool Broadcast>
+HWY_INLINE void SumChunk(D d, int du, int dv, const double* const* coords, size_t stride,
+                         size_t l, const double* weights, V s, V t, V* position, V* ds, V* dt) {
     if constexpr (DU >= 0)
         du = DU;
     if constexpr (DV >= 0)
         dv = DV;
-    const D d;
     const int nu = du + 1;
-    for (size_t l = 0; l < size_t(kPacketLanes); l += hn::Lanes(d)) {
-        V bu[kMaxOrder], dbu[kMaxOrder], bv[kMaxOrder], dbv[kMaxOrder];
-        Bernstein<DU>(d, du, hn::Load(d, io.s + l), bu, dbu);
-        Bernstein<DV>(d, dv, hn::Load(d, io.t + l), bv, dbv);
-        const V zero = hn::Zero(d);
-        if (!weights) {
-            V px = zero, py = zero, sx = zero, sy = zero, tx = zero, ty = zero;
-            for (int j = 0; j <= dv; ++j) {
-                V rx = zero, ry = zero, rux = zero, ruy = zero;
-                for (int i = 0; i < nu; ++i) {
-                    const int k = (i + j * nu) * kPacketLanes;
-                    const V x = hn::Load(d, net.x + k + l), y = hn::Load(d, net.y + k + l);
-                    rx = hn::Add(rx, hn::Mul(bu[i], x));
-                    ry = hn::Add(ry, hn::Mul(bu[i], y));
-                    rux = hn::Add(rux, hn::Mul(dbu[i], x));
-                    ruy = hn::Add(ruy, hn::Mul(dbu[i], y));
-                }
-                px = hn::Add(px, hn::Mul(bv[j], rx));
-                py = hn::Add(py, hn::Mul(bv[j], ry));
-                sx = hn::Add(sx, hn::Mul(bv[j], rux));
-                sy = hn::Add(sy, hn::Mul(bv[j], ruy));
-                tx = hn::Add(tx, hn::Mul(dbv[j], rx));
-                ty = hn::Add(ty, hn::Mul(dbv[j], ry));
-            }
-            hn::Store(px, d, io.f1 + l);
-            hn::Store(py, d, io.f2 + l);
-            hn::Store(sx, d, io.ds1 + l);
-            hn::Store(sy, d, io.ds2 + l);
-            hn::Store(tx, d, io.dt1 + l);
-            hn::Store(ty, d, io.dt2 + l);
-            continue;
-        }
-        // Rational: sums on (x w, y w, w), then the quotient rule, as the scalar code.
-        V h[3] = {zero, zero, zero}, hu[3] = {zero, zero, zero}, hv[3] = {zero, zero, zero};
+    V bu[kMaxOrder], dbu[kMaxOrder], bv[kMaxOrder], dbv[kMaxOrder];
+    Bernstein<DU>(d, du, s, bu, dbu);
+    Bernstein<DV>(d, dv, t, bv, dbv);
+    auto coordinate = [&](int c, int p) {
+        if constexpr (Broadcast)
+            return hn::Set(d, coords[c][size_t(p) * stride]);
+        else
+            return hn::Load(d, coords[c] + size_t(p) * stride + l);
+    };
+    const V zero = hn::Zero(d);
+    if (!weights) {
+        for (int c = 0; c < C; ++c)
+            position[c] = ds[c] = dt[c] = zero;
         for (int j = 0; j <= dv; ++j) {
-            V row[3] = {zero, zero, zero}, rowU[3] = {zero, zero, zero};
-            for (int i = 0; i < nu; ++i) {
-                const int p = i + j * nu, k = p * kPacketLanes;
-                const V w = hn::Set(d, weights[p]);
-                const V q[3] = {hn::Mul(hn::Load(d, net.x + k + l), w),
-                                hn::Mul(hn::Load(d, net.y + k + l), w), w};
-                for (int c = 0; c < 3; ++c) {
-                    row[c] = hn::Add(row[c], hn::Mul(bu[i], q[c]));
-                    rowU[c] = hn::Add(rowU[c], hn::Mul(dbu[i], q[c]));
+            V row[C], rowU[C];
+            for (int c = 0; c < C; ++c)
+                row[c] = rowU[c] = zero;
+            for (int i = 0; i < nu; ++i)
+                for (int c = 0; c < C; ++c) {
+                    const V x = coordinate(c, i + j * nu);
+                    row[c] = hn::Add(row[c], hn::Mul(bu[i], x));
+                    rowU[c] = hn::Add(rowU[c], hn::Mul(dbu[i], x));
                 }
-            }
-            for (int c = 0; c < 3; ++c) {
-                h[c] = hn::Add(h[c], hn::Mul(bv[j], row[c]));
-                hu[c] = hn::Add(hu[c], hn::Mul(bv[j], rowU[c]));
-                hv[c] = hn::Add(hv[c], hn::Mul(dbv[j], row[c]));
+            for (int c = 0; c < C; ++c) {
+                position[c] = hn::Add(position[c], hn::Mul(bv[j], row[c]));
+                ds[c] = hn::Add(ds[c], hn::Mul(bv[j], rowU[c]));
+                dt[c] = hn::Add(dt[c], hn::Mul(dbv[j], row[c]));
             }
         }
-        const V x = hn::Div(h[0], h[2]), y = hn::Div(h[1], h[2]);
-        hn::Store(x, d, io.f1 + l);
-        hn::Store(y, d, io.f2 + l);
-        hn::Store(hn::Div(hn::Sub(hu[0], hn::Mul(hu[2], x)), h[2]), d, io.ds1 + l);
-        hn::Store(hn::Div(hn::Sub(hu[1], hn::Mul(hu[2], y)), h[2]), d, io.ds2 + l);
-        hn::Store(hn::Div(hn::Sub(hv[0], hn::Mul(hv[2], x)), h[2]), d, io.dt1 + l);
-        hn::Store(hn::Div(hn::Sub(hv[1], hn::Mul(hv[2], y)), h[2]), d, io.dt2 + l);
+        return;
+    }
+    // Rational: sums on (x w, ..., w), then the quotient rule, as the scalar code.
+    V h[C + 1], hu[C + 1], hv[C + 1];
+    for (int c = 0; c <= C; ++c)
+        h[c] = hu[c] = hv[c] = zero;
+    for (int j = 0; j <= dv; ++j) {
+        V row[C + 1], rowU[C + 1];
+        for (int c = 0; c <= C; ++c)
+            row[c] = rowU[c] = zero;
+        for (int i = 0; i < nu; ++i) {
+            const int p = i + j * nu;
+            const V w = hn::Set(d, weights[p]);
+            V q[C + 1];
+            for (int c = 0; c < C; ++c)
+                q[c] = hn::Mul(coordinate(c, p), w);
+            q[C] = w;
+            for (int c = 0; c <= C; ++c) {
+                row[c] = hn::Add(row[c], hn::Mul(bu[i], q[c]));
+                rowU[c] = hn::Add(rowU[c], hn::Mul(dbu[i], q[c]));
+            }
+        }
+        for (int c = 0; c <= C; ++c) {
+            h[c] = hn::Add(h[c], hn::Mul(bv[j], row[c]));
+            hu[c] = hn::Add(hu[c], hn::Mul(bv[j], rowU[c]));
+            hv[c] = hn::Add(hv[c], hn::Mul(dbv[j], row[c]));
+        }
+    }
+    for (int c = 0; c < C; ++c) {
+        position[c] = hn::Div(h[c], h[C]);
+        ds[c] = hn::Div(hn::Sub(hu[c], hn::Mul(hu[C], position[c])), h[C]);
+        dt[c] = hn::Div(hn::Sub(hv[c], hn::Mul(hv[C], position[c])), h[C]);
     }
 }
 
-void Evaluate(int du, int dv, const LaneNet& net, const double* weights, LaneSamples& io) {
+// The first Newton run of every running lane, in lockstep on the lanes' projected nets:
+// each lane takes exactly the steps NewtonStepper::step and iterate take for a single ray
+// (the same operations in the same order; masks stand for the branches). Then the lanes
+// that found a root evaluate the piece's 3D net there, as finishOnNet does.
+template <int DU, int DV>
+void LockstepT(const PatchPiece& piece, const LaneNet& net, const NewtonSettings& settings,
+               LaneNewton& io) {
+    const D d;
+    const int du = piece.net.du, dv = piece.net.dv;
+    const double* weights = piece.net.weights;
+    const double* projected[2] = {net.x, net.y};
+    const double* points[3] = {&piece.net.points[0].x, &piece.net.points[0].y,
+                               &piece.net.points[0].z};
+    const V u0 = hn::Set(d, piece.u0), v0 = hn::Set(d, piece.v0);
+    const V u1 = hn::Set(d, piece.u1), v1 = hn::Set(d, piece.v1);
+    const V pu = hn::Set(d, piece.u1 - piece.u0), pv = hn::Set(d, piece.v1 - piece.v0);
+    const V midU = hn::Set(d, 0.5 * (piece.u0 + piece.u1)),
+            midV = hn::Set(d, 0.5 * (piece.v0 + piece.v1));
+    const V tolerance = hn::Set(d, settings.tolerance), tiny = hn::Set(d, 1e-14);
+    const V inf = hn::Set(d, INFINITY), half = hn::Set(d, 0.5), one = hn::Set(d, 1.0);
+    const V up = hn::Set(d, 0.1), down = hn::Set(d, -0.1);
+    const V maxIterations = hn::Set(d, double(settings.maxIterations));
+    const V rootCode = hn::Set(d, double(LaneNewton::kRoot));
+    const V failedCode = hn::Set(d, double(LaneNewton::kFailed));
+    auto clamp = [](V x, V lo, V hi) { // std::clamp: (x < lo) ? lo : (hi < x) ? hi : x
+        return hn::IfThenElse(hn::Lt(x, lo), lo, hn::IfThenElse(hn::Lt(hi, x), hi, x));
+    };
+    for (size_t l = 0; l < size_t(kPacketLanes); l += hn::Lanes(d)) {
+        V u = hn::Load(d, io.u + l), v = hn::Load(d, io.v + l);
+        V status = hn::Load(d, io.status + l);
+        auto running = hn::Eq(status, hn::Zero(d));
+        V iterations = hn::Zero(d), closest = inf, previous = inf;
+        auto perturbed = hn::Lt(inf, inf), wasOutside = perturbed; // all false
+        for (;;) {
+            const auto capped = hn::And(running, hn::Eq(iterations, maxIterations));
+            status = hn::IfThenElse(capped, failedCode, status);
+            running = hn::AndNot(capped, running);
+            if (hn::AllFalse(d, running))
+                break;
+            iterations = hn::IfThenElse(running, hn::Add(iterations, one), iterations);
+            const V s = hn::IfThenElse(running, hn::Div(hn::Sub(u, u0), pu), half);
+            const V t = hn::IfThenElse(running, hn::Div(hn::Sub(v, v0), pv), half);
+            V f[2], fs[2], ft[2];
+            SumChunk<DU, DV, 2, false>(d, du, dv, projected, kPacketLanes, l, weights, s, t, f,
+                                       fs, ft);
+            const V j11 = hn::Div(fs[0], pu), j12 = hn::Div(ft[0], pv);
+            const V j21 = hn::Div(fs[1], pu), j22 = hn::Div(ft[1], pv);
+            const V error = hn::Sqrt(hn::Add(hn::Mul(f[0], f[0]), hn::Mul(f[1], f[1])));
+            closest = hn::IfThenElse(hn::And(running, hn::Lt(error, closest)), error, closest);
+            const auto root = hn::And(running, hn::Lt(error, tolerance));
+            status = hn::IfThenElse(root, rootCode, status);
+            running = hn::AndNot(root, running);
+            const auto diverging = hn::And(running, hn::Gt(error, previous));
+            status = hn::IfThenElse(diverging, failedCode, status);
+            running = hn::AndNot(diverging, running);
+            previous = hn::IfThenElse(running, error, previous);
+            const V det = hn::Sub(hn::Mul(j11, j22), hn::Mul(j12, j21));
+            const V scale = hn::Add(
+                hn::Add(hn::Mul(hn::Add(hn::Abs(j11), hn::Abs(j22)),
+                                hn::Add(hn::Abs(j12), hn::Abs(j21))),
+                        hn::Mul(j11, j11)),
+                hn::Mul(j22, j22));
+            const auto singular =
+                hn::And(running, hn::Not(hn::Gt(hn::Abs(det), hn::Mul(tiny, scale))));
+            // Singular twice: failed. Singular first: a little off the spot, once.
+            const auto stuck = hn::And(singular, perturbed);
+            status = hn::IfThenElse(stuck, failedCode, status);
+            running = hn::AndNot(stuck, running);
+            const auto nudge = hn::AndNot(perturbed, singular);
+            const V nudgedU = hn::Add(u, hn::Mul(hn::IfThenElse(hn::Lt(u, midU), up, down), pu));
+            const V nudgedV = hn::Add(v, hn::Mul(hn::IfThenElse(hn::Lt(v, midV), up, down), pv));
+            perturbed = hn::Or(perturbed, nudge);
+            previous = hn::IfThenElse(nudge, inf, previous);
+            // The Newton step, pulled back onto the piece; pulled back twice in a row: failed.
+            auto stepping = hn::AndNot(singular, running);
+            const V nu = hn::Sub(u, hn::Div(hn::Sub(hn::Mul(j22, f[0]), hn::Mul(j12, f[1])), det));
+            const V nv = hn::Sub(v, hn::Div(hn::Sub(hn::Mul(j11, f[1]), hn::Mul(j21, f[0])), det));
+            const auto infinite =
+                hn::AndNot(hn::And(hn::IsFinite(nu), hn::IsFinite(nv)), stepping);
+            const V cu = clamp(nu, u0, u1), cv = clamp(nv, v0, v1);
+            const auto outside = hn::Or(hn::Ne(cu, nu), hn::Ne(cv, nv));
+            const auto leaving = hn::AndNot(infinite, hn::And(stepping, hn::And(outside, wasOutside)));
+            const auto ends = hn::Or(infinite, leaving);
+            status = hn::IfThenElse(ends, failedCode, status);
+            running = hn::AndNot(ends, running);
+            stepping = hn::AndNot(ends, stepping);
+            wasOutside = hn::Or(hn::And(stepping, outside), hn::AndNot(stepping, wasOutside));
+            u = hn::IfThenElse(stepping, cu, hn::IfThenElse(nudge, nudgedU, u));
+            v = hn::IfThenElse(stepping, cv, hn::IfThenElse(nudge, nudgedV, v));
+        }
+        hn::Store(u, d, io.u + l);
+        hn::Store(v, d, io.v + l);
+        hn::Store(status, d, io.status + l);
+        hn::Store(iterations, d, io.iterations + l);
+        hn::Store(closest, d, io.closest + l);
+        // finishOnNet's evaluation on the 3D net at the roots (other lanes at the centre).
+        const auto root = hn::Eq(status, rootCode);
+        if (hn::AllFalse(d, root))
+            continue;
+        const V s = hn::IfThenElse(root, hn::Div(hn::Sub(u, u0), pu), half);
+        const V t = hn::IfThenElse(root, hn::Div(hn::Sub(v, v0), pv), half);
+        V position[3], ds[3], dt[3];
+        SumChunk<DU, DV, 3, true>(d, du, dv, points, 3, l, weights, s, t, position, ds, dt);
+        for (int c = 0; c < 3; ++c) {
+            hn::Store(position[c], d, io.position[c] + l);
+            hn::Store(hn::Div(ds[c], pu), d, io.du[c] + l);
+            hn::Store(hn::Div(dt[c], pv), d, io.dv[c] + l);
+        }
+    }
+}
+
+void Lockstep(const PatchPiece& piece, const LaneNet& net, const NewtonSettings& settings,
+              LaneNewton& io) {
+    const int du = piece.net.du, dv = piece.net.dv;
     if (du == 3 && dv == 3)
-        return EvaluateT<3, 3>(du, dv, net, weights, io);
+        return LockstepT<3, 3>(piece, net, settings, io);
     if (du == 2 && dv == 2)
-        return EvaluateT<2, 2>(du, dv, net, weights, io);
+        return LockstepT<2, 2>(piece, net, settings, io);
     if (du == 1 && dv == 1)
-        return EvaluateT<1, 1>(du, dv, net, weights, io);
-    return EvaluateT<-1, -1>(du, dv, net, weights, io);
+        return LockstepT<1, 1>(piece, net, settings, io);
+    return LockstepT<-1, -1>(piece, net, settings, io);
 }
 
 } // namespace HWY_NAMESPACE
@@ -301,145 +475,126 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace render::detail {
 
+HWY_EXPORT(MakeRays);
 HWY_EXPORT(ProjectNet);
-HWY_EXPORT(Evaluate);
+HWY_EXPORT(Lockstep);
 HWY_EXPORT(BoxOrSlab);
 HWY_EXPORT(Hull);
 HWY_EXPORT(Starts);
 
-void firstStageOnPacket(const PatchPiece& piece, const PacketLanes& lanes,
-                        const NewtonSettings& settings, LaneNet& net, LaneResults& results,
-                        bool* culled) {
-    NewtonResult* first = results.lane;
-    LanePlanes planes;
-    LaneRays rays;
-    LaneTests tests;
-    for (int l = 0; l < kPacketLanes; ++l) {
-        const PlaneRay& r = *lanes.rays[l];
-        planes.n1x[l] = r.n1.x;
-        planes.n1y[l] = r.n1.y;
-        planes.n1z[l] = r.n1.z;
-        planes.d1[l] = r.d1;
-        planes.n2x[l] = r.n2.x;
-        planes.n2y[l] = r.n2.y;
-        planes.n2z[l] = r.n2.z;
-        planes.d2[l] = r.d2;
-        rays.ox[l] = r.origin.x;
-        rays.oy[l] = r.origin.y;
-        rays.oz[l] = r.origin.z;
-        rays.dx[l] = r.direction.x;
-        rays.dy[l] = r.direction.y;
-        rays.dz[l] = r.direction.z;
-        rays.ix[l] = r.inverseDirection.x;
-        rays.iy[l] = r.inverseDirection.y;
-        rays.iz[l] = r.inverseDirection.z;
-        rays.tMin[l] = lanes.tMin[l];
-        rays.tMax[l] = lanes.tMax[l];
-        tests.culled[l] = lanes.active[l] ? 0.0 : 1.0;
-    }
-    HWY_DYNAMIC_DISPATCH(ProjectNet)(planes, piece.hull, piece.hullSize, net);
-    HWY_DYNAMIC_DISPATCH(Hull)(net, piece.hullSize, settings.tolerance, tests);
-    HWY_DYNAMIC_DISPATCH(Starts)(piece, rays, tests);
+void makePacketRays(const core::Ray* rays, PlaneRay* planes, PacketRays& soa) {
+    HWY_DYNAMIC_DISPATCH(MakeRays)(rays, planes, soa);
+}
 
-    std::optional<NewtonStepper> steppers[kPacketLanes];
-    bool running[kPacketLanes] = {};
+namespace {
+
+// The first run of every active lane that the hull does not cull (culled[l] says which were).
+void firstStageOnPacket(const PatchPiece& piece, const PacketLanes& lanes,
+                        const NewtonSettings& settings, LaneNet& net, NewtonResult* first,
+                        bool* culled) {
+    LaneTests tests;
+    for (int l = 0; l < kPacketLanes; ++l)
+        tests.culled[l] = lanes.active[l] ? 0.0 : 1.0;
+    HWY_DYNAMIC_DISPATCH(ProjectNet)(lanes.soa->planes, piece.hull, piece.hullSize, net);
+    HWY_DYNAMIC_DISPATCH(Hull)(net, piece.hullSize, settings.tolerance, tests);
+    HWY_DYNAMIC_DISPATCH(Starts)(piece, lanes.soa->rays, tests);
+
+    LaneNewton newton;
+    const double pu = piece.u1 - piece.u0, pv = piece.v1 - piece.v0;
     for (int l = 0; l < kPacketLanes; ++l) {
         culled[l] = false;
+        newton.status[l] = LaneNewton::kIdle;
+        newton.u[l] = piece.u0;
+        newton.v[l] = piece.v0;
         if (!lanes.active[l])
             continue;
-        new (&first[l]) NewtonResult();
         if (tests.culled[l] != 0) {
             culled[l] = true;
             continue;
         }
-        const double lo[2] = {piece.u0, piece.v0}, hi[2] = {piece.u1, piece.v1};
-        steppers[l].emplace(piece, lo, hi, piece.u0 + tests.s[l] * (piece.u1 - piece.u0),
-                            piece.v0 + tests.t[l] * (piece.v1 - piece.v0));
-        running[l] = true;
+        newton.status[l] = LaneNewton::kRunning;
+        newton.u[l] = piece.u0 + tests.s[l] * pu;
+        newton.v[l] = piece.v0 + tests.t[l] * pv;
     }
-    // Newton in lockstep: one SIMD evaluation per step for every running lane, then each
-    // lane's step exactly as the single-ray iteration takes it.
-    const double pu = piece.u1 - piece.u0, pv = piece.v1 - piece.v0;
-    LaneSamples samples;
-    for (;;) {
-        bool any = false;
-        for (int l = 0; l < kPacketLanes; ++l) {
-            samples.s[l] = samples.t[l] = 0.5;
-            if (!running[l])
-                continue;
-            if (first[l].iterations == settings.maxIterations) {
-                first[l].failed = true;
-                running[l] = false;
-                continue;
-            }
-            ++first[l].iterations;
-            samples.s[l] = (steppers[l]->u - piece.u0) / pu;
-            samples.t[l] = (steppers[l]->v - piece.v0) / pv;
-            any = true;
+    HWY_DYNAMIC_DISPATCH(Lockstep)(piece, net, settings, newton);
+    for (int l = 0; l < kPacketLanes; ++l) {
+        if (!lanes.active[l] || culled[l])
+            continue;
+        NewtonResult& r = first[l];
+        r.iterations = int(newton.iterations[l]);
+        r.closest = newton.closest[l];
+        if (newton.status[l] != LaneNewton::kRoot) {
+            r.failed = true;
+            continue;
         }
-        if (!any)
-            return;
-        HWY_DYNAMIC_DISPATCH(Evaluate)(piece.net.du, piece.net.dv, net, piece.net.weights,
-                                       samples);
-        for (int l = 0; l < kPacketLanes; ++l) {
-            if (!running[l])
-                continue;
-            const Residual r{samples.f1[l],      samples.f2[l],      samples.ds1[l] / pu,
-                             samples.dt1[l] / pv, samples.ds2[l] / pu, samples.dt2[l] / pv};
-            switch (steppers[l]->step(r, settings, first[l])) {
-            case NewtonStepper::Outcome::Continue:
-                break;
-            case NewtonStepper::Outcome::Root:
-                finishOnNet(piece, *lanes.rays[l], lanes.tMin[l], lanes.tMax[l], settings,
-                            first[l]);
-                running[l] = false;
-                break;
-            case NewtonStepper::Outcome::Failed:
-                running[l] = false;
-                break;
-            }
-        }
+        r.u = newton.u[l];
+        r.v = newton.v[l];
+        r.point.position = {newton.position[0][l], newton.position[1][l], newton.position[2][l]};
+        r.point.du = {newton.du[0][l], newton.du[1][l], newton.du[2][l]};
+        r.point.dv = {newton.dv[0][l], newton.dv[1][l], newton.dv[2][l]};
+        finishRoot(piece, lanes.rays[l], lanes.tMin[l], lanes.tMax[l], settings, r);
     }
 }
+
+// searchAfter's quarters for the lanes in `pending`, a packet at a time: each lane meets the
+// quarters in the same order with the same tMax as its single ray would.
+void quartersOnPacket(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
+                      const PatchPiece* quarters, const PacketLanes& lanes, const bool* pending,
+                      const NewtonSettings& settings, NewtonResult* out) {
+    PacketLanes sub = lanes;
+    int iterations[kPacketLanes] = {};
+    for (int l = 0; l < kPacketLanes; ++l) {
+        sub.active[l] = pending[l];
+        if (!pending[l])
+            continue;
+        if (out[l].hit)
+            sub.tMax[l] = out[l].t;
+        iterations[l] = out[l].iterations;
+    }
+    for (int q = 0; q < 4; ++q) {
+        bool any = false;
+        for (int l = 0; l < kPacketLanes; ++l)
+            any |= sub.active[l];
+        if (!any)
+            break;
+        LaneResults found;
+        intersectPieceOnPacket(surface, evaluator, quarters[q], sub, settings, found);
+        for (int l = 0; l < kPacketLanes; ++l) {
+            if (!sub.active[l])
+                continue;
+            const NewtonResult& r = found.lane[l];
+            iterations[l] += r.iterations;
+            if (r.hit && (!out[l].hit || r.t < out[l].t)) {
+                out[l] = r;
+                sub.tMax[l] = r.t;
+            }
+            if (out[l].hit && settings.anyHit)
+                sub.active[l] = false;
+        }
+    }
+    for (int l = 0; l < kPacketLanes; ++l)
+        if (pending[l]) {
+            out[l].iterations = iterations[l];
+            out[l].failed = !out[l].hit && out[l].failed;
+        }
+}
+
+} // namespace
 
 void intersectPieceOnPacket(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
                             const PatchPiece& piece, PacketLanes lanes,
                             const NewtonSettings& settings, LaneResults& results) {
     NewtonResult* out = results.lane;
+    for (int l = 0; l < kPacketLanes; ++l)
+        if (lanes.active[l])
+            new (&out[l]) NewtonResult();
     NewtonResult culledResult;
     culledResult.culled = true;
-    // Inactive lanes borrow an active lane's ray, so every lane computes on real numbers.
-    int donor = -1;
-    for (int l = 0; l < kPacketLanes && donor < 0; ++l)
-        if (lanes.active[l])
-            donor = l;
-    if (donor < 0)
-        return;
-    for (int l = 0; l < kPacketLanes; ++l)
-        if (!lanes.active[l]) {
-            lanes.rays[l] = lanes.rays[donor];
-            lanes.tMin[l] = lanes.tMin[donor];
-            lanes.tMax[l] = lanes.tMax[donor];
-        }
     int active = 0;
     if (piece.hullSize > 0) {
-        LaneRays rays;
         LaneTests tests;
-        for (int l = 0; l < kPacketLanes; ++l) {
-            const PlaneRay& r = *lanes.rays[l];
-            rays.ox[l] = r.origin.x;
-            rays.oy[l] = r.origin.y;
-            rays.oz[l] = r.origin.z;
-            rays.dx[l] = r.direction.x;
-            rays.dy[l] = r.direction.y;
-            rays.dz[l] = r.direction.z;
-            rays.ix[l] = r.inverseDirection.x;
-            rays.iy[l] = r.inverseDirection.y;
-            rays.iz[l] = r.inverseDirection.z;
-            rays.tMin[l] = lanes.tMin[l];
-            rays.tMax[l] = lanes.tMax[l];
-        }
-        HWY_DYNAMIC_DISPATCH(BoxOrSlab)(piece, rays, settings.tolerance, tests);
+        HWY_DYNAMIC_DISPATCH(BoxOrSlab)(piece, lanes.soa->rays, lanes.tMin, lanes.tMax,
+                                        settings.tolerance, tests);
         for (int l = 0; l < kPacketLanes; ++l)
             if (lanes.active[l] && tests.culled[l] != 0) {
                 out[l] = culledResult;
@@ -450,27 +605,40 @@ void intersectPieceOnPacket(const core::BSplineSurface& surface, core::Evaluator
         active += lanes.active[l];
     const bool packet =
         active >= 2 && usesNet(piece, evaluator) && piece.hullSize <= LaneNet::kMaxPoints;
-    LaneResults firstResults;
-    NewtonResult* first = firstResults.lane;
+    if (!packet) {
+        for (int l = 0; l < kPacketLanes; ++l)
+            if (lanes.active[l])
+                out[l] = intersectPiece(surface, evaluator, piece, lanes.rays[l], lanes.tMin[l],
+                                        lanes.tMax[l], settings);
+        return;
+    }
     bool culled[kPacketLanes] = {};
-    thread_local LaneNet net; // large: one per thread, not per call
-    if (packet)
-        firstStageOnPacket(piece, lanes, settings, net, firstResults, culled);
+    thread_local LaneNet net; // large: one per thread (quarters reuse it after their parent)
+    firstStageOnPacket(piece, lanes, settings, net, out, culled);
+    // What searchAfter does after the first run: settled lanes are done; the quarters, as a
+    // packet, or at the finest level each lane on its own.
+    bool pending[kPacketLanes] = {};
+    int unsettled = 0;
     for (int l = 0; l < kPacketLanes; ++l) {
         if (!lanes.active[l])
             continue;
-        const PlaneRay& ray = *lanes.rays[l];
-        if (packet && culled[l]) {
+        if (culled[l]) {
             out[l] = culledResult;
-        } else if (packet) { // what intersectPiece does after its first run
-            const ProjectedNet projected(piece.hullSize, net.x + l, net.y + l, kPacketLanes);
-            out[l] = searchAfter(surface, evaluator, piece, projected, ray, lanes.tMin[l],
-                                 lanes.tMax[l], settings, first[l]);
-        } else {
-            out[l] = intersectPiece(surface, evaluator, piece, ray, lanes.tMin[l], lanes.tMax[l],
-                                    settings);
+            continue;
         }
+        pending[l] = !settles(piece, lanes.rays[l], settings, out[l]);
+        unsettled += pending[l];
     }
+    if (unsettled == 0)
+        return;
+    if (const PatchPiece* quarters = piece.quarters())
+        return quartersOnPacket(surface, evaluator, quarters, lanes, pending, settings, out);
+    for (int l = 0; l < kPacketLanes; ++l)
+        if (pending[l]) {
+            const ProjectedNet projected(piece.hullSize, net.x + l, net.y + l, kPacketLanes);
+            out[l] = searchAfter(surface, evaluator, piece, projected, lanes.rays[l],
+                                 lanes.tMin[l], lanes.tMax[l], settings, out[l]);
+        }
 }
 
 } // namespace render::detail

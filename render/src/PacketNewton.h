@@ -17,17 +17,20 @@ struct LaneNet {
     alignas(64) double x[kMaxPoints * kPacketLanes];
     alignas(64) double y[kMaxPoints * kPacketLanes];
 };
-struct LaneSamples {
-    alignas(64) double s[kPacketLanes], t[kPacketLanes];
-    alignas(64) double f1[kPacketLanes], f2[kPacketLanes];
-    alignas(64) double ds1[kPacketLanes], dt1[kPacketLanes], ds2[kPacketLanes], dt2[kPacketLanes];
+// The lanes' first Newton runs: in, the start and whether the lane runs; out, how it ended,
+// its root and, at a root, the 3D point and partials (finishOnNet's evaluation). Numbers as
+// doubles so the kernel keeps them in vectors.
+struct LaneNewton {
+    static constexpr double kRunning = 0, kIdle = -1, kRoot = 1, kFailed = 2;
+    alignas(64) double u[kPacketLanes], v[kPacketLanes], status[kPacketLanes];
+    alignas(64) double iterations[kPacketLanes], closest[kPacketLanes];
+    alignas(64) double position[3][kPacketLanes], du[3][kPacketLanes], dv[3][kPacketLanes];
 };
 // The lanes' rays, structure of arrays (PlaneRay's fields).
 struct LaneRays {
     alignas(64) double ox[kPacketLanes], oy[kPacketLanes], oz[kPacketLanes];
     alignas(64) double dx[kPacketLanes], dy[kPacketLanes], dz[kPacketLanes];
     alignas(64) double ix[kPacketLanes], iy[kPacketLanes], iz[kPacketLanes];
-    alignas(64) double tMin[kPacketLanes], tMax[kPacketLanes];
 };
 // Per-lane answers of the culling tests and the starting points (1.0: culled).
 struct LaneTests {
@@ -48,19 +51,26 @@ struct LaneResults {
     LaneResults() {}
 };
 
+// A packet's rays in both layouts, made once per packet: the scalar code reads PlaneRays, the
+// kernels the structure of arrays.
+struct PacketRays {
+    LanePlanes planes;
+    LaneRays rays;
+};
+// PlaneRay(rays[l]) for the packet's eight rays, to the bit, into both layouts.
+void makePacketRays(const core::Ray* rays, PlaneRay* planes, PacketRays& soa);
+
+// The lanes meeting one piece: every lane holds a real ray of the packet (active or not, so
+// the kernels compute on real numbers); only active lanes are searched.
 struct PacketLanes {
-    const PlaneRay* rays[kPacketLanes];
-    bool active[kPacketLanes];
-    double tMin[kPacketLanes], tMax[kPacketLanes];
+    const PlaneRay* rays = nullptr; // kPacketLanes of them
+    const PacketRays* soa = nullptr;
+    bool active[kPacketLanes] = {};
+    double tMin[kPacketLanes] = {}, tMax[kPacketLanes] = {};
 };
 
-// For each active lane: culled[l] when the net's hull misses the ray, otherwise first[l] is
-// the first Newton run's result; `net` receives the projection. The piece must have a net (usesNet).
-void firstStageOnPacket(const PatchPiece& piece, const PacketLanes& lanes,
-                        const NewtonSettings& settings, LaneNet& net, LaneResults& first,
-                        bool* culled);
-
-// intersectPiece for every active lane: the same results, with the first stage shared.
+// intersectPiece for every active lane: the same results, with the culling, the first Newton
+// run and the quarters shared by the lanes.
 void intersectPieceOnPacket(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
                             const PatchPiece& piece, PacketLanes lanes,
                             const NewtonSettings& settings, LaneResults& out);

@@ -55,6 +55,7 @@ struct GeometryRecord {
 struct TraceContext {
     RTCIntersectContext embree; // must stay the first member
     const PlaneRay* rays;
+    const detail::PacketRays* soa = nullptr; // packets only
     RayStats* stats;
     double* bestT;
     NewtonResult* best;
@@ -139,8 +140,9 @@ void countNewton(const NewtonResult& r, RayStats& stats) {
 void packetOn(const GeometryRecord& g, unsigned primID, TraceContext& ctx, const int* valid,
               RTCRayN* ray, unsigned n, bool anyHit, detail::LaneResults& out) {
     detail::PacketLanes lanes;
+    lanes.rays = ctx.rays;
+    lanes.soa = ctx.soa;
     for (unsigned i = 0; i < n; ++i) {
-        lanes.rays[i] = &ctx.rays[i];
         lanes.active[i] = valid[i] != 0;
         lanes.tMin[i] = RTCRayN_tnear(ray, n, i);
         const double tfar = RTCRayN_tfar(ray, n, i);
@@ -163,7 +165,7 @@ void pieceIntersect(const RTCIntersectFunctionNArguments* args) {
     RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
     RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
     detail::LaneResults results;
-    const bool packet = args->N == unsigned(detail::kPacketLanes) && ctx.width == args->N;
+    const bool packet = args->N == unsigned(detail::kPacketLanes) && ctx.soa;
     if (packet)
         packetOn(*g, args->primID, ctx, args->valid, ray, args->N, false, results);
     for (unsigned i = 0; i < args->N; ++i) {
@@ -195,7 +197,7 @@ void pieceOccluded(const RTCOccludedFunctionNArguments* args) {
     const auto* g = static_cast<const GeometryRecord*>(args->geometryUserPtr);
     auto& ctx = *reinterpret_cast<TraceContext*>(args->context);
     detail::LaneResults results;
-    const bool packet = args->N == unsigned(detail::kPacketLanes) && ctx.width == args->N;
+    const bool packet = args->N == unsigned(detail::kPacketLanes) && ctx.soa;
     if (packet)
         packetOn(*g, args->primID, ctx, args->valid, args->ray, args->N, true, results);
     for (unsigned i = 0; i < args->N; ++i) {
@@ -502,14 +504,16 @@ void RenderScene::intersectPacket(const core::Ray* rays, int count, double tMin,
     static_assert(kPacketSize == 8, "the packet is Embree's RTCRayHit8");
     alignas(32) int valid[8];
     alignas(32) RTCRayHit8 rh;
-    // PlaneRay has no default constructor: the planes live in raw storage, built per lane.
-    alignas(PlaneRay) unsigned char storage[8 * sizeof(PlaneRay)];
-    auto* planes = reinterpret_cast<PlaneRay*>(storage);
+    PlaneRay planes[8];
+    alignas(64) detail::PacketRays soa;
+    core::Ray lanes[8];
+    for (int k = 0; k < 8; ++k)
+        lanes[k] = rays[k < count ? k : 0];
+    detail::makePacketRays(lanes, planes, soa);
     double bestT[8];
     NewtonResult best[8];
     for (int k = 0; k < 8; ++k) {
-        const core::Ray& ray = rays[k < count ? k : 0];
-        new (&planes[k]) PlaneRay(ray);
+        const core::Ray& ray = lanes[k];
         bestT[k] = tMax;
         valid[k] = k < count ? -1 : 0;
         fillLane(rh.ray, k, ray, tMin, tMax);
@@ -518,6 +522,7 @@ void RenderScene::intersectPacket(const core::Ray* rays, int count, double tMin,
     }
     stats.rays += uint64_t(count);
     TraceContext ctx(planes, stats, bestT, best, 8);
+    ctx.soa = &soa;
     rtcIntersect8(valid, m_embree->scene, &ctx.embree, &rh);
     for (int k = 0; k < count; ++k)
         hits[k] = rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID
@@ -536,19 +541,23 @@ void RenderScene::occludedPacket(const core::Ray* rays, const double* tMin, cons
     }
     alignas(32) int valid[8];
     alignas(32) RTCRay8 packet;
-    alignas(PlaneRay) unsigned char storage[8 * sizeof(PlaneRay)];
-    auto* planes = reinterpret_cast<PlaneRay*>(storage);
+    PlaneRay planes[8];
+    alignas(64) detail::PacketRays soa;
+    core::Ray lanes[8];
+    for (int k = 0; k < 8; ++k)
+        lanes[k] = rays[k < count ? k : 0];
+    detail::makePacketRays(lanes, planes, soa);
     double bestT[8];
     NewtonResult best[1]; // unused by shadow rays
     for (int k = 0; k < 8; ++k) {
         const int from = k < count ? k : 0;
-        new (&planes[k]) PlaneRay(rays[from]);
         bestT[k] = tMax[from];
         valid[k] = k < count ? -1 : 0;
         fillLane(packet, k, rays[from], tMin[from], tMax[from]);
     }
     stats.rays += uint64_t(count);
     TraceContext ctx(planes, stats, bestT, best, 8);
+    ctx.soa = &soa;
     rtcOccluded8(valid, m_embree->scene, &ctx.embree, &packet);
     for (int k = 0; k < count; ++k)
         occluded[k] = packet.tfar[k] < 0;

@@ -13,6 +13,7 @@ struct PlaneRay {
     double d1, d2;                // plane offsets: N.x + d = 0 on the ray
     glm::dvec3 inverseDirection;  // 1 / direction per component (inf where it is 0)
     explicit PlaneRay(const core::Ray& ray);
+    PlaneRay() = default; // filled in later (packets build eight at once)
 };
 
 } // namespace render
