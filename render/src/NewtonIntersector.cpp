@@ -31,6 +31,13 @@ PlaneRay::PlaneRay(const core::Ray& ray) : origin(ray.origin), direction(ray.dir
 
 namespace detail {
 
+const NewtonResult kFreshResult{};
+const NewtonResult kCulledResult = [] {
+    NewtonResult r;
+    r.culled = true;
+    return r;
+}();
+
 NewtonStepper::NewtonStepper(const PatchPiece& piece, const double lo[2], const double hi[2],
                              double u0, double v0)
     : u(u0), v(v0), m_piece(&piece), m_lo{lo[0], lo[1]}, m_hi{hi[0], hi[1]} {}
@@ -314,13 +321,11 @@ NewtonResult clipSearch(const core::BSplineSurface& surface, core::EvaluatorKind
 NewtonResult intersectPiece(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
                             const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
                             const NewtonSettings& settings) {
-    NewtonResult culled;
-    culled.culled = true;
     if (piece.hullSize > 0 && missesBoxOrSlab(piece, ray, tMin, tMax, settings.tolerance))
-        return culled;
+        return kCulledResult;
     const ProjectedNet projected(piece, ray); // (f1, f2) of the hull's points
     if (piece.hullSize > 0 && missesHull(piece.hullSize, projected.points, settings.tolerance))
-        return culled;
+        return kCulledResult;
     const glm::dvec2 start = startingPoint(piece, ray);
     const NewtonResult first =
         newtonOnPiece(surface, evaluator, piece, projected, ray, tMin, tMax, settings, start);

@@ -22,15 +22,16 @@ void MakeRays(const core::Ray* in, PlaneRay* planes, PacketRays& out) {
     const D d;
     const size_t n = hn::Lanes(d);
     const V zero = hn::Zero(d), one = hn::Set(d, 1.0);
+    // Gathered straight from the rays (scalar copies into arrays stalled the vector loads).
+    static_assert(sizeof(core::Ray) == 6 * sizeof(double));
+    const hn::RebindToSigned<D> di;
+    alignas(64) static constexpr int64_t kRayStride[kPacketLanes] = {0, 6, 12, 18, 24, 30, 36, 42};
+    const auto index = hn::Load(di, kRayStride);
     for (size_t l = 0; l < size_t(kPacketLanes); l += n) {
-        double c[6][kPacketLanes];
-        for (size_t k = 0; k < n; ++k)
-            for (int a = 0; a < 3; ++a) {
-                c[a][k] = in[l + k].origin[a];
-                c[3 + a][k] = in[l + k].direction[a];
-            }
-        const V ox = hn::LoadU(d, c[0]), oy = hn::LoadU(d, c[1]), oz = hn::LoadU(d, c[2]);
-        const V dx = hn::LoadU(d, c[3]), dy = hn::LoadU(d, c[4]), dz = hn::LoadU(d, c[5]);
+        const double* base = &in[l].origin.x;
+        const V ox = hn::GatherIndex(d, base, index), oy = hn::GatherIndex(d, base + 1, index);
+        const V oz = hn::GatherIndex(d, base + 2, index), dx = hn::GatherIndex(d, base + 3, index);
+        const V dy = hn::GatherIndex(d, base + 4, index), dz = hn::GatherIndex(d, base + 5, index);
         // Drop the smaller of |d.x|, |d.y|: n1 = (d.z, 0, -d.x) or (0, d.z, -d.y), unit.
         const auto alongX = hn::Gt(hn::Abs(dx), hn::Abs(dy));
         const V length = hn::Sqrt(hn::Add(hn::Mul(dz, dz), hn::IfThenElse(alongX, hn::Mul(dx, dx),
@@ -518,9 +519,13 @@ void firstStageOnPacket(const PatchPiece& piece, const PacketLanes& lanes,
     }
     HWY_DYNAMIC_DISPATCH(Lockstep)(piece, net, settings, newton);
     for (int l = 0; l < kPacketLanes; ++l) {
-        if (!lanes.active[l] || culled[l])
+        if (!lanes.active[l])
             continue;
-        NewtonResult& r = first[l];
+        if (culled[l]) {
+            new (&first[l]) NewtonResult(kCulledResult);
+            continue;
+        }
+        NewtonResult& r = *new (&first[l]) NewtonResult(kFreshResult);
         r.iterations = int(newton.iterations[l]);
         r.closest = newton.closest[l];
         if (newton.status[l] != LaneNewton::kRoot) {
@@ -584,12 +589,7 @@ void quartersOnPacket(const core::BSplineSurface& surface, core::EvaluatorKind e
 void intersectPieceOnPacket(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
                             const PatchPiece& piece, PacketLanes lanes,
                             const NewtonSettings& settings, LaneResults& results) {
-    NewtonResult* out = results.lane;
-    for (int l = 0; l < kPacketLanes; ++l)
-        if (lanes.active[l])
-            new (&out[l]) NewtonResult();
-    NewtonResult culledResult;
-    culledResult.culled = true;
+    NewtonResult* out = results.lane; // lanes constructed as their answer is known
     int active = 0;
     if (piece.hullSize > 0) {
         LaneTests tests;
@@ -597,7 +597,7 @@ void intersectPieceOnPacket(const core::BSplineSurface& surface, core::Evaluator
                                         settings.tolerance, tests);
         for (int l = 0; l < kPacketLanes; ++l)
             if (lanes.active[l] && tests.culled[l] != 0) {
-                out[l] = culledResult;
+                new (&out[l]) NewtonResult(kCulledResult);
                 lanes.active[l] = false;
             }
     }
@@ -608,8 +608,8 @@ void intersectPieceOnPacket(const core::BSplineSurface& surface, core::Evaluator
     if (!packet) {
         for (int l = 0; l < kPacketLanes; ++l)
             if (lanes.active[l])
-                out[l] = intersectPiece(surface, evaluator, piece, lanes.rays[l], lanes.tMin[l],
-                                        lanes.tMax[l], settings);
+                new (&out[l]) NewtonResult(intersectPiece(surface, evaluator, piece, lanes.rays[l],
+                                                          lanes.tMin[l], lanes.tMax[l], settings));
         return;
     }
     bool culled[kPacketLanes] = {};
@@ -622,10 +622,8 @@ void intersectPieceOnPacket(const core::BSplineSurface& surface, core::Evaluator
     for (int l = 0; l < kPacketLanes; ++l) {
         if (!lanes.active[l])
             continue;
-        if (culled[l]) {
-            out[l] = culledResult;
-            continue;
-        }
+        if (culled[l])
+            continue; // firstStageOnPacket made it a culled result
         pending[l] = !settles(piece, lanes.rays[l], settings, out[l]);
         unsettled += pending[l];
     }

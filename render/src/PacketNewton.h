@@ -62,11 +62,13 @@ void makePacketRays(const core::Ray* rays, PlaneRay* planes, PacketRays& soa);
 
 // The lanes meeting one piece: every lane holds a real ray of the packet (active or not, so
 // the kernels compute on real numbers); only active lanes are searched.
+// Left uninitialised on purpose (a zeroing `rep stos` per callback cost more than the
+// callback's culling): the caller fills every field.
 struct PacketLanes {
-    const PlaneRay* rays = nullptr; // kPacketLanes of them
-    const PacketRays* soa = nullptr;
-    bool active[kPacketLanes] = {};
-    double tMin[kPacketLanes] = {}, tMax[kPacketLanes] = {};
+    const PlaneRay* rays; // kPacketLanes of them
+    const PacketRays* soa;
+    bool active[kPacketLanes];
+    double tMin[kPacketLanes], tMax[kPacketLanes];
 };
 
 // intersectPiece for every active lane: the same results, with the culling, the first Newton

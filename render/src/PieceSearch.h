@@ -17,6 +17,12 @@ inline bool usesNet(const PatchPiece& piece, core::EvaluatorKind evaluator) {
     return piece.hasNet() && evaluator == core::EvaluatorKind::DeBoor;
 }
 
+// Fresh results to copy from: a NewtonResult built in place (or copied from a constant the
+// compiler can see) is zeroed by `rep stos`, which cost more than the packet kernels around
+// it; these live in NewtonIntersector.cpp, so a copy is a few vector moves.
+extern const NewtonResult kFreshResult;
+extern const NewtonResult kCulledResult;
+
 // F = (f1, f2), the signed distances of S(u, v) from the ray's two planes, and its Jacobian
 // with respect to the surface's (u, v).
 struct Residual {

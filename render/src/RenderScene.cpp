@@ -173,11 +173,12 @@ void pieceIntersect(const RTCIntersectFunctionNArguments* args) {
             continue;
         const unsigned lane = ctx.lane(i, args->N);
         float& tfar = RTCRayN_tfar(ray, args->N, i);
-        const NewtonResult r =
-            packet ? results.lane[i]
-                   : newtonOn(*g, args->primID, ctx.rays[lane], *ctx.stats,
-                              RTCRayN_tnear(ray, args->N, i),
-                              std::min(ctx.bestT[lane], static_cast<double>(tfar)));
+        if (!packet)
+            new (&results.lane[i]) NewtonResult(
+                newtonOn(*g, args->primID, ctx.rays[lane], *ctx.stats,
+                         RTCRayN_tnear(ray, args->N, i),
+                         std::min(ctx.bestT[lane], static_cast<double>(tfar))));
+        const NewtonResult& r = results.lane[i];
         if (!r.hit)
             continue;
         ctx.bestT[lane] = r.t;
@@ -511,7 +512,8 @@ void RenderScene::intersectPacket(const core::Ray* rays, int count, double tMin,
         lanes[k] = rays[k < count ? k : 0];
     detail::makePacketRays(lanes, planes, soa);
     double bestT[8];
-    NewtonResult best[8];
+    detail::LaneResults bests; // a lane's is written with its hit, read only then
+    NewtonResult* best = bests.lane;
     for (int k = 0; k < 8; ++k) {
         const core::Ray& ray = lanes[k];
         bestT[k] = tMax;
@@ -548,7 +550,7 @@ void RenderScene::occludedPacket(const core::Ray* rays, const double* tMin, cons
         lanes[k] = rays[k < count ? k : 0];
     detail::makePacketRays(lanes, planes, soa);
     double bestT[8];
-    NewtonResult best[1]; // unused by shadow rays
+    detail::LaneResults best; // unused by shadow rays
     for (int k = 0; k < 8; ++k) {
         const int from = k < count ? k : 0;
         bestT[k] = tMax[from];
@@ -556,7 +558,7 @@ void RenderScene::occludedPacket(const core::Ray* rays, const double* tMin, cons
         fillLane(packet, k, rays[from], tMin[from], tMax[from]);
     }
     stats.rays += uint64_t(count);
-    TraceContext ctx(planes, stats, bestT, best, 8);
+    TraceContext ctx(planes, stats, bestT, best.lane, 8);
     ctx.soa = &soa;
     rtcOccluded8(valid, m_embree->scene, &ctx.embree, &packet);
     for (int k = 0; k < count; ++k)
