@@ -38,25 +38,21 @@ const NewtonResult kCulledResult = [] {
     return r;
 }();
 
-NewtonStepper::NewtonStepper(const PatchPiece& piece, const double lo[2], const double hi[2],
-                             double u0, double v0)
-    : u(u0), v(v0), m_piece(&piece), m_lo{lo[0], lo[1]}, m_hi{hi[0], hi[1]} {}
-
 NewtonStepper::Outcome NewtonStepper::step(const Residual& r, const NewtonSettings& settings,
                                            NewtonResult& result) {
-    const PatchPiece& piece = *m_piece;
-    const double error = std::sqrt(r.f1 * r.f1 + r.f2 * r.f2);
-    result.closest = std::min(result.closest, error);
-    if (error < settings.tolerance) {
+    const double squared = r.f1 * r.f1 + r.f2 * r.f2;
+    m_closestSquared = std::min(m_closestSquared, squared);
+    result.closest = std::sqrt(m_closestSquared); // sqrt is monotone: the smallest |F|
+    if (squared < settings.tolerance * settings.tolerance) {
         result.u = u;
         result.v = v;
         return Outcome::Root;
     }
-    if (error > m_previousError) { // diverging
+    if (squared > m_previousSquared) { // diverging
         result.failed = true;
         return Outcome::Failed;
     }
-    m_previousError = error;
+    m_previousSquared = squared;
     const double det = r.j11 * r.j22 - r.j12 * r.j21;
     const double scale =
         (std::abs(r.j11) + std::abs(r.j22)) * (std::abs(r.j12) + std::abs(r.j21)) +
@@ -69,13 +65,14 @@ NewtonStepper::Outcome NewtonStepper::step(const Residual& r, const NewtonSettin
         // Singular (a pole, a collapsed edge): move a little off the degenerate spot, into the
         // piece (a step towards its edge would be clamped straight back), once.
         m_perturbed = true;
-        u += (u < 0.5 * (piece.u0 + piece.u1) ? 0.1 : -0.1) * (piece.u1 - piece.u0);
-        v += (v < 0.5 * (piece.v0 + piece.v1) ? 0.1 : -0.1) * (piece.v1 - piece.v0);
-        m_previousError = INFINITY;
+        u += (u < m_box.middle[0] ? 0.1 : -0.1) * m_box.size[0];
+        v += (v < m_box.middle[1] ? 0.1 : -0.1) * m_box.size[1];
+        m_previousSquared = INFINITY;
         return Outcome::Continue;
     }
-    u -= (r.j22 * r.f1 - r.j12 * r.f2) / det;
-    v -= (r.j11 * r.f2 - r.j21 * r.f1) / det;
+    const double inverse = 1.0 / det;
+    u -= (r.j22 * r.f1 - r.j12 * r.f2) * inverse;
+    v -= (r.j11 * r.f2 - r.j21 * r.f1) * inverse;
     if (!std::isfinite(u) || !std::isfinite(v)) {
         result.failed = true;
         return Outcome::Failed;
@@ -83,7 +80,8 @@ NewtonStepper::Outcome NewtonStepper::step(const Residual& r, const NewtonSettin
     // A step past the edge is pulled back onto it: near an edge the linearisation often
     // overshoots although the root is inside. Pulled back twice in a row means the root lies
     // outside: the ray leaves the region, a failure.
-    const double cu = std::clamp(u, m_lo[0], m_hi[0]), cv = std::clamp(v, m_lo[1], m_hi[1]);
+    const double cu = std::clamp(u, m_box.lo[0], m_box.hi[0]);
+    const double cv = std::clamp(v, m_box.lo[1], m_box.hi[1]);
     const bool outside = cu != u || cv != v;
     if (outside && m_wasOutside) {
         result.failed = true;
@@ -109,10 +107,11 @@ void finishRoot(const PatchPiece& piece, const PlaneRay& ray, double tMin, doubl
 }
 
 void finishOnNet(const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
-                 const NewtonSettings& settings, NewtonResult& result) {
+                 const NewtonSettings& settings, double s, double t, NewtonResult& result) {
     const double pu = piece.u1 - piece.u0, pv = piece.v1 - piece.v0;
-    core::SurfacePoint sp =
-        core::evaluateBezier(piece.net, (result.u - piece.u0) / pu, (result.v - piece.v0) / pv);
+    result.u = piece.u0 + s * pu;
+    result.v = piece.v0 + t * pv;
+    core::SurfacePoint sp = core::evaluateBezier(piece.net, s, t);
     sp.du /= pu;
     sp.dv /= pv;
     result.point = sp;
@@ -193,9 +192,9 @@ namespace {
 // Newton's iteration on F from (u, v), iterates kept in [lo, hi]. On success result.u, v hold
 // the root (result.point is left to the caller); returns false on failure (result.failed).
 template <class Evaluate>
-bool iterate(Evaluate&& evaluate, const PatchPiece& piece, double lo[2], double hi[2],
-             const NewtonSettings& settings, double u, double v, NewtonResult& result) {
-    NewtonStepper stepper(piece, lo, hi, u, v);
+bool iterate(Evaluate&& evaluate, const NewtonBox& box, const NewtonSettings& settings, double u,
+             double v, NewtonResult& result) {
+    NewtonStepper stepper(box, u, v);
     for (;;) {
         if (result.iterations == settings.maxIterations) {
             result.failed = true;
@@ -213,23 +212,21 @@ bool iterate(Evaluate&& evaluate, const PatchPiece& piece, double lo[2], double 
     }
 }
 
-// Newton on the projected net (the piece has a net and the fast evaluator is chosen).
+// Newton on the projected net (the piece has a net and the fast evaluator is chosen), from
+// the piece's local (s, t).
 NewtonResult newtonOnNet(const PatchPiece& piece, const ProjectedNet& projected,
                          const PlaneRay& ray, double tMin, double tMax,
-                         const NewtonSettings& settings, double u, double v) {
+                         const NewtonSettings& settings, double s, double t) {
     NewtonResult result;
-    const double pu = piece.u1 - piece.u0, pv = piece.v1 - piece.v0;
     const int du = piece.net.du, dv = piece.net.dv;
-    auto evaluate = [&](double uu, double vv) {
-        const auto p = core::bezier::evaluateAny(du, dv, projected.points, piece.net.weights,
-                                                 (uu - piece.u0) / pu, (vv - piece.v0) / pv);
-        return Residual{p.position.x, p.position.y, p.ds.x / pu,
-                        p.dt.x / pv,  p.ds.y / pu,      p.dt.y / pv};
+    auto evaluate = [&](double ss, double tt) {
+        const auto p =
+            core::bezier::evaluateAny(du, dv, projected.points, piece.net.weights, ss, tt);
+        return Residual{p.position.x, p.position.y, p.ds.x, p.dt.x, p.ds.y, p.dt.y};
     };
-    double lo[2] = {piece.u0, piece.v0}, hi[2] = {piece.u1, piece.v1};
-    if (!iterate(evaluate, piece, lo, hi, settings, u, v, result))
+    if (!iterate(evaluate, NewtonBox::local(), settings, s, t, result))
         return result;
-    finishOnNet(piece, ray, tMin, tMax, settings, result);
+    finishOnNet(piece, ray, tMin, tMax, settings, result.u, result.v, result);
     return result;
 }
 
@@ -239,7 +236,9 @@ NewtonResult newtonFrom(const core::BSplineSurface& surface, core::EvaluatorKind
                         const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
                         const NewtonSettings& settings, double u, double v) {
     if (usesNet(piece, evaluator))
-        return newtonOnNet(piece, ProjectedNet(piece, ray), ray, tMin, tMax, settings, u, v);
+        return newtonOnNet(piece, ProjectedNet(piece, ray), ray, tMin, tMax, settings,
+                           (u - piece.u0) / (piece.u1 - piece.u0),
+                           (v - piece.v0) / (piece.v1 - piece.v0));
     NewtonResult result;
     core::SurfacePoint sp{};
     auto evaluate = [&](double uu, double vv) {
@@ -254,8 +253,11 @@ NewtonResult newtonFrom(const core::BSplineSurface& surface, core::EvaluatorKind
     // The whole surface may be followed over its domain.
     const auto [u0, u1] = surface.domain(core::ParamDir::U);
     const auto [v0, v1] = surface.domain(core::ParamDir::V);
-    double lo[2] = {u0, v0}, hi[2] = {u1, v1};
-    if (!iterate(evaluate, piece, lo, hi, settings, u, v, result))
+    const NewtonBox box{{u0, v0},
+                        {u1, v1},
+                        {0.5 * (piece.u0 + piece.u1), 0.5 * (piece.v0 + piece.v1)},
+                        {piece.u1 - piece.u0, piece.v1 - piece.v0}};
+    if (!iterate(evaluate, box, settings, u, v, result))
         return result;
     result.point = sp; // the last evaluation was at the root
     finishRoot(piece, ray, tMin, tMax, settings, result);
@@ -338,11 +340,11 @@ NewtonResult newtonOnPiece(const core::BSplineSurface& surface, core::EvaluatorK
                            const PatchPiece& piece, const ProjectedNet& projected,
                            const PlaneRay& ray, double tMin, double tMax,
                            const NewtonSettings& settings, glm::dvec2 start) {
+    if (usesNet(piece, evaluator))
+        return newtonOnNet(piece, projected, ray, tMin, tMax, settings, start.x, start.y);
     const double u = piece.u0 + start.x * (piece.u1 - piece.u0);
     const double v = piece.v0 + start.y * (piece.v1 - piece.v0);
-    return usesNet(piece, evaluator)
-               ? newtonOnNet(piece, projected, ray, tMin, tMax, settings, u, v)
-               : newtonFrom(surface, evaluator, piece, ray, tMin, tMax, settings, u, v);
+    return newtonFrom(surface, evaluator, piece, ray, tMin, tMax, settings, u, v);
 }
 
 NewtonResult searchAfter(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,

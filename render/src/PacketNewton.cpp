@@ -346,10 +346,11 @@ HWY_INLINE void SumChunk(D d, int du, int dv, const double* const* coords, size_
     }
 }
 
-// The first Newton run of every running lane, in lockstep on the lanes' projected nets:
-// each lane takes exactly the steps NewtonStepper::step and iterate take for a single ray
-// (the same operations in the same order; masks stand for the branches). Then the lanes
-// that found a root evaluate the piece's 3D net there, as finishOnNet does.
+// The first Newton run of every running lane, in lockstep on the lanes' projected nets, in
+// the piece's local (s, t): each lane takes exactly the steps NewtonStepper::step and iterate
+// take for a single ray (the same operations in the same order; masks stand for the
+// branches). Then the lanes that found a root evaluate the piece's 3D net there, as
+// finishOnNet does.
 template <int DU, int DV>
 void LockstepT(const PatchPiece& piece, const LaneNet& net, const NewtonSettings& settings,
                LaneNewton& io) {
@@ -359,25 +360,22 @@ void LockstepT(const PatchPiece& piece, const LaneNet& net, const NewtonSettings
     const double* projected[2] = {net.x, net.y};
     const double* points[3] = {&piece.net.points[0].x, &piece.net.points[0].y,
                                &piece.net.points[0].z};
-    const V u0 = hn::Set(d, piece.u0), v0 = hn::Set(d, piece.v0);
-    const V u1 = hn::Set(d, piece.u1), v1 = hn::Set(d, piece.v1);
+    const V zero = hn::Zero(d), one = hn::Set(d, 1.0), half = hn::Set(d, 0.5);
     const V pu = hn::Set(d, piece.u1 - piece.u0), pv = hn::Set(d, piece.v1 - piece.v0);
-    const V midU = hn::Set(d, 0.5 * (piece.u0 + piece.u1)),
-            midV = hn::Set(d, 0.5 * (piece.v0 + piece.v1));
-    const V tolerance = hn::Set(d, settings.tolerance), tiny = hn::Set(d, 1e-14);
-    const V inf = hn::Set(d, INFINITY), half = hn::Set(d, 0.5), one = hn::Set(d, 1.0);
+    const V tolerance = hn::Set(d, settings.tolerance * settings.tolerance);
+    const V tiny = hn::Set(d, 1e-14), inf = hn::Set(d, INFINITY);
     const V up = hn::Set(d, 0.1), down = hn::Set(d, -0.1);
     const V maxIterations = hn::Set(d, double(settings.maxIterations));
     const V rootCode = hn::Set(d, double(LaneNewton::kRoot));
     const V failedCode = hn::Set(d, double(LaneNewton::kFailed));
-    auto clamp = [](V x, V lo, V hi) { // std::clamp: (x < lo) ? lo : (hi < x) ? hi : x
-        return hn::IfThenElse(hn::Lt(x, lo), lo, hn::IfThenElse(hn::Lt(hi, x), hi, x));
+    auto clamp = [&](V x) { // std::clamp(x, 0, 1): (x < 0) ? 0 : (1 < x) ? 1 : x
+        return hn::IfThenElse(hn::Lt(x, zero), zero, hn::IfThenElse(hn::Lt(one, x), one, x));
     };
     for (size_t l = 0; l < size_t(kPacketLanes); l += hn::Lanes(d)) {
-        V u = hn::Load(d, io.u + l), v = hn::Load(d, io.v + l);
+        V s = hn::Load(d, io.s + l), t = hn::Load(d, io.t + l);
         V status = hn::Load(d, io.status + l);
-        auto running = hn::Eq(status, hn::Zero(d));
-        V iterations = hn::Zero(d), closest = inf, previous = inf;
+        auto running = hn::Eq(status, zero);
+        V iterations = zero, closest = inf, previous = inf; // squared errors
         auto perturbed = hn::Lt(inf, inf), wasOutside = perturbed; // all false
         for (;;) {
             const auto capped = hn::And(running, hn::Eq(iterations, maxIterations));
@@ -386,22 +384,20 @@ void LockstepT(const PatchPiece& piece, const LaneNet& net, const NewtonSettings
             if (hn::AllFalse(d, running))
                 break;
             iterations = hn::IfThenElse(running, hn::Add(iterations, one), iterations);
-            const V s = hn::IfThenElse(running, hn::Div(hn::Sub(u, u0), pu), half);
-            const V t = hn::IfThenElse(running, hn::Div(hn::Sub(v, v0), pv), half);
             V f[2], fs[2], ft[2];
-            SumChunk<DU, DV, 2, false>(d, du, dv, projected, kPacketLanes, l, weights, s, t, f,
-                                       fs, ft);
-            const V j11 = hn::Div(fs[0], pu), j12 = hn::Div(ft[0], pv);
-            const V j21 = hn::Div(fs[1], pu), j22 = hn::Div(ft[1], pv);
-            const V error = hn::Sqrt(hn::Add(hn::Mul(f[0], f[0]), hn::Mul(f[1], f[1])));
-            closest = hn::IfThenElse(hn::And(running, hn::Lt(error, closest)), error, closest);
-            const auto root = hn::And(running, hn::Lt(error, tolerance));
+            SumChunk<DU, DV, 2, false>(d, du, dv, projected, kPacketLanes, l, weights,
+                                       hn::IfThenElse(running, s, half),
+                                       hn::IfThenElse(running, t, half), f, fs, ft);
+            const V j11 = fs[0], j12 = ft[0], j21 = fs[1], j22 = ft[1];
+            const V squared = hn::Add(hn::Mul(f[0], f[0]), hn::Mul(f[1], f[1]));
+            closest = hn::IfThenElse(hn::And(running, hn::Lt(squared, closest)), squared, closest);
+            const auto root = hn::And(running, hn::Lt(squared, tolerance));
             status = hn::IfThenElse(root, rootCode, status);
             running = hn::AndNot(root, running);
-            const auto diverging = hn::And(running, hn::Gt(error, previous));
+            const auto diverging = hn::And(running, hn::Gt(squared, previous));
             status = hn::IfThenElse(diverging, failedCode, status);
             running = hn::AndNot(diverging, running);
-            previous = hn::IfThenElse(running, error, previous);
+            previous = hn::IfThenElse(running, squared, previous);
             const V det = hn::Sub(hn::Mul(j11, j22), hn::Mul(j12, j21));
             const V scale = hn::Add(
                 hn::Add(hn::Mul(hn::Add(hn::Abs(j11), hn::Abs(j22)),
@@ -415,40 +411,40 @@ void LockstepT(const PatchPiece& piece, const LaneNet& net, const NewtonSettings
             status = hn::IfThenElse(stuck, failedCode, status);
             running = hn::AndNot(stuck, running);
             const auto nudge = hn::AndNot(perturbed, singular);
-            const V nudgedU = hn::Add(u, hn::Mul(hn::IfThenElse(hn::Lt(u, midU), up, down), pu));
-            const V nudgedV = hn::Add(v, hn::Mul(hn::IfThenElse(hn::Lt(v, midV), up, down), pv));
+            const V nudgedS = hn::Add(s, hn::Mul(hn::IfThenElse(hn::Lt(s, half), up, down), one));
+            const V nudgedT = hn::Add(t, hn::Mul(hn::IfThenElse(hn::Lt(t, half), up, down), one));
             perturbed = hn::Or(perturbed, nudge);
             previous = hn::IfThenElse(nudge, inf, previous);
             // The Newton step, pulled back onto the piece; pulled back twice in a row: failed.
             auto stepping = hn::AndNot(singular, running);
-            const V nu = hn::Sub(u, hn::Div(hn::Sub(hn::Mul(j22, f[0]), hn::Mul(j12, f[1])), det));
-            const V nv = hn::Sub(v, hn::Div(hn::Sub(hn::Mul(j11, f[1]), hn::Mul(j21, f[0])), det));
+            const V inverse = hn::Div(one, det);
+            const V ns = hn::Sub(s, hn::Mul(hn::Sub(hn::Mul(j22, f[0]), hn::Mul(j12, f[1])), inverse));
+            const V nt = hn::Sub(t, hn::Mul(hn::Sub(hn::Mul(j11, f[1]), hn::Mul(j21, f[0])), inverse));
             const auto infinite =
-                hn::AndNot(hn::And(hn::IsFinite(nu), hn::IsFinite(nv)), stepping);
-            const V cu = clamp(nu, u0, u1), cv = clamp(nv, v0, v1);
-            const auto outside = hn::Or(hn::Ne(cu, nu), hn::Ne(cv, nv));
+                hn::AndNot(hn::And(hn::IsFinite(ns), hn::IsFinite(nt)), stepping);
+            const V cs = clamp(ns), ct = clamp(nt);
+            const auto outside = hn::Or(hn::Ne(cs, ns), hn::Ne(ct, nt));
             const auto leaving = hn::AndNot(infinite, hn::And(stepping, hn::And(outside, wasOutside)));
             const auto ends = hn::Or(infinite, leaving);
             status = hn::IfThenElse(ends, failedCode, status);
             running = hn::AndNot(ends, running);
             stepping = hn::AndNot(ends, stepping);
             wasOutside = hn::Or(hn::And(stepping, outside), hn::AndNot(stepping, wasOutside));
-            u = hn::IfThenElse(stepping, cu, hn::IfThenElse(nudge, nudgedU, u));
-            v = hn::IfThenElse(stepping, cv, hn::IfThenElse(nudge, nudgedV, v));
+            s = hn::IfThenElse(stepping, cs, hn::IfThenElse(nudge, nudgedS, s));
+            t = hn::IfThenElse(stepping, ct, hn::IfThenElse(nudge, nudgedT, t));
         }
-        hn::Store(u, d, io.u + l);
-        hn::Store(v, d, io.v + l);
+        hn::Store(s, d, io.s + l);
+        hn::Store(t, d, io.t + l);
         hn::Store(status, d, io.status + l);
         hn::Store(iterations, d, io.iterations + l);
-        hn::Store(closest, d, io.closest + l);
+        hn::Store(hn::Sqrt(closest), d, io.closest + l); // sqrt is monotone: the smallest |F|
         // finishOnNet's evaluation on the 3D net at the roots (other lanes at the centre).
         const auto root = hn::Eq(status, rootCode);
         if (hn::AllFalse(d, root))
             continue;
-        const V s = hn::IfThenElse(root, hn::Div(hn::Sub(u, u0), pu), half);
-        const V t = hn::IfThenElse(root, hn::Div(hn::Sub(v, v0), pv), half);
         V position[3], ds[3], dt[3];
-        SumChunk<DU, DV, 3, true>(d, du, dv, points, 3, l, weights, s, t, position, ds, dt);
+        SumChunk<DU, DV, 3, true>(d, du, dv, points, 3, l, weights, hn::IfThenElse(root, s, half),
+                                  hn::IfThenElse(root, t, half), position, ds, dt);
         for (int c = 0; c < 3; ++c) {
             hn::Store(position[c], d, io.position[c] + l);
             hn::Store(hn::Div(ds[c], pu), d, io.du[c] + l);
@@ -505,8 +501,7 @@ void firstStageOnPacket(const PatchPiece& piece, const PacketLanes& lanes,
     for (int l = 0; l < kPacketLanes; ++l) {
         culled[l] = false;
         newton.status[l] = LaneNewton::kIdle;
-        newton.u[l] = piece.u0;
-        newton.v[l] = piece.v0;
+        newton.s[l] = newton.t[l] = 0.5;
         if (!lanes.active[l])
             continue;
         if (tests.culled[l] != 0) {
@@ -514,8 +509,8 @@ void firstStageOnPacket(const PatchPiece& piece, const PacketLanes& lanes,
             continue;
         }
         newton.status[l] = LaneNewton::kRunning;
-        newton.u[l] = piece.u0 + tests.s[l] * pu;
-        newton.v[l] = piece.v0 + tests.t[l] * pv;
+        newton.s[l] = tests.s[l];
+        newton.t[l] = tests.t[l];
     }
     HWY_DYNAMIC_DISPATCH(Lockstep)(piece, net, settings, newton);
     for (int l = 0; l < kPacketLanes; ++l) {
@@ -532,8 +527,8 @@ void firstStageOnPacket(const PatchPiece& piece, const PacketLanes& lanes,
             r.failed = true;
             continue;
         }
-        r.u = newton.u[l];
-        r.v = newton.v[l];
+        r.u = piece.u0 + newton.s[l] * pu; // as finishOnNet
+        r.v = piece.v0 + newton.t[l] * pv;
         r.point.position = {newton.position[0][l], newton.position[1][l], newton.position[2][l]};
         r.point.du = {newton.du[0][l], newton.du[1][l], newton.du[2][l]};
         r.point.dv = {newton.dv[0][l], newton.dv[1][l], newton.dv[2][l]};

@@ -17,12 +17,12 @@ struct LaneNet {
     alignas(64) double x[kMaxPoints * kPacketLanes];
     alignas(64) double y[kMaxPoints * kPacketLanes];
 };
-// The lanes' first Newton runs: in, the start and whether the lane runs; out, how it ended,
-// its root and, at a root, the 3D point and partials (finishOnNet's evaluation). Numbers as
-// doubles so the kernel keeps them in vectors.
+// The lanes' first Newton runs: in, the start (the piece's local s, t) and whether the lane
+// runs; out, how it ended, its root and, at a root, the 3D point and partials (finishOnNet's
+// evaluation). Numbers as doubles so the kernel keeps them in vectors.
 struct LaneNewton {
     static constexpr double kRunning = 0, kIdle = -1, kRoot = 1, kFailed = 2;
-    alignas(64) double u[kPacketLanes], v[kPacketLanes], status[kPacketLanes];
+    alignas(64) double s[kPacketLanes], t[kPacketLanes], status[kPacketLanes];
     alignas(64) double iterations[kPacketLanes], closest[kPacketLanes];
     alignas(64) double position[3][kPacketLanes], du[3][kPacketLanes], dv[3][kPacketLanes];
 };

@@ -23,26 +23,34 @@ inline bool usesNet(const PatchPiece& piece, core::EvaluatorKind evaluator) {
 extern const NewtonResult kFreshResult;
 extern const NewtonResult kCulledResult;
 
-// F = (f1, f2), the signed distances of S(u, v) from the ray's two planes, and its Jacobian
-// with respect to the surface's (u, v).
+// F = (f1, f2), the signed distances of S from the ray's two planes, and its Jacobian with
+// respect to the parameters Newton runs in: the piece's local (s, t) on its net, the
+// surface's (u, v) otherwise.
 struct Residual {
     double f1, f2, j11, j12, j21, j22;
 };
 
+// Where a Newton run may go: iterates stay in [lo, hi]; a singular step moves 0.1 of `size`
+// towards `middle`.
+struct NewtonBox {
+    double lo[2], hi[2], middle[2], size[2];
+    static NewtonBox local() { return {{0, 0}, {1, 1}, {0.5, 0.5}, {1, 1}}; }
+};
+
 // One Newton run's state and step: from the residual at (u, v), move (u, v), or stop at a root
-// or a failure. Iterates stay in [lo, hi].
+// or a failure. Errors are compared squared and the step takes one division, so the packet
+// kernel (which repeats these operations lane by lane) stays cheap.
 class NewtonStepper {
 public:
     enum class Outcome { Continue, Root, Failed };
-    NewtonStepper(const PatchPiece& piece, const double lo[2], const double hi[2], double u,
-                  double v);
+    NewtonStepper(const NewtonBox& box, double u, double v) : u(u), v(v), m_box(box) {}
     Outcome step(const Residual& r, const NewtonSettings& settings, NewtonResult& result);
     double u, v;
 
 private:
-    const PatchPiece* m_piece;
-    double m_lo[2], m_hi[2];
-    double m_previousError = INFINITY;
+    NewtonBox m_box;
+    double m_closestSquared = INFINITY;
+    double m_previousSquared = INFINITY;
     bool m_perturbed = false;
     bool m_wasOutside = false;
 };
@@ -52,9 +60,10 @@ private:
 void finishRoot(const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
                 const NewtonSettings& settings, NewtonResult& result);
 
-// The root found on the piece's net: its point and partials from the 3D net, then finishRoot.
+// The root found on the piece's net at its local (s, t): (u, v), the point and partials from
+// the 3D net, then finishRoot.
 void finishOnNet(const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
-                 const NewtonSettings& settings, NewtonResult& result);
+                 const NewtonSettings& settings, double s, double t, NewtonResult& result);
 
 // The piece's net seen along the ray: (f1, f2) of each control point. Newton runs on it in
 // two dimensions (the projection is affine, so it commutes with the rational combination),
