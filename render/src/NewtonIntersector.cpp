@@ -326,11 +326,18 @@ NewtonResult intersectPiece(const core::BSplineSurface& surface, core::Evaluator
     if (piece.hullSize > 0 && missesBoxOrSlab(piece, ray, tMin, tMax, settings.tolerance))
         return kCulledResult;
     const ProjectedNet projected(piece, ray); // (f1, f2) of the hull's points
-    if (piece.hullSize > 0 && missesHull(piece.hullSize, projected.points, settings.tolerance))
+    // On a net Newton is cheap and most rays through the box meet the piece: the hull test
+    // waits until the first run has neither settled the piece nor found a root.
+    const bool hullFirst = !usesNet(piece, evaluator);
+    if (hullFirst && piece.hullSize > 0 &&
+        missesHull(piece.hullSize, projected.points, settings.tolerance))
         return kCulledResult;
     const glm::dvec2 start = startingPoint(piece, ray);
     const NewtonResult first =
         newtonOnPiece(surface, evaluator, piece, projected, ray, tMin, tMax, settings, start);
+    if (!hullFirst && needsHullTest(piece, ray, settings, first) &&
+        missesHull(piece.hullSize, projected.points, settings.tolerance))
+        return culledAfter(first);
     return searchAfter(surface, evaluator, piece, projected, ray, tMin, tMax, settings, first);
 }
 

@@ -485,15 +485,13 @@ void makePacketRays(const core::Ray* rays, PlaneRay* planes, PacketRays& soa) {
 
 namespace {
 
-// The first run of every active lane that the hull does not cull (culled[l] says which were).
+// The first run of every active lane, then the hull test where intersectPiece makes it
+// (culled[l] says which lanes it culled).
 void firstStageOnPacket(const PatchPiece& piece, const PacketLanes& lanes,
                         const NewtonSettings& settings, LaneNet& net, NewtonResult* first,
                         bool* culled) {
     LaneTests tests;
-    for (int l = 0; l < kPacketLanes; ++l)
-        tests.culled[l] = lanes.active[l] ? 0.0 : 1.0;
     HWY_DYNAMIC_DISPATCH(ProjectNet)(lanes.soa->planes, piece.hull, piece.hullSize, net);
-    HWY_DYNAMIC_DISPATCH(Hull)(net, piece.hullSize, settings.tolerance, tests);
     HWY_DYNAMIC_DISPATCH(Starts)(piece, lanes.soa->rays, tests);
 
     LaneNewton newton;
@@ -504,36 +502,46 @@ void firstStageOnPacket(const PatchPiece& piece, const PacketLanes& lanes,
         newton.s[l] = newton.t[l] = 0.5;
         if (!lanes.active[l])
             continue;
-        if (tests.culled[l] != 0) {
-            culled[l] = true;
-            continue;
-        }
         newton.status[l] = LaneNewton::kRunning;
         newton.s[l] = tests.s[l];
         newton.t[l] = tests.t[l];
     }
     HWY_DYNAMIC_DISPATCH(Lockstep)(piece, net, settings, newton);
+    bool hullTest = false;
     for (int l = 0; l < kPacketLanes; ++l) {
+        tests.culled[l] = 1.0; // the hull kernel skips these lanes
         if (!lanes.active[l])
             continue;
-        if (culled[l]) {
-            new (&first[l]) NewtonResult(kCulledResult);
-            continue;
-        }
         NewtonResult& r = *new (&first[l]) NewtonResult(kFreshResult);
         r.iterations = int(newton.iterations[l]);
         r.closest = newton.closest[l];
-        if (newton.status[l] != LaneNewton::kRoot) {
+        if (newton.status[l] == LaneNewton::kRoot) {
+            r.u = piece.u0 + newton.s[l] * pu; // as finishOnNet
+            r.v = piece.v0 + newton.t[l] * pv;
+            r.point.position = {newton.position[0][l], newton.position[1][l],
+                                newton.position[2][l]};
+            r.point.du = {newton.du[0][l], newton.du[1][l], newton.du[2][l]};
+            r.point.dv = {newton.dv[0][l], newton.dv[1][l], newton.dv[2][l]};
+            finishRoot(piece, lanes.rays[l], lanes.tMin[l], lanes.tMax[l], settings, r);
+        } else {
             r.failed = true;
-            continue;
         }
-        r.u = piece.u0 + newton.s[l] * pu; // as finishOnNet
-        r.v = piece.v0 + newton.t[l] * pv;
-        r.point.position = {newton.position[0][l], newton.position[1][l], newton.position[2][l]};
-        r.point.du = {newton.du[0][l], newton.du[1][l], newton.du[2][l]};
-        r.point.dv = {newton.dv[0][l], newton.dv[1][l], newton.dv[2][l]};
-        finishRoot(piece, lanes.rays[l], lanes.tMin[l], lanes.tMax[l], settings, r);
+        if (needsHullTest(piece, lanes.rays[l], settings, r)) {
+            tests.culled[l] = 0.0;
+            hullTest = true;
+        }
     }
+    if (!hullTest)
+        return;
+    bool tested[kPacketLanes];
+    for (int l = 0; l < kPacketLanes; ++l)
+        tested[l] = tests.culled[l] == 0.0;
+    HWY_DYNAMIC_DISPATCH(Hull)(net, piece.hullSize, settings.tolerance, tests);
+    for (int l = 0; l < kPacketLanes; ++l)
+        if (tested[l] && tests.culled[l] != 0) {
+            culled[l] = true;
+            first[l] = culledAfter(first[l]);
+        }
 }
 
 // searchAfter's quarters for the lanes in `pending`, a packet at a time: each lane meets the

@@ -120,6 +120,19 @@ inline bool settles(const PatchPiece& piece, const PlaneRay& ray, const NewtonSe
     return (r.hit && settings.anyHit) || (r.converged && piece.singleRootFor(ray.direction));
 }
 
+// After a first run on a net that found no root and did not settle the piece, the hull test
+// decides whether the rest of the search is needed.
+inline bool needsHullTest(const PatchPiece& piece, const PlaneRay& ray,
+                          const NewtonSettings& settings, const NewtonResult& first) {
+    return piece.hullSize > 0 && !first.converged && !settles(piece, ray, settings, first);
+}
+// The hull missed after the first run: culled, the run's evaluations counted.
+inline NewtonResult culledAfter(const NewtonResult& first) {
+    NewtonResult r = kCulledResult;
+    r.iterations = first.iterations;
+    return r;
+}
+
 // Newton from `start` (the piece's local parameters) on its net or, with the basis-function
 // evaluator or no net, on the whole surface.
 NewtonResult newtonOnPiece(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
