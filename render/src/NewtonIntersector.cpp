@@ -19,10 +19,11 @@ PlaneRay::PlaneRay(const core::Ray& ray) : origin(ray.origin), direction(ray.dir
     const glm::dvec3& d = direction;
     // Any unit vector orthogonal to d: drop the smallest component's axis. Then d x n1 is unit
     // already (both unit and orthogonal).
+    // (One division and three products: the packet kernel repeats this, eight rays at once.)
     if (std::abs(d.x) > std::abs(d.y))
-        n1 = glm::dvec3(d.z, 0, -d.x) / std::sqrt(d.z * d.z + d.x * d.x);
+        n1 = glm::dvec3(d.z, 0, -d.x) * (1.0 / std::sqrt(d.z * d.z + d.x * d.x));
     else
-        n1 = glm::dvec3(0, d.z, -d.y) / std::sqrt(d.z * d.z + d.y * d.y);
+        n1 = glm::dvec3(0, d.z, -d.y) * (1.0 / std::sqrt(d.z * d.z + d.y * d.y));
     n2 = glm::cross(d, n1);
     d1 = -glm::dot(n1, origin);
     d2 = -glm::dot(n2, origin);

@@ -36,9 +36,10 @@ void MakeRays(const core::Ray* in, PlaneRay* planes, PacketRays& out) {
         const auto alongX = hn::Gt(hn::Abs(dx), hn::Abs(dy));
         const V length = hn::Sqrt(hn::Add(hn::Mul(dz, dz), hn::IfThenElse(alongX, hn::Mul(dx, dx),
                                                                           hn::Mul(dy, dy))));
-        const V n1x = hn::Div(hn::IfThenElse(alongX, dz, zero), length);
-        const V n1y = hn::Div(hn::IfThenElse(alongX, zero, dz), length);
-        const V n1z = hn::Div(hn::IfThenElse(alongX, hn::Neg(dx), hn::Neg(dy)), length);
+        const V inverseLength = hn::Div(one, length);
+        const V n1x = hn::Mul(hn::IfThenElse(alongX, dz, zero), inverseLength);
+        const V n1y = hn::Mul(hn::IfThenElse(alongX, zero, dz), inverseLength);
+        const V n1z = hn::Mul(hn::IfThenElse(alongX, hn::Neg(dx), hn::Neg(dy)), inverseLength);
         // glm::cross(d, n1), glm::dot's order.
         const V n2x = hn::Sub(hn::Mul(dy, n1z), hn::Mul(n1y, dz));
         const V n2y = hn::Sub(hn::Mul(dz, n1x), hn::Mul(n1z, dx));
