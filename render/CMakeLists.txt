@@ -13,6 +13,7 @@ patchwork_add_library(render
     src/NewtonIntersector.cpp
     src/PacketNewton.cpp
     src/PatchPieces.cpp
+    src/RefinementArena.cpp
     src/ReferenceIntersector.cpp
     src/ProgressiveRenderer.cpp
     src/RenderScene.cpp

@@ -1,11 +1,14 @@
 #include "patchwork/render/PatchPieces.h"
 
+#include "RefinementArena.h"
+
 #include "patchwork/core/SurfaceEdits.h"
 
 #include <glm/geometric.hpp>
 
 #include <array>
 #include <cmath>
+#include <new>
 #include <tuple>
 
 namespace render {
@@ -14,15 +17,29 @@ namespace {
 std::atomic<int64_t> g_refinementBytes{0};
 } // namespace
 
-// Four quarters and the nets they point into, allocated together; counted against
-// kRefinementCacheBytes while alive.
+// Four quarters and the nets they point into (right behind them in the same block, from the
+// patch's arena); counted against kRefinementCacheBytes while alive.
 struct PieceQuarters {
     PatchPiece piece[4];
-    std::vector<glm::dvec3> points;
-    std::vector<double> weights;
+    glm::dvec3* points = nullptr;
+    double* weights = nullptr;
     int64_t bytes = 0;
+    bool inArena = false;
     ~PieceQuarters() { g_refinementBytes.fetch_sub(bytes, std::memory_order_relaxed); }
 };
+
+namespace {
+
+constexpr std::align_val_t kQuartersAlignment{64};
+
+void destroy(PieceQuarters* q) {
+    const bool inArena = q->inArena;
+    q->~PieceQuarters();
+    if (!inArena)
+        ::operator delete(q, kQuartersAlignment);
+}
+
+} // namespace
 
 namespace {
 
@@ -241,12 +258,20 @@ void subdivide(const OwnedNet& net, const Rect& r, int depth, const SubdivisionS
 
 PatchPiece::PatchPiece(PatchPiece&& o) noexcept
     : u0(o.u0), u1(o.u1), v0(o.v0), v1(o.v1), bounds(o.bounds), depth(o.depth), net(o.net),
-      hull(o.hull), hullSize(o.hullSize), refinementLevels(o.refinementLevels),
+      hull(o.hull), hullSize(o.hullSize), refinementLevels(o.refinementLevels), arena(o.arena),
       slabAxis(o.slabAxis), slabLo(o.slabLo), slabHi(o.slabHi),
       m_quarters(o.m_quarters.exchange(nullptr)), m_coneState(o.m_coneState.load()),
       m_cone(o.m_cone) {}
 
-PatchPiece::~PatchPiece() { delete m_quarters.load(); }
+PatchPiece::~PatchPiece() {
+    if (PieceQuarters* q = m_quarters.load())
+        destroy(q);
+}
+
+PatchPieces::PatchPieces() = default;
+PatchPieces::PatchPieces(PatchPieces&&) noexcept = default;
+PatchPieces& PatchPieces::operator=(PatchPieces&&) noexcept = default;
+PatchPieces::~PatchPieces() = default;
 
 void PatchPiece::setNormalCone(const NormalCone& cone) {
     m_cone = cone;
@@ -287,18 +312,23 @@ const PatchPiece* PatchPiece::quarters() const {
         return nullptr;
     }
     // Made outside any lock; when two threads race, one set is kept and the other dropped.
-    auto made = std::make_unique<PieceQuarters>();
+    const size_t pointBytes = 4 * size_t(n) * sizeof(glm::dvec3);
+    const size_t blockBytes =
+        sizeof(PieceQuarters) + pointBytes + (net.weights ? 4 * size_t(n) * sizeof(double) : 0);
+    void* block =
+        arena ? arena->allocate(blockBytes) : ::operator new(blockBytes, kQuartersAlignment);
+    PieceQuarters* made = new (block) PieceQuarters();
+    made->inArena = arena != nullptr;
     made->bytes = bytes;
-    made->points.resize(4 * size_t(n));
+    char* const tail = static_cast<char*>(block) + sizeof(PieceQuarters);
+    made->points = reinterpret_cast<glm::dvec3*>(tail);
     if (net.weights)
-        made->weights.resize(4 * size_t(n));
-    glm::dvec3* const points[4] = {made->points.data(), made->points.data() + n,
-                                   made->points.data() + 2 * n, made->points.data() + 3 * n};
-    double* const weights[4] = {
-        net.weights ? made->weights.data() : nullptr,
-        net.weights ? made->weights.data() + n : nullptr,
-        net.weights ? made->weights.data() + 2 * n : nullptr,
-        net.weights ? made->weights.data() + 3 * n : nullptr};
+        made->weights = reinterpret_cast<double*>(tail + pointBytes);
+    glm::dvec3* const points[4] = {made->points, made->points + n, made->points + 2 * n,
+                                   made->points + 3 * n};
+    double* const weights[4] = {made->weights, made->weights ? made->weights + n : nullptr,
+                                made->weights ? made->weights + 2 * n : nullptr,
+                                made->weights ? made->weights + 3 * n : nullptr};
     quarterNetsInto(net, points, weights);
     const double um = 0.5 * (u0 + u1), vm = 0.5 * (v0 + v1);
     const Rect parts[4] = {{u0, um, v0, vm}, {um, u1, v0, vm}, {u0, um, vm, v1}, {um, u1, vm, v1}};
@@ -310,15 +340,17 @@ const PatchPiece* PatchPiece::quarters() const {
         p.v1 = parts[q].v1;
         p.depth = depth + 1;
         p.refinementLevels = refinementLevels - 1;
-        p.net = {net.du, net.dv, made->points.data() + q * n,
-                 made->weights.empty() ? nullptr : made->weights.data() + q * n};
+        p.arena = arena;
+        p.net = {net.du, net.dv, made->points + q * n,
+                 made->weights ? made->weights + q * n : nullptr};
         p.hull = p.net.points;
         p.hullSize = n;
         describe(p, net.du + 1, net.dv + 1, p.net.points, p.net.weights, /*lazyCone=*/true);
     }
     PieceQuarters* expected = nullptr;
-    if (m_quarters.compare_exchange_strong(expected, made.get(), std::memory_order_acq_rel))
-        return made.release()->piece;
+    if (m_quarters.compare_exchange_strong(expected, made, std::memory_order_acq_rel))
+        return made->piece;
+    destroy(made); // (its arena bytes stay unused until the patch goes)
     return expected->piece;
 }
 
@@ -361,7 +393,9 @@ PatchPieces subdividePatch(const core::BSplineSurface& surface,
         subdivide(net, {span.u0, span.u1, span.v0, span.v1}, startDepth, settings, out, offsets);
     }
     const bool rational = !out.weights.empty();
+    out.arena = std::make_unique<RefinementArena>(); // maps nothing until quarters are made
     for (size_t k = 0; k < out.pieces.size(); ++k) {
+        out.pieces[k].arena = out.arena.get();
         out.pieces[k].net.points = out.points.data() + offsets[k];
         out.pieces[k].net.weights = rational ? out.weights.data() + offsets[k] : nullptr;
         out.pieces[k].hull = out.pieces[k].net.points;

@@ -18,6 +18,8 @@ namespace render {
 
 struct PieceQuarters;
 
+class RefinementArena;
+
 struct PatchPiece {
     double u0 = 0, u1 = 1, v0 = 0, v1 = 1;
     core::Bounds bounds;
@@ -30,6 +32,7 @@ struct PatchPiece {
     const glm::dvec3* hull = nullptr;
     int hullSize = 0;
     int refinementLevels = 0; // how many levels of quarters may still be made below
+    RefinementArena* arena = nullptr; // where they are made: the patch's (null: the heap)
     // A slab holding the net: slabLo <= slabAxis . P <= slabHi for every control point (the
     // normal cone's axis, or the corners' diagonals' normal; quarters keep their box's):
     // much thinner than the box for a flat piece, so rays through the box that miss the piece
@@ -69,12 +72,17 @@ private:
 
 // One patch's boxes and the nets they point into.
 struct PatchPieces {
+    std::unique_ptr<RefinementArena> arena; // outlives the pieces whose quarters it holds
     std::vector<PatchPiece> pieces;
     std::vector<glm::dvec3> points; // all leaf nets, back to back
     std::vector<double> weights;    // the same layout; empty: polynomial
     size_t size() const { return pieces.size(); }
     // Bytes held, quarters made so far included.
     size_t memoryBytes() const;
+    PatchPieces();
+    PatchPieces(PatchPieces&&) noexcept;
+    PatchPieces& operator=(PatchPieces&&) noexcept;
+    ~PatchPieces();
 };
 
 // Flat: the unit normals at both pairs of diagonally opposite corners have a dot product above
