@@ -486,6 +486,11 @@ void makePacketRays(const core::Ray* rays, PlaneRay* planes, PacketRays& soa) {
 
 namespace {
 
+// intersectPieceOnPacket, with the box/slab test left out when the caller made it.
+void searchPiece(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
+                 const PatchPiece& piece, PacketLanes lanes, const NewtonSettings& settings,
+                 LaneResults& results, bool boxTested);
+
 // The first run of every active lane, then the hull test where intersectPiece makes it
 // (culled[l] says which lanes it culled).
 void firstStageOnPacket(const PatchPiece& piece, const PacketLanes& lanes,
@@ -566,10 +571,24 @@ void quartersOnPacket(const core::BSplineSurface& surface, core::EvaluatorKind e
             any |= sub.active[l];
         if (!any)
             break;
-        LaneResults found;
-        intersectPieceOnPacket(surface, evaluator, quarters[q], sub, settings, found);
+        // Most lanes here passed through the parent's hull beside the surface and miss every
+        // quarter's box or slab: those quarters are passed over without the full search (a
+        // culled result would change nothing below).
+        LaneTests tests;
+        HWY_DYNAMIC_DISPATCH(BoxOrSlab)(quarters[q], sub.soa->rays, sub.tMin, sub.tMax,
+                                        settings.tolerance, tests);
+        PacketLanes meeting = sub;
+        bool anyMeets = false;
         for (int l = 0; l < kPacketLanes; ++l) {
-            if (!sub.active[l])
+            meeting.active[l] = sub.active[l] && tests.culled[l] == 0;
+            anyMeets |= meeting.active[l];
+        }
+        if (!anyMeets)
+            continue;
+        LaneResults found;
+        searchPiece(surface, evaluator, quarters[q], meeting, settings, found, true);
+        for (int l = 0; l < kPacketLanes; ++l) {
+            if (!meeting.active[l])
                 continue;
             const NewtonResult& r = found.lane[l];
             iterations[l] += r.iterations;
@@ -588,14 +607,12 @@ void quartersOnPacket(const core::BSplineSurface& surface, core::EvaluatorKind e
         }
 }
 
-} // namespace
-
-void intersectPieceOnPacket(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
-                            const PatchPiece& piece, PacketLanes lanes,
-                            const NewtonSettings& settings, LaneResults& results) {
+void searchPiece(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
+                 const PatchPiece& piece, PacketLanes lanes, const NewtonSettings& settings,
+                 LaneResults& results, bool boxTested) {
     NewtonResult* out = results.lane; // lanes constructed as their answer is known
     int active = 0;
-    if (piece.hullSize > 0) {
+    if (piece.hullSize > 0 && !boxTested) {
         LaneTests tests;
         HWY_DYNAMIC_DISPATCH(BoxOrSlab)(piece, lanes.soa->rays, lanes.tMin, lanes.tMax,
                                         settings.tolerance, tests);
@@ -641,6 +658,14 @@ void intersectPieceOnPacket(const core::BSplineSurface& surface, core::Evaluator
             out[l] = searchAfter(surface, evaluator, piece, projected, lanes.rays[l],
                                  lanes.tMin[l], lanes.tMax[l], settings, out[l]);
         }
+}
+
+} // namespace
+
+void intersectPieceOnPacket(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
+                            const PatchPiece& piece, PacketLanes lanes,
+                            const NewtonSettings& settings, LaneResults& results) {
+    searchPiece(surface, evaluator, piece, lanes, settings, results, false);
 }
 
 } // namespace render::detail
