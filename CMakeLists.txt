@@ -18,6 +18,11 @@ option(PATCHWORK_FUZZ "Build only core and the s3d reader fuzzer (needs clang)" 
 # Warnings apply to our targets only; third-party headers come in as SYSTEM.
 add_library(patchwork_warnings INTERFACE)
 target_compile_options(patchwork_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(CMAKE_UNITY_BUILD)
+  # CI's sanitizer builds compile in unity batches (scripts/test.sh): there a .cpp's
+  # anonymous-namespace types meet other files' classes, which GCC warns of as if from a header.
+  target_compile_options(patchwork_warnings INTERFACE -Wno-subobject-linkage)
+endif()
 
 # Sanitizer builds (scripts/test.sh): address+undefined, or thread.
 set(PATCHWORK_SANITIZE "" CACHE STRING "Sanitizers for every target: address,undefined or thread")

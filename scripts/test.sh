@@ -18,9 +18,12 @@ xvfb-run -a -s "-screen 0 1280x800x24" ctest --test-dir build --output-on-failur
 stage "Render farm: a single-node Slurm cluster, 16 tiles and a turntable through scripts/render-slurm.sh"
 bash tests/farm/slurm_farm_test.sh build/app/patchwork-cli scenes
 
+# The sanitizer builds are built once from scratch: in unity batches of 8 files each parses
+# the shared headers once (ASan build 8:49 -> 5:54 on this 2-core machine).
+unity=(-DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=8)
 stage "AddressSanitizer + UndefinedBehaviorSanitizer"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1" \
-  -DPATCHWORK_SANITIZE=address,undefined -DPATCHWORK_BUILD_BENCHMARKS=OFF >/dev/null
+  -DPATCHWORK_SANITIZE=address,undefined -DPATCHWORK_BUILD_BENCHMARKS=OFF "${unity[@]}" >/dev/null
 cmake --build build-asan
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
@@ -33,7 +36,7 @@ xvfb-run -a -s "-screen 0 1280x800x24" ctest --test-dir build-asan --output-on-f
 stage "ThreadSanitizer (renderer), built without Open CASCADE (the optional build, once)"
 cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1" \
   -DPATCHWORK_SANITIZE=thread -DPATCHWORK_BUILD_GUI=OFF -DPATCHWORK_BUILD_BENCHMARKS=OFF \
-  -DPATCHWORK_WITH_OPENCASCADE=OFF >/dev/null
+  -DPATCHWORK_WITH_OPENCASCADE=OFF "${unity[@]}" >/dev/null
 cmake --build build-tsan --target render_tests io_tests patchwork-cli
 stage "ThreadSanitizer tests"
 export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/tests/sanitizers/tsan.supp"

@@ -12,11 +12,11 @@ namespace core {
 
 namespace {
 
-using detail::kMaxOrder;
+using detail::kMaxSplineOrder;
 
 // N[0][r] = N_{k-p+r,p}(t), N[1][r] = its derivative.
-void basisWithDerivative(const double* knots, int p, int k, double t, double N[2][kMaxOrder]) {
-    double ndu[kMaxOrder][kMaxOrder]; // upper triangle: basis values; lower: knot differences
+void basisWithDerivative(const double* knots, int p, int k, double t, double N[2][kMaxSplineOrder]) {
+    double ndu[kMaxSplineOrder][kMaxSplineOrder]; // upper triangle: basis values; lower: knot differences
     detail::basisTable(knots, p, k, t, ndu);
     for (int r = 0; r <= p; ++r)
         N[0][r] = ndu[r][p];
@@ -40,7 +40,7 @@ SurfacePoint evaluateBasis(const BSplineSurface& s, double u, double v) {
     u = cu, v = cv;
     const auto& uk = s.knots(ParamDir::U);
     const auto& vk = s.knots(ParamDir::V);
-    double Nu[2][kMaxOrder], Nv[2][kMaxOrder];
+    double Nu[2][kMaxSplineOrder], Nv[2][kMaxSplineOrder];
     basisWithDerivative(uk.data(), p, ku, u, Nu);
     basisWithDerivative(vk.data(), q, kv, v, Nv);
 

@@ -9,7 +9,7 @@
 
 namespace core::detail {
 
-constexpr int kMaxOrder = kMaxDegree + 1;
+constexpr int kMaxSplineOrder = kMaxDegree + 1;
 
 // (u, v) clamped into the surface's domain and the knot spans that hold them.
 struct SpanLocation {
@@ -28,8 +28,8 @@ inline SpanLocation locateSpans(const BSplineSurface& s, double u, double v) {
 
 // ndu[r][j] (r <= j): the basis values of degree j at t on span k; ndu[j][r] (j > r): the knot
 // differences A2.3 divides by. Degree p, so ndu[r][p] = N_{k-p+r,p}(t).
-inline void basisTable(const double* knots, int p, int k, double t, double ndu[kMaxOrder][kMaxOrder]) {
-    double left[kMaxOrder], right[kMaxOrder];
+inline void basisTable(const double* knots, int p, int k, double t, double ndu[kMaxSplineOrder][kMaxSplineOrder]) {
+    double left[kMaxSplineOrder], right[kMaxSplineOrder];
     ndu[0][0] = 1.0;
     for (int j = 1; j <= p; ++j) {
         left[j] = t - knots[k + 1 - j];

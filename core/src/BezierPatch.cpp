@@ -11,7 +11,6 @@ namespace core {
 
 namespace {
 
-using bezier::kMaxOrder;
 
 // Knot values strictly inside the domain, each with its multiplicity.
 std::vector<KnotRun> interiorRuns(const BSplineSurface& s, ParamDir dir) {
@@ -66,7 +65,7 @@ std::vector<BezierPatch> bezierPatches(const BSplineSurface& surface) {
 }
 
 SurfacePoint evaluateBezier(const BezierNetView& net, double s, double t) {
-    assert(net.du < kMaxOrder && net.dv < kMaxOrder);
+    assert(net.du < bezier::kMaxOrder && net.dv < bezier::kMaxOrder);
     const auto p = bezier::evaluateAny(net.du, net.dv, net.points, net.weights, s, t);
     return {p.position, p.ds, p.dt};
 }
@@ -75,7 +74,7 @@ void splitBezier(const glm::dvec4* net, int du, int dv, bool alongU, double at, 
                  glm::dvec4* upper) {
     const int nu = du + 1, nv = dv + 1;
     const int n = alongU ? nu : nv, lines = alongU ? nv : nu;
-    glm::dvec4 work[kMaxOrder];
+    glm::dvec4 work[bezier::kMaxOrder];
     for (int line = 0; line < lines; ++line) {
         auto index = [&](int k) { return alongU ? k + line * nu : line + k * nu; };
         for (int k = 0; k < n; ++k)

@@ -12,18 +12,18 @@ namespace core {
 
 namespace {
 
-using detail::kMaxOrder;
+using detail::kMaxSplineOrder;
 
 // N[n][r] = the n-th derivative of N_{k-p+r,p} at t, n = 0..2 (Piegl & Tiller A2.3).
-void basisDerivatives(const double* knots, int p, int k, double t, double N[3][kMaxOrder]) {
-    double ndu[kMaxOrder][kMaxOrder];
+void basisDerivatives(const double* knots, int p, int k, double t, double N[3][kMaxSplineOrder]) {
+    double ndu[kMaxSplineOrder][kMaxSplineOrder];
     detail::basisTable(knots, p, k, t, ndu);
     for (int r = 0; r <= p; ++r) {
         N[0][r] = ndu[r][p];
         N[1][r] = N[2][r] = 0.0;
     }
     const int n = std::min(2, p);
-    double a[2][kMaxOrder];
+    double a[2][kMaxSplineOrder];
     for (int r = 0; r <= p; ++r) {
         int s1 = 0, s2 = 1;
         a[0][0] = 1.0;
@@ -118,7 +118,7 @@ SurfaceDerivatives evaluateDerivativesBasis(const BSplineSurface& s, double u, d
     u = cu, v = cv;
     const auto& uk = s.knots(ParamDir::U);
     const auto& vk = s.knots(ParamDir::V);
-    double Nu[3][kMaxOrder], Nv[3][kMaxOrder];
+    double Nu[3][kMaxSplineOrder], Nv[3][kMaxSplineOrder];
     basisDerivatives(uk.data(), p, ku, u, Nu);
     basisDerivatives(vk.data(), q, kv, v, Nv);
     glm::dvec4 h[6] = {};
@@ -149,7 +149,7 @@ SurfaceDerivatives evaluateDerivativesDeBoor(const BSplineSurface& s, double u, 
     // Along u, each row of the span's q + 1 rows to its value and two derivatives; then along v,
     // each of those three columns the same way.
     // Fixed arrays: no allocation per call (this runs per pixel in analysis renders).
-    glm::dvec4 values[kMaxOrder], firsts[kMaxOrder], seconds[kMaxOrder], row[kMaxOrder];
+    glm::dvec4 values[kMaxSplineOrder], firsts[kMaxSplineOrder], seconds[kMaxSplineOrder], row[kMaxSplineOrder];
     for (int j = 0; j <= q; ++j) {
         for (int i = 0; i <= p; ++i)
             row[i] = weighted(s, (ku - p + i) + (kv - q + j) * nu);

@@ -7,6 +7,8 @@
 // Rational surfaces run in homogeneous coordinates, then the quotient rule.
 #include "patchwork/core/Evaluator.h"
 
+#include "BasisFunctions.h"
+
 #include <glm/vec4.hpp>
 
 #include <algorithm>
@@ -73,7 +75,7 @@ template <> struct Net<true> {
 
 template <bool Rational> struct Homogeneous { typename Net<Rational>::Vec S, Su, Sv; };
 
-constexpr int kMaxOrder = kMaxDegree + 1;
+using detail::kMaxSplineOrder;
 
 // Stage u, for degree P: each of the q+1 rows of the span's net reduces to level P-1, giving
 // the columns A and B. Rows are independent, so a run-time q costs nothing here.
@@ -133,7 +135,7 @@ template <int Q, bool Rational> struct ColumnStage {
 // The same two stages for a degree only known at run time (above kMaxUnrolledDegree): the
 // arithmetic of levelWeights and reduce, operation for operation, in loops.
 struct RuntimeWeights {
-    double alpha[kMaxOrder][kMaxOrder];
+    double alpha[kMaxSplineOrder][kMaxSplineOrder];
     double last;
     double derivativeFactor;
 };
@@ -169,7 +171,7 @@ template <bool Rational> struct RuntimeRowStage {
         const glm::dvec3* points = s.points().data();
         const double* weights = s.weights().data();
         for (int j = 0; j <= q; ++j) {
-            Vec row[kMaxOrder];
+            Vec row[kMaxSplineOrder];
             const int base = (ku - P) + (kv - q + j) * nu;
             for (int c = 0; c <= P; ++c)
                 row[c] = Net<Rational>::get(points, weights, base + c);
@@ -190,7 +192,7 @@ template <bool Rational> struct RuntimeColumnStage {
         RuntimeWeights w;
         runtimeLevelWeights(s.knots(ParamDir::V).data(), s.knotReciprocals(ParamDir::V).data(),
                             s.knots(ParamDir::V).size(), Q, kv, v, w);
-        Vec a[kMaxOrder], b[kMaxOrder];
+        Vec a[kMaxSplineOrder], b[kMaxSplineOrder];
         for (int j = 0; j <= Q; ++j) {
             a[j] = colA[j];
             b[j] = colB[j];
@@ -268,7 +270,7 @@ template <bool Rational> Homogeneous<Rational> deBoor(const BSplineSurface& s, d
     const auto& vk = s.knots(ParamDir::V);
     v = std::clamp(v, vk[q], vk[nv]);
     const int kv = findSpan(vk, q, nv, v);
-    Vec colA[kMaxOrder], colB[kMaxOrder];
+    Vec colA[kMaxSplineOrder], colB[kMaxSplineOrder];
     double a, du, b, dv;
     (p <= kMaxUnrolledDegree ? rows[p - 1] : &RuntimeRowStage<Rational>::run)(s, u, q, kv, colA,
                                                                               colB, a, du);

@@ -369,6 +369,8 @@ size_t PatchPieces::memoryBytes() const {
     };
     size_t n = pieces.capacity() * sizeof(PatchPiece) + points.capacity() * sizeof(glm::dvec3) +
                weights.capacity() * sizeof(double);
+    if (arena) // what the arena holds, the unused end of its last chunk included
+        return n + arena->reservedBytes();
     for (const PatchPiece& p : pieces)
         n += Walk::below(p);
     return n;

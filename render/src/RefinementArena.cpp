@@ -15,14 +15,32 @@ constexpr size_t kLargestChunk = 4 << 20;
 constexpr size_t kAlignment = 64;
 } // namespace
 
+// Under AddressSanitizer every block comes from the heap, so an overrun of a quarter's net is
+// still caught (mapped chunks have no red zones).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kBlocksFromHeap = true;
+#else
+constexpr bool kBlocksFromHeap = false;
+#endif
+
 RefinementArena::~RefinementArena() {
-    for (const Chunk& c : m_chunks)
-        munmap(c.memory, c.bytes);
+    for (const Chunk& c : m_chunks) {
+        if (kBlocksFromHeap)
+            ::operator delete(c.memory, std::align_val_t{kAlignment});
+        else
+            munmap(c.memory, c.bytes);
+    }
 }
 
 void* RefinementArena::allocate(size_t bytes) {
     bytes = (bytes + kAlignment - 1) / kAlignment * kAlignment;
     const std::lock_guard lock(m_mutex);
+    if (kBlocksFromHeap) {
+        void* block = ::operator new(bytes, std::align_val_t{kAlignment});
+        m_chunks.push_back({block, bytes});
+        m_reserved += bytes;
+        return block;
+    }
     if (bytes > m_left) {
         const size_t last = m_chunks.empty() ? kFirstChunk / 2 : m_chunks.back().bytes;
         const size_t size = std::max(std::min(2 * last, kLargestChunk), bytes);
