@@ -474,6 +474,19 @@ std::optional<Hit> RenderScene::intersect(const core::Ray& ray, double tMin, dou
 
 namespace {
 
+// A packet's eight rays (lanes past `count` repeat the first, so every lane holds a real ray)
+// with their planes in both layouts.
+struct PacketPlanes {
+    core::Ray rays[8];
+    PlaneRay planes[8];
+    alignas(64) detail::PacketRays soa;
+    PacketPlanes(const core::Ray* in, int count) {
+        for (int k = 0; k < 8; ++k)
+            rays[k] = in[k < count ? k : 0];
+        detail::makePacketRays(rays, planes, soa);
+    }
+};
+
 // Lane k of an Embree packet from a double ray (as fillRay does for single rays).
 void fillLane(RTCRay8& packet, int k, const core::Ray& ray, double tMin, double tMax) {
     RTCRay single;
@@ -505,17 +518,12 @@ void RenderScene::intersectPacket(const core::Ray* rays, int count, double tMin,
     static_assert(kPacketSize == 8, "the packet is Embree's RTCRayHit8");
     alignas(32) int valid[8];
     alignas(32) RTCRayHit8 rh;
-    PlaneRay planes[8];
-    alignas(64) detail::PacketRays soa;
-    core::Ray lanes[8];
-    for (int k = 0; k < 8; ++k)
-        lanes[k] = rays[k < count ? k : 0];
-    detail::makePacketRays(lanes, planes, soa);
+    const PacketPlanes lanes(rays, count);
     double bestT[8];
     detail::LaneResults bests; // a lane's is written with its hit, read only then
     NewtonResult* best = bests.lane;
     for (int k = 0; k < 8; ++k) {
-        const core::Ray& ray = lanes[k];
+        const core::Ray& ray = lanes.rays[k];
         bestT[k] = tMax;
         valid[k] = k < count ? -1 : 0;
         fillLane(rh.ray, k, ray, tMin, tMax);
@@ -523,8 +531,8 @@ void RenderScene::intersectPacket(const core::Ray* rays, int count, double tMin,
         rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
     }
     stats.rays += uint64_t(count);
-    TraceContext ctx(planes, stats, bestT, best, 8);
-    ctx.soa = &soa;
+    TraceContext ctx(lanes.planes, stats, bestT, best, 8);
+    ctx.soa = &lanes.soa;
     rtcIntersect8(valid, m_embree->scene, &ctx.embree, &rh);
     for (int k = 0; k < count; ++k)
         hits[k] = rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID
@@ -543,12 +551,7 @@ void RenderScene::occludedPacket(const core::Ray* rays, const double* tMin, cons
     }
     alignas(32) int valid[8];
     alignas(32) RTCRay8 packet;
-    PlaneRay planes[8];
-    alignas(64) detail::PacketRays soa;
-    core::Ray lanes[8];
-    for (int k = 0; k < 8; ++k)
-        lanes[k] = rays[k < count ? k : 0];
-    detail::makePacketRays(lanes, planes, soa);
+    const PacketPlanes lanes(rays, count);
     double bestT[8];
     detail::LaneResults best; // unused by shadow rays
     for (int k = 0; k < 8; ++k) {
@@ -558,8 +561,8 @@ void RenderScene::occludedPacket(const core::Ray* rays, const double* tMin, cons
         fillLane(packet, k, rays[from], tMin[from], tMax[from]);
     }
     stats.rays += uint64_t(count);
-    TraceContext ctx(planes, stats, bestT, best.lane, 8);
-    ctx.soa = &soa;
+    TraceContext ctx(lanes.planes, stats, bestT, best.lane, 8);
+    ctx.soa = &lanes.soa;
     rtcOccluded8(valid, m_embree->scene, &ctx.embree, &packet);
     for (int k = 0; k < count; ++k)
         occluded[k] = packet.tfar[k] < 0;
