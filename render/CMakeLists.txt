@@ -11,6 +11,7 @@ patchwork_add_library(render
     src/AnalysisComparison.cpp
     src/FrameSplit.cpp
     src/NewtonIntersector.cpp
+    src/PacketKernels.cpp
     src/PacketNewton.cpp
     src/PatchPieces.cpp
     src/RefinementArena.cpp
@@ -23,3 +24,7 @@ patchwork_add_library(render
     src/TileSchedule.cpp
   PUBLIC patchwork_core patchwork_io Qt6::Core
   PRIVATE embree hwy::hwy)
+# Highway's per-target re-inclusion (foreach_target.h) wants a file of its own, also in CI's
+# unity builds.
+set_source_files_properties(src/BezierBatch.cpp src/PacketKernels.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
