@@ -167,21 +167,31 @@ glm::dvec2 startingPoint(const PatchPiece& piece, const PlaneRay& ray) {
     const double t = (0.5 * (piece.slabLo + piece.slabHi) - glm::dot(piece.slabAxis, ray.origin)) /
                      along;
     const glm::dvec3 x = ray.origin + t * ray.direction;
+    const StartFrame f = startFrame(piece);
+    if (f.degenerate)
+        return kCentre;
+    const glm::dvec3 r = x - f.centre;
+    const double p = glm::dot(f.e1, r), q = glm::dot(f.e2, r);
+    const double s = 0.5 + (f.c * p - f.b * q) / f.det, w = 0.5 + (f.a * q - f.b * p) / f.det;
+    return {std::clamp(s, 0.02, 0.98), std::clamp(w, 0.02, 0.98)};
+}
+
+StartFrame startFrame(const PatchPiece& piece) {
     const int nu = piece.net.du + 1, nv = piece.net.dv + 1;
     const glm::dvec3& c00 = piece.net.points[0];
     const glm::dvec3& c10 = piece.net.points[nu - 1];
     const glm::dvec3& c01 = piece.net.points[nu * (nv - 1)];
     const glm::dvec3& c11 = piece.net.points[nu * nv - 1];
-    const glm::dvec3 e1 = 0.5 * ((c10 - c00) + (c11 - c01));
-    const glm::dvec3 e2 = 0.5 * ((c01 - c00) + (c11 - c10));
-    const glm::dvec3 r = x - 0.25 * (c00 + c10 + c01 + c11);
-    const double a = glm::dot(e1, e1), b = glm::dot(e1, e2), c = glm::dot(e2, e2);
-    const double det = a * c - b * b;
-    if (!(det > 1e-12 * a * c))
-        return kCentre;
-    const double p = glm::dot(e1, r), q = glm::dot(e2, r);
-    const double s = 0.5 + (c * p - b * q) / det, w = 0.5 + (a * q - b * p) / det;
-    return {std::clamp(s, 0.02, 0.98), std::clamp(w, 0.02, 0.98)};
+    StartFrame f;
+    f.e1 = 0.5 * ((c10 - c00) + (c11 - c01));
+    f.e2 = 0.5 * ((c01 - c00) + (c11 - c10));
+    f.centre = 0.25 * (c00 + c10 + c01 + c11);
+    f.a = glm::dot(f.e1, f.e1);
+    f.b = glm::dot(f.e1, f.e2);
+    f.c = glm::dot(f.e2, f.e2);
+    f.det = f.a * f.c - f.b * f.b;
+    f.degenerate = !(f.det > 1e-12 * f.a * f.c);
+    return f;
 }
 
 } // namespace detail
@@ -227,7 +237,8 @@ NewtonResult newtonOnNet(const PatchPiece& piece, const ProjectedNet& projected,
     };
     if (!iterate(evaluate, NewtonBox::local(), settings, s, t, result))
         return result;
-    finishOnNet(piece, ray, tMin, tMax, settings, result.u, result.v, result);
+    const double rootS = result.u, rootT = result.v; // iterate's root, in (s, t)
+    finishOnNet(piece, ray, tMin, tMax, settings, rootS, rootT, result);
     return result;
 }
 

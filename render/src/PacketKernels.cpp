@@ -195,17 +195,7 @@ void Hull(const LaneNet& net, int count, double tolerance, LaneTests& out) {
 // startingPoint for every lane, operation for operation (std::clamp's order included).
 void Starts(const PatchPiece& piece, const LaneRays& rays, LaneTests& out) {
     const D d;
-    const int nu = piece.net.du + 1, nv = piece.net.dv + 1;
-    const glm::dvec3& c00 = piece.net.points[0];
-    const glm::dvec3& c10 = piece.net.points[nu - 1];
-    const glm::dvec3& c01 = piece.net.points[nu * (nv - 1)];
-    const glm::dvec3& c11 = piece.net.points[nu * nv - 1];
-    const glm::dvec3 e1 = 0.5 * ((c10 - c00) + (c11 - c01));
-    const glm::dvec3 e2 = 0.5 * ((c01 - c00) + (c11 - c10));
-    const glm::dvec3 centre = 0.25 * (c00 + c10 + c01 + c11);
-    const double a = glm::dot(e1, e1), b = glm::dot(e1, e2), c = glm::dot(e2, e2);
-    const double det = a * c - b * b;
-    const bool degenerate = !(det > 1e-12 * a * c);
+    const auto [e1, e2, centre, a, b, c, det, degenerate] = startFrame(piece);
     const V half = hn::Set(d, 0.5);
     const V ax = hn::Set(d, piece.slabAxis.x), ay = hn::Set(d, piece.slabAxis.y),
             az = hn::Set(d, piece.slabAxis.z);

@@ -8,10 +8,25 @@ namespace render::detail {
 
 namespace {
 
-// intersectPieceOnPacket, with the box/slab test left out when the caller made it.
+// intersectPieceOnPacket for lanes that all meet the piece's box and slab.
 void searchPiece(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
-                 const PatchPiece& piece, PacketLanes lanes, const NewtonSettings& settings,
-                 LaneResults& results, bool boxTested);
+                 const PatchPiece& piece, const PacketLanes& lanes, const NewtonSettings& settings,
+                 NewtonResult* out);
+
+// missesBoxOrSlab for the active lanes: those that miss are no longer active (missed[l] set).
+// False when no lane is left.
+bool keepMeetingBoxOrSlab(const PatchPiece& piece, PacketLanes& lanes, double tolerance,
+                          bool* missed) {
+    LaneTests tests;
+    boxOrSlabOnLanes(piece, lanes.soa->rays, lanes.tMin, lanes.tMax, tolerance, tests);
+    bool any = false;
+    for (int l = 0; l < kPacketLanes; ++l) {
+        missed[l] = lanes.active[l] && tests.culled[l] != 0;
+        lanes.active[l] = lanes.active[l] && !missed[l];
+        any |= lanes.active[l];
+    }
+    return any;
+}
 
 // The first run of every active lane, then the hull test where intersectPiece makes it
 // (culled[l] says which lanes it culled).
@@ -35,7 +50,7 @@ void firstStageOnPacket(const PatchPiece& piece, const PacketLanes& lanes,
         newton.t[l] = tests.t[l];
     }
     newtonOnLanes(piece, net, settings, newton);
-    bool hullTest = false;
+    bool tested[kPacketLanes] = {}, hullTest = false;
     for (int l = 0; l < kPacketLanes; ++l) {
         tests.culled[l] = 1.0; // the hull kernel skips these lanes
         if (!lanes.active[l])
@@ -56,14 +71,11 @@ void firstStageOnPacket(const PatchPiece& piece, const PacketLanes& lanes,
         }
         if (needsHullTest(piece, lanes.rays[l], settings, r)) {
             tests.culled[l] = 0.0;
-            hullTest = true;
+            tested[l] = hullTest = true;
         }
     }
     if (!hullTest)
         return;
-    bool tested[kPacketLanes];
-    for (int l = 0; l < kPacketLanes; ++l)
-        tested[l] = tests.culled[l] == 0.0;
     hullOnLanes(net, piece.hullSize, settings.tolerance, tests);
     for (int l = 0; l < kPacketLanes; ++l)
         if (tested[l] && tests.culled[l] != 0) {
@@ -94,21 +106,14 @@ void quartersOnPacket(const core::BSplineSurface& surface, core::EvaluatorKind e
         if (!any)
             break;
         // Most lanes here passed through the parent's hull beside the surface and miss every
-        // quarter's box or slab: those quarters are passed over without the full search (a
-        // culled result would change nothing below).
-        LaneTests tests;
-        boxOrSlabOnLanes(quarters[q], sub.soa->rays, sub.tMin, sub.tMax,
-                                        settings.tolerance, tests);
+        // quarter's box or slab: a quarter no lane meets is passed over without the search
+        // (a culled result changes nothing below).
         PacketLanes meeting = sub;
-        bool anyMeets = false;
-        for (int l = 0; l < kPacketLanes; ++l) {
-            meeting.active[l] = sub.active[l] && tests.culled[l] == 0;
-            anyMeets |= meeting.active[l];
-        }
-        if (!anyMeets)
+        bool missed[kPacketLanes];
+        if (!keepMeetingBoxOrSlab(quarters[q], meeting, settings.tolerance, missed))
             continue;
         LaneResults found;
-        searchPiece(surface, evaluator, quarters[q], meeting, settings, found, true);
+        searchPiece(surface, evaluator, quarters[q], meeting, settings, found.lane);
         for (int l = 0; l < kPacketLanes; ++l) {
             if (!meeting.active[l])
                 continue;
@@ -130,20 +135,9 @@ void quartersOnPacket(const core::BSplineSurface& surface, core::EvaluatorKind e
 }
 
 void searchPiece(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
-                 const PatchPiece& piece, PacketLanes lanes, const NewtonSettings& settings,
-                 LaneResults& results, bool boxTested) {
-    NewtonResult* out = results.lane; // lanes constructed as their answer is known
-    int active = 0;
-    if (piece.hullSize > 0 && !boxTested) {
-        LaneTests tests;
-        boxOrSlabOnLanes(piece, lanes.soa->rays, lanes.tMin, lanes.tMax,
-                                        settings.tolerance, tests);
-        for (int l = 0; l < kPacketLanes; ++l)
-            if (lanes.active[l] && tests.culled[l] != 0) {
-                new (&out[l]) NewtonResult(kCulledResult);
-                lanes.active[l] = false;
-            }
-    }
+                 const PatchPiece& piece, const PacketLanes& lanes, const NewtonSettings& settings,
+                 NewtonResult* out) {
+    int active = 0; // out's lanes are constructed as their answer is known
     for (int l = 0; l < kPacketLanes; ++l)
         active += lanes.active[l];
     const bool packet =
@@ -177,8 +171,8 @@ void searchPiece(const core::BSplineSurface& surface, core::EvaluatorKind evalua
     for (int l = 0; l < kPacketLanes; ++l)
         if (pending[l]) {
             const ProjectedNet projected(piece.hullSize, net.x + l, net.y + l, kPacketLanes);
-            out[l] = searchAfter(surface, evaluator, piece, projected, lanes.rays[l],
-                                 lanes.tMin[l], lanes.tMax[l], settings, out[l]);
+            out[l] = searchAfter(surface, evaluator, piece, projected, lanes.rays[l], lanes.tMin[l],
+                                 lanes.tMax[l], settings, out[l]);
         }
 }
 
@@ -187,7 +181,14 @@ void searchPiece(const core::BSplineSurface& surface, core::EvaluatorKind evalua
 void intersectPieceOnPacket(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
                             const PatchPiece& piece, PacketLanes lanes,
                             const NewtonSettings& settings, LaneResults& results) {
-    searchPiece(surface, evaluator, piece, lanes, settings, results, false);
+    if (piece.hullSize > 0) { // as intersectPiece tests it
+        bool missed[kPacketLanes];
+        keepMeetingBoxOrSlab(piece, lanes, settings.tolerance, missed);
+        for (int l = 0; l < kPacketLanes; ++l)
+            if (missed[l])
+                new (&results.lane[l]) NewtonResult(kCulledResult);
+    }
+    searchPiece(surface, evaluator, piece, lanes, settings, results.lane);
 }
 
 } // namespace render::detail

@@ -24,22 +24,8 @@ struct PieceQuarters {
     glm::dvec3* points = nullptr;
     double* weights = nullptr;
     int64_t bytes = 0;
-    bool inArena = false;
     ~PieceQuarters() { g_refinementBytes.fetch_sub(bytes, std::memory_order_relaxed); }
 };
-
-namespace {
-
-constexpr std::align_val_t kQuartersAlignment{64};
-
-void destroy(PieceQuarters* q) {
-    const bool inArena = q->inArena;
-    q->~PieceQuarters();
-    if (!inArena)
-        ::operator delete(q, kQuartersAlignment);
-}
-
-} // namespace
 
 namespace {
 
@@ -265,7 +251,7 @@ PatchPiece::PatchPiece(PatchPiece&& o) noexcept
 
 PatchPiece::~PatchPiece() {
     if (PieceQuarters* q = m_quarters.load())
-        destroy(q);
+        q->~PieceQuarters(); // its memory is the arena's
 }
 
 PatchPieces::PatchPieces() = default;
@@ -301,7 +287,7 @@ bool PatchPiece::singleRootFor(const glm::dvec3& d) const {
 const PatchPiece* PatchPiece::quarters() const {
     if (PieceQuarters* made = m_quarters.load(std::memory_order_acquire))
         return made->piece;
-    if (refinementLevels <= 0 || !hasNet())
+    if (refinementLevels <= 0 || !hasNet() || !arena)
         return nullptr;
     const int n = net.count();
     const int64_t bytes = int64_t(sizeof(PieceQuarters)) +
@@ -315,10 +301,8 @@ const PatchPiece* PatchPiece::quarters() const {
     const size_t pointBytes = 4 * size_t(n) * sizeof(glm::dvec3);
     const size_t blockBytes =
         sizeof(PieceQuarters) + pointBytes + (net.weights ? 4 * size_t(n) * sizeof(double) : 0);
-    void* block =
-        arena ? arena->allocate(blockBytes) : ::operator new(blockBytes, kQuartersAlignment);
+    void* block = arena->allocate(blockBytes);
     PieceQuarters* made = new (block) PieceQuarters();
-    made->inArena = arena != nullptr;
     made->bytes = bytes;
     char* const tail = static_cast<char*>(block) + sizeof(PieceQuarters);
     made->points = reinterpret_cast<glm::dvec3*>(tail);
@@ -350,30 +334,14 @@ const PatchPiece* PatchPiece::quarters() const {
     PieceQuarters* expected = nullptr;
     if (m_quarters.compare_exchange_strong(expected, made, std::memory_order_acq_rel))
         return made->piece;
-    destroy(made); // (its arena bytes stay unused until the patch goes)
+    made->~PieceQuarters(); // (its arena bytes stay unused until the patch goes)
     return expected->piece;
 }
 
 size_t PatchPieces::memoryBytes() const {
-    struct Walk {
-        static size_t below(const PatchPiece& p) {
-            if (!p.quartersMade())
-                return 0;
-            const PatchPiece* q = p.quarters();
-            size_t n = sizeof(PieceQuarters) + size_t(4 * p.net.count()) *
-                                                   (sizeof(glm::dvec3) + (p.net.weights ? 8 : 0));
-            for (int k = 0; k < 4; ++k)
-                n += below(q[k]);
-            return n;
-        }
-    };
-    size_t n = pieces.capacity() * sizeof(PatchPiece) + points.capacity() * sizeof(glm::dvec3) +
-               weights.capacity() * sizeof(double);
-    if (arena) // what the arena holds, the unused end of its last chunk included
-        return n + arena->reservedBytes();
-    for (const PatchPiece& p : pieces)
-        n += Walk::below(p);
-    return n;
+    // Quarters live in the arena only: what it maps, the unused end of its last chunk included.
+    return pieces.capacity() * sizeof(PatchPiece) + points.capacity() * sizeof(glm::dvec3) +
+           weights.capacity() * sizeof(double) + (arena ? arena->reservedBytes() : 0);
 }
 
 bool isFlat(const core::BezierNetView& net, double threshold) {

@@ -107,6 +107,17 @@ bool missesBoxOrSlab(const PatchPiece& piece, const PlaneRay& ray, double tMin, 
 // so does the surface piece.
 bool missesHull(int count, const glm::dvec2* projected, double tolerance);
 
+// The parallelogram of a net's corners that startingPoint maps through (the corners are on
+// the surface): its centre, half-diagonals e1 (along s) and e2 (along t), their Gram matrix
+// (a b; b c) and its determinant; degenerate when the corners span no parallelogram. The
+// piece must have a net.
+struct StartFrame {
+    glm::dvec3 e1, e2, centre;
+    double a, b, c, det;
+    bool degenerate;
+};
+StartFrame startFrame(const PatchPiece& piece);
+
 // Where Newton starts on the piece, in its local [0, 1]^2: where the ray meets the slab's
 // middle plane, mapped through the parallelogram of the net's corners (the corners are on the
 // surface). The centre when the ray runs along the plane or the corners are degenerate.

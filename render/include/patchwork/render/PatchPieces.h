@@ -32,7 +32,7 @@ struct PatchPiece {
     const glm::dvec3* hull = nullptr;
     int hullSize = 0;
     int refinementLevels = 0; // how many levels of quarters may still be made below
-    RefinementArena* arena = nullptr; // where they are made: the patch's (null: the heap)
+    RefinementArena* arena = nullptr; // where they are made: the patch's (null: none are)
     // A slab holding the net: slabLo <= slabAxis . P <= slabHi for every control point (the
     // normal cone's axis, or the corners' diagonals' normal; quarters keep their box's):
     // much thinner than the box for a flat piece, so rays through the box that miss the piece
@@ -54,7 +54,8 @@ struct PatchPiece {
     bool singleRootFor(const glm::dvec3& d) const;
     bool hasNet() const { return net.points != nullptr; }
     // The four quarters (u fastest), made on first use by any thread and kept; null when
-    // refinementLevels is 0, the piece has no net or kRefinementCacheBytes is spent.
+    // refinementLevels is 0, the piece has no net or no arena (it was not made by
+    // subdividePatch), or kRefinementCacheBytes is spent.
     const PatchPiece* quarters() const;
     bool quartersMade() const { return m_quarters.load(std::memory_order_acquire) != nullptr; }
 
