@@ -14,6 +14,7 @@ patchwork_add_library(render
     src/PacketKernels.cpp
     src/PacketNewton.cpp
     src/PatchPieces.cpp
+    src/RootCount.cpp
     src/RefinementArena.cpp
     src/ReferenceIntersector.cpp
     src/ProgressiveRenderer.cpp
@@ -22,9 +23,10 @@ patchwork_add_library(render
     src/Shading.cpp
     src/TileRenderer.cpp
     src/TileSchedule.cpp
+    src/WindingKernel.cpp
   PUBLIC patchwork_core patchwork_io Qt6::Core
   PRIVATE embree hwy::hwy)
 # Highway's per-target re-inclusion (foreach_target.h) wants a file of its own, also in CI's
 # unity builds.
-set_source_files_properties(src/BezierBatch.cpp src/PacketKernels.cpp
+set_source_files_properties(src/BezierBatch.cpp src/PacketKernels.cpp src/WindingKernel.cpp
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -348,7 +348,7 @@ NewtonResult intersectPiece(const core::BSplineSurface& surface, core::Evaluator
     const NewtonResult first =
         newtonOnPiece(surface, evaluator, piece, projected, ray, tMin, tMax, settings, start);
     if (!hullFirst && needsHullTest(piece, ray, settings, first) &&
-        missesHull(piece.hullSize, projected.points, settings.tolerance))
+        missesAfterFirstRun(piece, projected, ray, settings.tolerance))
         return culledAfter(first);
     return searchAfter(surface, evaluator, piece, projected, ray, tMin, tMax, settings, first);
 }

@@ -38,6 +38,10 @@ struct LaneTests {
     alignas(64) double culled[kPacketLanes];
     alignas(64) double s[kPacketLanes], t[kPacketLanes];
 };
+// Per-lane root counts from the boundary's winding (rootCountByWinding; -1: no count).
+struct LaneRoots {
+    alignas(64) double roots[kPacketLanes];
+};
 struct LanePlanes {
     alignas(64) double n1x[kPacketLanes], n1y[kPacketLanes], n1z[kPacketLanes], d1[kPacketLanes];
     alignas(64) double n2x[kPacketLanes], n2y[kPacketLanes], n2z[kPacketLanes], d2[kPacketLanes];
@@ -53,8 +57,7 @@ struct PacketRays {
 void makePacketRays(const core::Ray* rays, PlaneRay* planes, PacketRays& soa);
 
 // The net's points seen along every lane's ray: (f1, f2) per point and lane.
-void projectNetOnLanes(const LanePlanes& planes, const glm::dvec3* points, int count,
-                       LaneNet& net);
+void projectNetOnLanes(const LanePlanes& planes, const glm::dvec3* points, int count, LaneNet& net);
 // missesBoxOrSlab per lane: culled[l] = 1 when lane l's part in (tMin, tMax) misses.
 void boxOrSlabOnLanes(const PatchPiece& piece, const LaneRays& rays, const double* tMin,
                       const double* tMax, double tolerance, LaneTests& out);
@@ -62,6 +65,9 @@ void boxOrSlabOnLanes(const PatchPiece& piece, const LaneRays& rays, const doubl
 void hullOnLanes(const LaneNet& net, int count, double tolerance, LaneTests& out);
 // startingPoint per lane, into s and t.
 void startsOnLanes(const PatchPiece& piece, const LaneRays& rays, LaneTests& out);
+// rootCountByWinding per lane for a polynomial net of nu x nv points (WindingKernel.cpp).
+void windingOnLanes(const LaneNet& net, int nu, int nv, const PatchPiece::NormalCone& cone,
+                    const LaneRays& rays, double tolerance, LaneRoots& out);
 // The first Newton run of every running lane (LaneNewton says which), in lockstep.
 void newtonOnLanes(const PatchPiece& piece, const LaneNet& net, const NewtonSettings& settings,
                    LaneNewton& io);

@@ -28,6 +28,29 @@ bool keepMeetingBoxOrSlab(const PatchPiece& piece, PacketLanes& lanes, double to
     return any;
 }
 
+// rootCountByWinding for the lanes in `counted` (-1 for the others): the kernel for a
+// polynomial net, the scalar count for a rational one.
+void rootCountsOnPacket(const PatchPiece& piece, const PacketLanes& lanes, const bool* counted,
+                        const LaneNet& net, double tolerance, int* roots) {
+    for (int l = 0; l < kPacketLanes; ++l)
+        roots[l] = -1;
+    if (!piece.hasNet() || piece.hull != piece.net.points)
+        return;
+    if (piece.net.weights) {
+        for (int l = 0; l < kPacketLanes; ++l)
+            if (counted[l])
+                roots[l] = rootCountByWinding(piece, net.x + l, net.y + l, kPacketLanes,
+                                              lanes.rays[l].direction, tolerance);
+        return;
+    }
+    LaneRoots found;
+    windingOnLanes(net, piece.net.du + 1, piece.net.dv + 1, piece.normalCone(), lanes.soa->rays,
+                   tolerance, found);
+    for (int l = 0; l < kPacketLanes; ++l)
+        if (counted[l])
+            roots[l] = int(found.roots[l]);
+}
+
 // The first run of every active lane, then the hull test where intersectPiece makes it
 // (culled[l] says which lanes it culled).
 void firstStageOnPacket(const PatchPiece& piece, const PacketLanes& lanes,
@@ -76,9 +99,22 @@ void firstStageOnPacket(const PatchPiece& piece, const PacketLanes& lanes,
     }
     if (!hullTest)
         return;
-    hullOnLanes(net, piece.hullSize, settings.tolerance, tests);
+    // missesAfterFirstRun for the lanes tested: the boundary's count, and the hull test for
+    // the lanes it cannot count.
+    int roots[kPacketLanes];
+    rootCountsOnPacket(piece, lanes, tested, net, settings.tolerance, roots);
+    hullTest = false;
+    for (int l = 0; l < kPacketLanes; ++l) {
+        tests.culled[l] = 1.0;
+        if (tested[l] && roots[l] < 0) {
+            tests.culled[l] = 0.0;
+            hullTest = true;
+        }
+    }
+    if (hullTest)
+        hullOnLanes(net, piece.hullSize, settings.tolerance, tests);
     for (int l = 0; l < kPacketLanes; ++l)
-        if (tested[l] && tests.culled[l] != 0) {
+        if (tested[l] && (roots[l] == 0 || (roots[l] < 0 && tests.culled[l] != 0))) {
             culled[l] = true;
             first[l] = culledAfter(first[l]);
         }

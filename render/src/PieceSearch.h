@@ -107,6 +107,13 @@ bool missesBoxOrSlab(const PatchPiece& piece, const PlaneRay& ray, double tMin, 
 // so does the surface piece.
 bool missesHull(int count, const glm::dvec2* projected, double tolerance);
 
+// How many roots the piece holds along the ray, counted by the winding of its boundary about
+// the ray (RootCount.cpp): exact when the normal cone keeps the ray off every tangent plane of
+// the piece. -1 when that cannot be told: no net, a cone too wide, or the boundary within
+// `tolerance` of the ray. x[k * stride], y[k * stride]: control point k seen along the ray.
+int rootCountByWinding(const PatchPiece& piece, const double* x, const double* y, int stride,
+                       const glm::dvec3& direction, double tolerance);
+
 // The parallelogram of a net's corners that startingPoint maps through (the corners are on
 // the surface): its centre, half-diagonals e1 (along s) and e2 (along t), their Gram matrix
 // (a b; b c) and its determinant; degenerate when the corners span no parallelogram. The
@@ -137,7 +144,17 @@ inline bool needsHullTest(const PatchPiece& piece, const PlaneRay& ray,
                           const NewtonSettings& settings, const NewtonResult& first) {
     return piece.hullSize > 0 && !first.converged && !settles(piece, ray, settings, first);
 }
-// The hull missed after the first run: culled, the run's evaluations counted.
+// For a first run that needs the hull test: the ray misses the piece. Where the normal cone
+// holds, the boundary's winding proves it (also for rays through the hull beside the
+// surface, which the hull test lets through); elsewhere, or where the boundary passes too near
+// the ray, the hull test decides.
+inline bool missesAfterFirstRun(const PatchPiece& piece, const ProjectedNet& projected,
+                                const PlaneRay& ray, double tolerance) {
+    const int roots = rootCountByWinding(piece, &projected.points[0].x, &projected.points[0].y, 2,
+                                         ray.direction, tolerance);
+    return roots == 0 || (roots < 0 && missesHull(piece.hullSize, projected.points, tolerance));
+}
+// The piece missed after the first run: culled, the run's evaluations counted.
 inline NewtonResult culledAfter(const NewtonResult& first) {
     NewtonResult r = kCulledResult;
     r.iterations = first.iterations;

@@ -184,3 +184,51 @@ TEST(RenderScene, ReusesGeometryOfUnchangedPatchesOnly) {
         EXPECT_NE(third.patchGeometry()[0], second.patchGeometry()[0]);
     }
 }
+
+// A ray can pass through a piece's convex hull beside the surface: the hull test lets it
+// through, and before the boundary's winding it took the quarters (or subdivision) to prove
+// the miss. A flat bicubic patch whose u-edges bow out by 3 c t (1 - t) (the middle rows of
+// the net shift by c) covers exactly c 3t(1-t) <= x <= 1 + c 3t(1-t), y = t; its net's hull
+// reaches x = 0 and x = 1 + c. Every ray is answered as that region says, and the misses
+// inside the hull are culled by the first stage.
+TEST(Newton, ProvesMissesBesideTheSurfaceInsideItsHull) {
+    constexpr double c = 0.4;
+    core::BSplineSurface bowed;
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i)
+            bowed.setPoint(i, j, {i / 3.0 + (j == 1 || j == 2 ? c : 0.0), j / 3.0, 0.0});
+    const PatchPieces wholePatch = wholePatchPiece(bowed);
+    const PatchPiece& whole = wholePatch.pieces[0];
+    ASSERT_TRUE(whole.hasNet());
+    int beside = 0, hits = 0;
+    for (int a = 0; a <= 60; ++a)
+        for (int b = 0; b <= 20; ++b) {
+            const double x = -0.1 + 1.6 * a / 60, y = 0.025 + 0.95 * b / 20;
+            const double s = x - 3 * c * y * (1 - y); // the point's u on the plane
+            if (std::abs(s) < 1e-6 || std::abs(s - 1) < 1e-6)
+                continue; // on the edge: either answer is right
+            const bool inside = s > 0 && s < 1;
+            // Within about 0.005 of an edge its control points' hull, split three times, may
+            // still hold the ray: there the search decides, and only the answer is checked.
+            const bool nearEdge = std::abs(s) < 0.01 || std::abs(s - 1) < 0.01;
+            const bool inHull = x > 0 && x < 1 + c;
+            for (const glm::dvec3 d :
+                 {glm::dvec3(0, 0, -1), glm::normalize(glm::dvec3(0.1, -0.2, -1))}) {
+                const glm::dvec3 origin = glm::dvec3(x, y, 0) - 2.0 * d; // meets z = 0 at (x, y)
+                const NewtonResult r = intersectPiece(bowed, core::EvaluatorKind::DeBoor, whole,
+                                                      PlaneRay(core::Ray{origin, d}), 0, 10, {});
+                ASSERT_EQ(r.hit, inside) << x << ", " << y;
+                if (inside) {
+                    ++hits;
+                    EXPECT_NEAR(r.t, 2.0, 1e-9);
+                    EXPECT_NEAR(r.u, s, 1e-9);
+                    EXPECT_NEAR(r.v, y, 1e-9);
+                } else if (inHull && !nearEdge) {
+                    ++beside;
+                    EXPECT_TRUE(r.culled) << "the miss at " << x << ", " << y << " was searched";
+                }
+            }
+        }
+    EXPECT_GT(beside, 100);
+    EXPECT_GT(hits, 1000);
+}
