@@ -279,6 +279,16 @@ PatchPiece::NormalCone PatchPiece::normalCone() const {
     return cone;
 }
 
+bool PatchPiece::leavesForGood(const glm::dvec3& d, const glm::dvec3& side, double u,
+                               double v) const {
+    if (!(u >= u0 && u <= u1 && v >= v0 && v <= v1))
+        return false; // H is not on the piece (a hit within the margin beside it)
+    const NormalCone cone = normalCone();
+    const double alongD = glm::dot(d, cone.axis), alongSide = glm::dot(side, cone.axis);
+    return std::abs(alongD) > cone.sine && std::abs(alongSide) > cone.sine &&
+           (alongD > 0) == (alongSide > 0);
+}
+
 bool PatchPiece::singleRootFor(const glm::dvec3& d) const {
     const NormalCone cone = normalCone();
     return std::abs(glm::dot(d, cone.axis)) > cone.sine;

@@ -56,6 +56,7 @@ struct TraceContext {
     RTCIntersectContext embree; // must stay the first member
     const PlaneRay* rays;
     const detail::PacketRays* soa = nullptr; // packets only
+    const SurfaceExit* exits = nullptr;      // per lane, or null: rays from no surface
     RayStats* stats;
     double* bestT;
     NewtonResult* best;
@@ -137,6 +138,16 @@ void countNewton(const NewtonResult& r, RayStats& stats) {
 }
 
 // The lanes of a packet query meeting one piece, searched together.
+// The ray leaves this piece's surface and cannot meet it again: nothing to search.
+bool leavesPiece(const GeometryRecord& g, unsigned primID, const TraceContext& ctx,
+                 unsigned lane) {
+    if (!ctx.exits)
+        return false;
+    const SurfaceExit& e = ctx.exits[lane];
+    return e.patchIndex == g.patchIndex && e.pieceIndex == int(primID) &&
+           g.pieces->pieces[primID].leavesForGood(ctx.rays[lane].direction, e.side, e.u, e.v);
+}
+
 void packetOn(const GeometryRecord& g, unsigned primID, TraceContext& ctx, const int* valid,
               RTCRayN* ray, unsigned n, bool anyHit, detail::LaneResults& out) {
     detail::PacketLanes lanes;
@@ -144,6 +155,10 @@ void packetOn(const GeometryRecord& g, unsigned primID, TraceContext& ctx, const
     lanes.soa = ctx.soa;
     for (unsigned i = 0; i < n; ++i) {
         lanes.active[i] = valid[i] != 0;
+        if (lanes.active[i] && leavesPiece(g, primID, ctx, i)) {
+            lanes.active[i] = false;
+            new (&out.lane[i]) NewtonResult(detail::kCulledResult);
+        }
         lanes.tMin[i] = RTCRayN_tnear(ray, n, i);
         const double tfar = RTCRayN_tfar(ray, n, i);
         lanes.tMax[i] = anyHit ? tfar : std::min(ctx.bestT[i], tfar);
@@ -207,10 +222,12 @@ void pieceOccluded(const RTCOccludedFunctionNArguments* args) {
         const unsigned lane = ctx.lane(i, args->N);
         float& tfar = RTCRayN_tfar(args->ray, args->N, i);
         const bool hit = packet ? results.lane[i].hit
-                                : newtonOn(*g, args->primID, ctx.rays[lane], *ctx.stats,
-                                           RTCRayN_tnear(args->ray, args->N, i), tfar,
-                                           /*anyHit=*/true)
-                                      .hit;
+                         : leavesPiece(*g, args->primID, ctx, lane)
+                             ? false
+                             : newtonOn(*g, args->primID, ctx.rays[lane], *ctx.stats,
+                                        RTCRayN_tnear(args->ray, args->N, i), tfar,
+                                        /*anyHit=*/true)
+                                   .hit;
         if (hit)
             tfar = -std::numeric_limits<float>::infinity();
     }
@@ -542,13 +559,16 @@ void RenderScene::intersectPacket(const core::Ray* rays, int count, double tMin,
 }
 
 void RenderScene::occludedPacket(const core::Ray* rays, const double* tMin, const double* tMax,
-                                 int count, bool* occluded, RayStats& stats) const {
+                                 int count, bool* occluded, RayStats& stats,
+                                 const SurfaceExit* exits) const {
     assert(count >= 0 && count <= kPacketSize);
     if (m_reference || count == 1) {
         for (int k = 0; k < count; ++k)
-            occluded[k] = this->occluded(rays[k], tMin[k], tMax[k], stats);
+            occluded[k] =
+                this->occluded(rays[k], tMin[k], tMax[k], stats, exits ? exits + k : nullptr);
         return;
     }
+    SurfaceExit laneExits[8];
     alignas(32) int valid[8];
     alignas(32) RTCRay8 packet;
     const PacketPlanes lanes(rays, count);
@@ -559,10 +579,13 @@ void RenderScene::occludedPacket(const core::Ray* rays, const double* tMin, cons
         bestT[k] = tMax[from];
         valid[k] = k < count ? -1 : 0;
         fillLane(packet, k, rays[from], tMin[from], tMax[from]);
+        if (exits)
+            laneExits[k] = exits[from];
     }
     stats.rays += uint64_t(count);
     TraceContext ctx(lanes.planes, stats, bestT, best.lane, 8);
     ctx.soa = &lanes.soa;
+    ctx.exits = exits ? laneExits : nullptr;
     rtcOccluded8(valid, m_embree->scene, &ctx.embree, &packet);
     for (int k = 0; k < count; ++k)
         occluded[k] = packet.tfar[k] < 0;
@@ -582,6 +605,7 @@ std::optional<Hit> RenderScene::hitFrom(const core::Ray& ray, unsigned geomID, u
         hit.u = r.u;
         hit.v = r.v;
         hit.position = r.point.position;
+        hit.pieceIndex = int(primID);
         hit.normal = core::unitNormal(g.evaluator, *g.surface, r.u, r.v, r.point);
         hit.geometricNormal = hit.normal;
         return hit;
@@ -658,7 +682,8 @@ std::optional<Hit> RenderScene::referenceHit(const core::Ray& ray, double tMin, 
     return hit;
 }
 
-bool RenderScene::occluded(const core::Ray& ray, double tMin, double tMax, RayStats& stats) const {
+bool RenderScene::occluded(const core::Ray& ray, double tMin, double tMax, RayStats& stats,
+                           const SurfaceExit* exit) const {
     if (m_reference) {
         ++stats.rays;
         return m_reference->nearest(ray, tMin, tMax).has_value();
@@ -667,6 +692,7 @@ bool RenderScene::occluded(const core::Ray& ray, double tMin, double tMax, RaySt
     double bestT = tMax;
     NewtonResult best;
     TraceContext ctx(&planes, stats, &bestT, &best, 1);
+    ctx.exits = exit;
     ++stats.rays;
     RTCRay r;
     fillRay(r, ray, tMin, tMax);

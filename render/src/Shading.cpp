@@ -63,6 +63,7 @@ LightSample lightSample(const ShadingContext& c, const core::Ray& ray, const Hit
     sample.shadowRay = {secondaryOrigin(c.scene, hit, f.ng), toLight};
     sample.tMin = eps;
     sample.tMax = distance - eps;
+    sample.exit = {hit.patchIndex, hit.pieceIndex, hit.u, hit.v, f.ng};
     return sample;
 }
 
@@ -85,7 +86,7 @@ glm::dvec3 shade(const ShadingContext& c, const core::Ray& ray, const std::optio
             continue;
         if (c.shadows && (lightVisible ? !lightVisible[i]
                                        : c.scene.occluded(sample.shadowRay, sample.tMin,
-                                                          sample.tMax, stats)))
+                                                          sample.tMax, stats, &sample.exit)))
             continue;
         const glm::dvec3 halfway = glm::normalize(sample.toLight + toEye);
         const double specular = std::pow(std::max(0.0, glm::dot(n, halfway)), m.phongExponent);

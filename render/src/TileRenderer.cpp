@@ -38,6 +38,7 @@ void traceShadowPackets(const ShadingContext& ctx, const core::Ray* rays,
     for (size_t i = 0; i < lights; ++i) {
         core::Ray shadow[RenderScene::kPacketSize];
         double tMin[RenderScene::kPacketSize], tMax[RenderScene::kPacketSize];
+        SurfaceExit exits[RenderScene::kPacketSize];
         int lane[RenderScene::kPacketSize];
         int n = 0;
         for (int k = 0; k < count; ++k) {
@@ -49,10 +50,11 @@ void traceShadowPackets(const ShadingContext& ctx, const core::Ray* rays,
             shadow[n] = sample.shadowRay;
             tMin[n] = sample.tMin;
             tMax[n] = sample.tMax;
+            exits[n] = sample.exit;
             lane[n++] = k;
         }
         bool occluded[RenderScene::kPacketSize];
-        ctx.scene.occludedPacket(shadow, tMin, tMax, n, occluded, stats);
+        ctx.scene.occludedPacket(shadow, tMin, tMax, n, occluded, stats, exits);
         for (int j = 0; j < n; ++j)
             visible[size_t(lane[j]) * lights + i] = occluded[j] ? 0 : 1;
     }

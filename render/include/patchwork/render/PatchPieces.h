@@ -52,6 +52,12 @@ struct PatchPiece {
     NormalCone normalCone() const;
     void setNormalCone(const NormalCone& cone);
     bool singleRootFor(const glm::dvec3& d) const;
+    // A ray from H + delta * side (delta > 0), H the piece's point at (u, v), in direction d
+    // (both unit) meets the piece at no t > 0 when the normal cone keeps d and side on one
+    // side of every tangent plane: any second point Q of the piece has Q - H in a plane whose
+    // normal N lies in the cone, and N . (delta side + t d) = 0 gives t < 0. So a secondary
+    // ray need not search the piece it leaves.
+    bool leavesForGood(const glm::dvec3& d, const glm::dvec3& side, double u, double v) const;
     bool hasNet() const { return net.points != nullptr; }
     // The four quarters (u fastest), made on first use by any thread and kept; null when
     // refinementLevels is 0, the piece has no net or no arena (it was not made by

@@ -29,11 +29,22 @@ struct RayStats {
     RayStats& operator+=(const RayStats& o);
 };
 
+// Where a secondary ray leaves a patch: the hit it starts from and the side of the surface its
+// origin was moved to (unit). The ray need not search that hit's piece when the piece's normal
+// cone proves it cannot meet the piece again (PatchPiece::leavesForGood).
+struct SurfaceExit {
+    int patchIndex = -1; // -1: not from a patch hit of the direct method
+    int pieceIndex = -1;
+    double u = 0, v = 0;
+    glm::dvec3 side{0.0};
+};
+
 struct Hit {
     double t;
     int patchIndex; // index of the T block, -1 for plain meshes
     int meshIndex;  // -1 for patches
     double u, v;    // patch parameters (patches only)
+    int pieceIndex = -1; // direct method: the box (patch piece) whose search found the hit
     glm::dvec3 position;
     glm::dvec3 normal;          // unit shading normal (not yet turned towards the ray)
     glm::dvec3 geometricNormal; // unit, for offsetting secondary rays
@@ -74,15 +85,19 @@ public:
 
     std::optional<Hit> intersect(const core::Ray& ray, double tMin, double tMax,
                                  RayStats& stats) const;
-    bool occluded(const core::Ray& ray, double tMin, double tMax, RayStats& stats) const;
+    // `exit` (may be null): where the ray leaves a patch, so the search can pass over its piece.
+    bool occluded(const core::Ray& ray, double tMin, double tMax, RayStats& stats,
+                  const SurfaceExit* exit = nullptr) const;
     // Up to kPacketSize coherent rays (a block of primary rays) at once: Embree traverses them
     // as a packet. The same hits as intersect() per ray.
     static constexpr int kPacketSize = 8;
     void intersectPacket(const core::Ray* rays, int count, double tMin, double tMax,
                          std::optional<Hit>* hits, RayStats& stats) const;
-    // The same for shadow rays, each over its own (tMin[k], tMax[k]).
+    // The same for shadow rays, each over its own (tMin[k], tMax[k]); exits (may be null) as
+    // for occluded().
     void occludedPacket(const core::Ray* rays, const double* tMin, const double* tMax, int count,
-                        bool* occluded, RayStats& stats) const;
+                        bool* occluded, RayStats& stats,
+                        const SurfaceExit* exits = nullptr) const;
 
     const core::Scene& scene() const { return *m_scene; }
     const GeometrySettings& settings() const { return m_settings; }

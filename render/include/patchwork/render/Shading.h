@@ -31,6 +31,7 @@ struct LightSample {
     double lambert = 0;
     core::Ray shadowRay;
     double tMin = 0, tMax = 0;
+    SurfaceExit exit; // where the shadow ray leaves the surface
 };
 LightSample lightSample(const ShadingContext& context, const core::Ray& ray, const Hit& hit,
                         const core::PointLight& light);
