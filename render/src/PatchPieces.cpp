@@ -211,18 +211,29 @@ struct Rect {
     double u0, u1, v0, v1;
 };
 
-// Leaves of the flatness subdivision, their nets appended to out (pointers set at the end).
+// Leaves of the flatness subdivision, their nets appended to out (pointers set at the end);
+// `path` holds the regions above, which a split adds to.
 void subdivide(const OwnedNet& net, const Rect& r, int depth, const SubdivisionSettings& settings,
-               PatchPieces& out, std::vector<size_t>& offsets) {
+               PatchPieces& out, std::vector<size_t>& offsets, std::vector<int32_t>& path) {
     if (depth < settings.maxDepth && (depth == 0 || !isFlat(net.view(), settings.flatness))) {
+        path.push_back(int32_t(out.regions.size()));
+        out.regions.push_back({r.u0, r.u1, r.v0, r.v1,
+                               normalConeOf(net.du + 1, net.dv + 1, net.points.data(),
+                                            net.weights.empty() ? nullptr : net.weights.data())});
         const double um = 0.5 * (r.u0 + r.u1), vm = 0.5 * (r.v0 + r.v1);
         const Rect parts[4] = {
             {r.u0, um, r.v0, vm}, {um, r.u1, r.v0, vm}, {r.u0, um, vm, r.v1}, {um, r.u1, vm, r.v1}};
         const std::array<OwnedNet, 4> quarters = quarterNets(net.view());
         for (int q = 0; q < 4; ++q)
-            subdivide(quarters[q], parts[q], depth + 1, settings, out, offsets);
+            subdivide(quarters[q], parts[q], depth + 1, settings, out, offsets, path);
+        path.pop_back();
         return;
     }
+    std::array<int32_t, PatchPieces::kAncestry> ancestry;
+    ancestry.fill(-1);
+    for (size_t k = 0; k < path.size() && k < ancestry.size(); ++k)
+        ancestry[k] = path[k];
+    out.ancestry.push_back(ancestry);
     PatchPiece piece;
     piece.u0 = r.u0;
     piece.u1 = r.u1;
@@ -279,14 +290,38 @@ PatchPiece::NormalCone PatchPiece::normalCone() const {
     return cone;
 }
 
-bool PatchPiece::leavesForGood(const glm::dvec3& d, const glm::dvec3& side, double u,
-                               double v) const {
+namespace {
+// PatchPiece::leavesForGood for a piece with this domain and cone.
+bool leavesForGood(double u0, double u1, double v0, double v1, const PatchPiece::NormalCone& cone,
+                   const glm::dvec3& d, const glm::dvec3& side, double u, double v) {
     if (!(u >= u0 && u <= u1 && v >= v0 && v <= v1))
         return false; // H is not on the piece (a hit within the margin beside it)
-    const NormalCone cone = normalCone();
     const double alongD = glm::dot(d, cone.axis), alongSide = glm::dot(side, cone.axis);
     return std::abs(alongD) > cone.sine && std::abs(alongSide) > cone.sine &&
            (alongD > 0) == (alongSide > 0);
+}
+} // namespace
+
+bool PatchPiece::leavesForGood(const glm::dvec3& d, const glm::dvec3& side, double u,
+                               double v) const {
+    return render::leavesForGood(u0, u1, v0, v1, normalCone(), d, side, u, v);
+}
+
+bool PatchPieces::cannotMeet(int from, int to, const glm::dvec3& d, const glm::dvec3& side,
+                             double u, double v) const {
+    if (from == to)
+        return pieces[size_t(from)].leavesForGood(d, side, u, v);
+    if (size_t(std::max(from, to)) >= ancestry.size())
+        return false; // no regions recorded (a whole patch as one piece)
+    const auto& a = ancestry[size_t(from)];
+    const auto& b = ancestry[size_t(to)];
+    int shared = 0;
+    while (shared < kAncestry && a[shared] >= 0 && a[shared] == b[shared])
+        ++shared;
+    if (shared == 0)
+        return false; // different spans
+    const Region& r = regions[size_t(a[shared - 1])];
+    return render::leavesForGood(r.u0, r.u1, r.v0, r.v1, r.cone, d, side, u, v);
 }
 
 bool PatchPiece::singleRootFor(const glm::dvec3& d) const {
@@ -351,7 +386,8 @@ const PatchPiece* PatchPiece::quarters() const {
 size_t PatchPieces::memoryBytes() const {
     // Quarters live in the arena only: what it maps, the unused end of its last chunk included.
     return pieces.capacity() * sizeof(PatchPiece) + points.capacity() * sizeof(glm::dvec3) +
-           weights.capacity() * sizeof(double) + (arena ? arena->reservedBytes() : 0);
+           weights.capacity() * sizeof(double) + regions.capacity() * sizeof(Region) +
+           ancestry.capacity() * sizeof(ancestry[0]) + (arena ? arena->reservedBytes() : 0);
 }
 
 bool isFlat(const core::BezierNetView& net, double threshold) {
@@ -368,9 +404,11 @@ PatchPieces subdividePatch(const core::BSplineSurface& surface,
     // The pieces of a one-span patch start at depth 0 and are split at least once; the spans
     // of a larger patch are already a first split.
     const int startDepth = spans.size() == 1 ? 0 : 1;
+    std::vector<int32_t> path;
     for (const core::BezierPatch& span : spans) {
         const OwnedNet net{span.du, span.dv, span.points, span.weights};
-        subdivide(net, {span.u0, span.u1, span.v0, span.v1}, startDepth, settings, out, offsets);
+        subdivide(net, {span.u0, span.u1, span.v0, span.v1}, startDepth, settings, out, offsets,
+                  path);
     }
     const bool rational = !out.weights.empty();
     out.arena = std::make_unique<RefinementArena>(); // maps nothing until quarters are made

@@ -138,14 +138,16 @@ void countNewton(const NewtonResult& r, RayStats& stats) {
 }
 
 // The lanes of a packet query meeting one piece, searched together.
-// The ray leaves this piece's surface and cannot meet it again: nothing to search.
+// The ray leaves the surface of this piece, or of one it shares a region with, and cannot meet
+// it again: nothing to search.
 bool leavesPiece(const GeometryRecord& g, unsigned primID, const TraceContext& ctx,
                  unsigned lane) {
     if (!ctx.exits)
         return false;
     const SurfaceExit& e = ctx.exits[lane];
-    return e.patchIndex == g.patchIndex && e.pieceIndex == int(primID) &&
-           g.pieces->pieces[primID].leavesForGood(ctx.rays[lane].direction, e.side, e.u, e.v);
+    return e.patchIndex == g.patchIndex && e.pieceIndex >= 0 &&
+           g.pieces->cannotMeet(e.pieceIndex, int(primID), ctx.rays[lane].direction, e.side, e.u,
+                                e.v);
 }
 
 void packetOn(const GeometryRecord& g, unsigned primID, TraceContext& ctx, const int* valid,

@@ -87,6 +87,63 @@ TEST_P(Packets, GiveEverySingleRaysHit) {
     EXPECT_GE(double(identical), 0.99 * double(hits)) << "most hits come through the same piece";
 }
 
+// A shadow ray leaving a hit may pass over the pieces its exit says it cannot meet again
+// (PatchPiece::leavesForGood, PatchPieces::cannotMeet): the answer must be the full search's,
+// for single rays and packets, from lights high above, beside and grazing the scene.
+TEST_P(Packets, ShadowRaysPassOverOnlyPiecesTheyCannotMeet) {
+    const auto scene = loadScene(GetParam());
+    const RenderScene rs(scene, GeometrySettings{});
+    const int W = 96, H = 72;
+    const core::Camera camera = scene->effectiveCamera(double(W) / H);
+    const glm::dvec3 centre = scene->bounds().center();
+    const double size = rs.sceneSize();
+    RayStats searched, passedOver;
+    size_t shadows = 0;
+    for (const glm::dvec3 offset : {glm::dvec3(0.3, -0.2, 1.0), glm::dvec3(1.0, 0.4, 0.1),
+                                    glm::dvec3(-0.7, 0.7, 0.02)}) {
+        const glm::dvec3 light = centre + offset * size;
+        for (int by = 0; by < H; by += 2)
+            for (int bx = 0; bx < W; bx += 4) {
+                core::Ray rays[8];
+                double tMin[8], tMax[8];
+                SurfaceExit exits[8];
+                int n = 0;
+                for (int k = 0; k < 8; ++k) {
+                    const core::Ray primary = camera.ray(bx + k % 4 + 0.5, by + k / 4 + 0.5, W, H);
+                    RayStats ignored;
+                    const auto hit = rs.intersect(primary, 0, INFINITY, ignored);
+                    if (!hit)
+                        continue;
+                    const glm::dvec3 toLight = light - hit->position;
+                    const double distance = glm::length(toLight);
+                    const glm::dvec3 side =
+                        glm::dot(hit->geometricNormal, toLight) > 0 ? hit->geometricNormal
+                                                                     : -hit->geometricNormal;
+                    rays[n] = {hit->position + 1e-6 * size * side, toLight / distance};
+                    tMin[n] = 1e-7 * size;
+                    tMax[n] = distance;
+                    exits[n++] = {hit->patchIndex, hit->pieceIndex, hit->u, hit->v, side};
+                }
+                bool full[8], passing[8];
+                rs.occludedPacket(rays, tMin, tMax, n, full, searched);
+                rs.occludedPacket(rays, tMin, tMax, n, passing, passedOver, exits);
+                for (int k = 0; k < n; ++k) {
+                    ASSERT_EQ(full[k], passing[k]) << GetParam() << ": a packet's shadow ray";
+                    RayStats single;
+                    ASSERT_EQ(full[k], rs.occluded(rays[k], tMin[k], tMax[k], single, exits + k))
+                        << GetParam() << ": a single shadow ray";
+                    ++shadows;
+                }
+            }
+    }
+    EXPECT_GT(shadows, 1000u);
+    EXPECT_LE(passedOver.newtonCalls, searched.newtonCalls);
+    const std::string name = GetParam();
+    if (name == "two-patches.s3d" || name == "32-patches.s3d")
+        EXPECT_LT(5 * passedOver.newtonCalls, 4 * searched.newtonCalls)
+            << "gently curved pieces: many shadow rays leave their region for good";
+}
+
 INSTANTIATE_TEST_SUITE_P(Scenes, Packets,
                          ::testing::Values("two-patches.s3d", "32-patches.s3d", "bezier-vase.s3d",
                                            "rational-sphere.s3d", "rational-torus.s3d",

@@ -10,7 +10,9 @@
 #include "patchwork/core/BezierPatch.h"
 #include "patchwork/core/Bounds.h"
 
+#include <array>
 #include <atomic>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -83,7 +85,21 @@ struct PatchPieces {
     std::vector<PatchPiece> pieces;
     std::vector<glm::dvec3> points; // all leaf nets, back to back
     std::vector<double> weights;    // the same layout; empty: polynomial
+    // The pieces the boxes were split from (a Bezier span, its quarters, ...): their domains
+    // and normal cones. ancestry[k] lists box k's, the span first (-1 past the last).
+    struct Region {
+        double u0, u1, v0, v1;
+        PatchPiece::NormalCone cone;
+    };
+    static constexpr int kAncestry = 8;
+    std::vector<Region> regions;
+    std::vector<std::array<int32_t, kAncestry>> ancestry;
     size_t size() const { return pieces.size(); }
+    // Whether a ray leaving box `from`'s surface at (u, v), as PatchPiece::leavesForGood says,
+    // cannot meet box `to`: the two lie in one region (`from` itself, or the deepest piece
+    // both were split from) that the ray cannot meet again.
+    bool cannotMeet(int from, int to, const glm::dvec3& d, const glm::dvec3& side, double u,
+                    double v) const;
     // Bytes held, quarters made so far included.
     size_t memoryBytes() const;
     PatchPieces();
