@@ -140,8 +140,16 @@ bool missesBoxOrSlab(const PatchPiece& piece, const PlaneRay& ray, double tMin, 
                   piece.bounds.hi[c] + tolerance))
             return true;
     const double along = glm::dot(piece.slabAxis, ray.direction);
-    return !clip(glm::dot(piece.slabAxis, ray.origin), along, 1.0 / along,
-                 piece.slabLo - tolerance, piece.slabHi + tolerance);
+    if (!clip(glm::dot(piece.slabAxis, ray.origin), along, 1.0 / along,
+              piece.slabLo - tolerance, piece.slabHi + tolerance))
+        return true;
+    for (int a = 0; a < 2; ++a) {
+        const double across = glm::dot(piece.sideAxis[a], ray.direction);
+        if (!clip(glm::dot(piece.sideAxis[a], ray.origin), across, 1.0 / across,
+                  piece.sideLo[a] - tolerance, piece.sideHi[a] + tolerance))
+            return true;
+    }
+    return false;
 }
 
 // True when the convex hull of the control net, seen along the ray, leaves the ray out: then

@@ -140,6 +140,14 @@ void BoxOrSlab(const PatchPiece& piece, const LaneRays& rays, const double* tMin
         const V along = hn::Add(hn::Add(hn::Mul(ax, dx), hn::Mul(ay, dy)), hn::Mul(az, dz));
         const V at = hn::Add(hn::Add(hn::Mul(ax, ox), hn::Mul(ay, oy)), hn::Mul(az, oz));
         clip(at, along, hn::Div(one, along), piece.slabLo - tolerance, piece.slabHi + tolerance);
+        for (int a = 0; a < 2; ++a) {
+            const V sx = hn::Set(d, piece.sideAxis[a].x), sy = hn::Set(d, piece.sideAxis[a].y),
+                    sz = hn::Set(d, piece.sideAxis[a].z);
+            const V across = hn::Add(hn::Add(hn::Mul(sx, dx), hn::Mul(sy, dy)), hn::Mul(sz, dz));
+            const V from = hn::Add(hn::Add(hn::Mul(sx, ox), hn::Mul(sy, oy)), hn::Mul(sz, oz));
+            clip(from, across, hn::Div(one, across), piece.sideLo[a] - tolerance,
+                 piece.sideHi[a] + tolerance);
+        }
         const auto culled = hn::Or(outside, hn::Not(hn::Le(lo, hi)));
         hn::Store(hn::IfThenElseZero(culled, one), d, out.culled + l);
     }

@@ -139,9 +139,10 @@ TEST_P(Packets, ShadowRaysPassOverOnlyPiecesTheyCannotMeet) {
     EXPECT_GT(shadows, 1000u);
     EXPECT_LE(passedOver.newtonCalls, searched.newtonCalls);
     const std::string name = GetParam();
-    if (name == "two-patches.s3d" || name == "32-patches.s3d")
+    if (name == "two-patches.s3d" || name == "32-patches.s3d") {
         EXPECT_LT(5 * passedOver.newtonCalls, 4 * searched.newtonCalls)
             << "gently curved pieces: many shadow rays leave their region for good";
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Packets,

@@ -41,6 +41,11 @@ struct PatchPiece {
     // are dropped at two dot products.
     glm::dvec3 slabAxis{0.0};
     double slabLo = 0, slabHi = 0;
+    // Two more slabs across it (along the net's s direction and the third axis): with the
+    // first they make a box aligned with the piece, which a rotated piece fills far better
+    // than its axis-aligned box.
+    glm::dvec3 sideAxis[2]{glm::dvec3(0.0), glm::dvec3(0.0)};
+    double sideLo[2]{0, 0}, sideHi[2]{0, 0};
 
     // A cone holding every normal the piece can have (from its tangent generators): a ray
     // whose direction d has |d . axis| > sine is nowhere tangent to the piece, so it meets
