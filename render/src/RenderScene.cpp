@@ -52,6 +52,19 @@ struct GeometryRecord {
 
 // Embree hands our callbacks this context; the double-precision rays and the best patch hits
 // live beside Embree's single-precision rays, one entry per lane (one for single rays).
+// A packet's eight rays (lanes past `count` repeat the first, so every lane holds a real ray)
+// and, once made, their planes in both layouts.
+struct PacketPlanes {
+    core::Ray rays[8];
+    PlaneRay planes[8];
+    alignas(64) detail::PacketRays soa;
+    PacketPlanes(const core::Ray* in, int count) {
+        for (int k = 0; k < 8; ++k)
+            rays[k] = in[k < count ? k : 0];
+    }
+    void make() { detail::makePacketRays(rays, planes, soa); }
+};
+
 struct TraceContext {
     RTCIntersectContext embree; // must stay the first member
     const PlaneRay* rays;
@@ -61,6 +74,15 @@ struct TraceContext {
     double* bestT;
     NewtonResult* best;
     unsigned width; // lanes: 1, or the packet's size
+    // A packet's planes are made on its first callback: most packets of a frame (background,
+    // triangles only) never reach a patch piece.
+    PacketPlanes* unmade = nullptr;
+    void makePlanes() {
+        if (unmade) {
+            unmade->make();
+            unmade = nullptr;
+        }
+    }
 
     TraceContext(const PlaneRay* planes, RayStats& rayStats, double* bestTs, NewtonResult* bests,
                  unsigned lanes)
@@ -179,6 +201,7 @@ void packetOn(const GeometryRecord& g, unsigned primID, TraceContext& ctx, const
 void pieceIntersect(const RTCIntersectFunctionNArguments* args) {
     const auto* g = static_cast<const GeometryRecord*>(args->geometryUserPtr);
     auto& ctx = *reinterpret_cast<TraceContext*>(args->context);
+    ctx.makePlanes();
     RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
     RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
     detail::LaneResults results;
@@ -214,6 +237,7 @@ void pieceIntersect(const RTCIntersectFunctionNArguments* args) {
 void pieceOccluded(const RTCOccludedFunctionNArguments* args) {
     const auto* g = static_cast<const GeometryRecord*>(args->geometryUserPtr);
     auto& ctx = *reinterpret_cast<TraceContext*>(args->context);
+    ctx.makePlanes();
     detail::LaneResults results;
     const bool packet = args->N == unsigned(detail::kPacketLanes) && ctx.soa;
     if (packet)
@@ -493,19 +517,6 @@ std::optional<Hit> RenderScene::intersect(const core::Ray& ray, double tMin, dou
 
 namespace {
 
-// A packet's eight rays (lanes past `count` repeat the first, so every lane holds a real ray)
-// with their planes in both layouts.
-struct PacketPlanes {
-    core::Ray rays[8];
-    PlaneRay planes[8];
-    alignas(64) detail::PacketRays soa;
-    PacketPlanes(const core::Ray* in, int count) {
-        for (int k = 0; k < 8; ++k)
-            rays[k] = in[k < count ? k : 0];
-        detail::makePacketRays(rays, planes, soa);
-    }
-};
-
 // Lane k of an Embree packet from a double ray (as fillRay does for single rays).
 void fillLane(RTCRay8& packet, int k, const core::Ray& ray, double tMin, double tMax) {
     RTCRay single;
@@ -537,7 +548,7 @@ void RenderScene::intersectPacket(const core::Ray* rays, int count, double tMin,
     static_assert(kPacketSize == 8, "the packet is Embree's RTCRayHit8");
     alignas(32) int valid[8];
     alignas(32) RTCRayHit8 rh;
-    const PacketPlanes lanes(rays, count);
+    PacketPlanes lanes(rays, count);
     double bestT[8];
     detail::LaneResults bests; // a lane's is written with its hit, read only then
     NewtonResult* best = bests.lane;
@@ -552,6 +563,7 @@ void RenderScene::intersectPacket(const core::Ray* rays, int count, double tMin,
     stats.rays += uint64_t(count);
     TraceContext ctx(lanes.planes, stats, bestT, best, 8);
     ctx.soa = &lanes.soa;
+    ctx.unmade = &lanes;
     rtcIntersect8(valid, m_embree->scene, &ctx.embree, &rh);
     for (int k = 0; k < count; ++k)
         hits[k] = rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID
@@ -573,7 +585,7 @@ void RenderScene::occludedPacket(const core::Ray* rays, const double* tMin, cons
     SurfaceExit laneExits[8];
     alignas(32) int valid[8];
     alignas(32) RTCRay8 packet;
-    const PacketPlanes lanes(rays, count);
+    PacketPlanes lanes(rays, count);
     double bestT[8];
     detail::LaneResults best; // unused by shadow rays
     for (int k = 0; k < 8; ++k) {
@@ -587,6 +599,7 @@ void RenderScene::occludedPacket(const core::Ray* rays, const double* tMin, cons
     stats.rays += uint64_t(count);
     TraceContext ctx(lanes.planes, stats, bestT, best.lane, 8);
     ctx.soa = &lanes.soa;
+    ctx.unmade = &lanes;
     ctx.exits = exits ? laneExits : nullptr;
     rtcOccluded8(valid, m_embree->scene, &ctx.embree, &packet);
     for (int k = 0; k < count; ++k)
