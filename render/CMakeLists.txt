@@ -18,6 +18,7 @@ patchwork_add_library(render
     src/RefinementArena.cpp
     src/ReferenceIntersector.cpp
     src/ProgressiveRenderer.cpp
+    src/EmbreeCallbacks.cpp
     src/RenderScene.cpp
     src/RenderSettings.cpp
     src/Shading.cpp
