@@ -16,6 +16,7 @@ patchwork_add_library(core
     src/Lighting.cpp
     src/NurbsCurve.cpp
     src/S3dLexer.cpp
+    src/S3dFreeformBlocks.cpp
     src/S3dReader.cpp
     src/S3dWriter.cpp
     src/Scene.cpp
