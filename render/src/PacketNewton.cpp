@@ -34,7 +34,7 @@ void rootCountsOnPacket(const PatchPiece& piece, const PacketLanes& lanes, const
                         const LaneNet& net, double tolerance, int* roots) {
     for (int l = 0; l < kPacketLanes; ++l)
         roots[l] = -1;
-    if (!piece.hasNet() || piece.hull != piece.net.points)
+    if (!countsByWinding(piece))
         return;
     if (piece.net.weights) {
         for (int l = 0; l < kPacketLanes; ++l)

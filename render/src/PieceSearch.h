@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
+#include <array>
 #include <vector>
 
 namespace render::detail {
@@ -113,6 +114,20 @@ bool missesHull(int count, const glm::dvec2* projected, double tolerance);
 // `tolerance` of the ray. x[k * stride], y[k * stride]: control point k seen along the ray.
 int rootCountByWinding(const PatchPiece& piece, const double* x, const double* y, int stride,
                        const glm::dvec3& direction, double tolerance);
+// What the count needs, shared by the scalar count and its SIMD kernel: the hull is the
+// piece's own Bezier net; the boundary once round, (0, 0) -> (1, 0) -> (1, 1) -> (0, 1), as
+// four edges (control point `first`, then every `step`-th, `count` of them); an edge still
+// within the tolerance of the ray after this many halvings gives no count.
+inline bool countsByWinding(const PatchPiece& piece) {
+    return piece.hasNet() && piece.hull == piece.net.points;
+}
+struct BoundaryEdge {
+    int first, step, count;
+};
+inline std::array<BoundaryEdge, 4> boundaryEdges(int nu, int nv) {
+    return {{{0, 1, nu}, {nu - 1, nu, nv}, {nu * nv - 1, -1, nu}, {nu * (nv - 1), -nu, nv}}};
+}
+inline constexpr int kMaxEdgeSplits = 3;
 
 // The parallelogram of a net's corners that startingPoint maps through (the corners are on
 // the surface): its centre, half-diagonals e1 (along s) and e2 (along t), their Gram matrix

@@ -18,8 +18,6 @@ namespace render::detail {
 
 namespace {
 
-constexpr int kMaxEdgeSplits = 3; // an edge this near the ray after 8 parts: no count
-
 // One boundary curve seen along the ray, in homogeneous form (x w, y w, w).
 struct EdgeCurve {
     int count = 0;
@@ -97,27 +95,23 @@ bool addEdge(const EdgeCurve& c, double margin, int splits, int& winding) {
 
 int rootCountByWinding(const PatchPiece& piece, const double* x, const double* y, int stride,
                        const glm::dvec3& direction, double tolerance) {
-    if (!piece.hasNet() || piece.hull != piece.net.points || !piece.singleRootFor(direction))
+    if (!countsByWinding(piece) || !piece.singleRootFor(direction))
         return -1;
-    const int nu = piece.net.du + 1, nv = piece.net.dv + 1;
     const double* weights = piece.net.weights;
     int winding = 0;
-    // The boundary once round: (0, 0) -> (1, 0) -> (1, 1) -> (0, 1) -> (0, 0).
-    auto edge = [&](int first, int step, int count) {
+    for (const BoundaryEdge& e : boundaryEdges(piece.net.du + 1, piece.net.dv + 1)) {
         EdgeCurve c;
-        c.count = count;
-        for (int k = 0; k < count; ++k) {
-            const int index = first + k * step;
+        c.count = e.count;
+        for (int k = 0; k < e.count; ++k) {
+            const int index = e.first + k * e.step;
             const double w = weights ? weights[index] : 1.0;
             c.x[k] = x[index * stride] * w;
             c.y[k] = y[index * stride] * w;
             c.w[k] = w;
         }
-        return addEdge(c, tolerance, 0, winding);
-    };
-    if (!edge(0, 1, nu) || !edge(nu - 1, nu, nv) || !edge(nu * nv - 1, -1, nu) ||
-        !edge(nu * (nv - 1), -nu, nv))
-        return -1;
+        if (!addEdge(c, tolerance, 0, winding))
+            return -1;
+    }
     return std::abs(winding);
 }
 

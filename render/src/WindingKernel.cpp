@@ -19,8 +19,6 @@ using D = hn::ScalableTag<double>;
 using V = hn::Vec<D>;
 using M = hn::Mask<D>;
 
-constexpr int kMaxSplits = 3; // RootCount.cpp's bound
-
 // One boundary curve for every lane of a vector: its control points' (x, y).
 struct EdgeLanes {
     int count;
@@ -66,7 +64,7 @@ void addEdge(const D d, const EdgeLanes& c, M pending, int splits, V margin, V& 
     const M rest = hn::AndNot(clear, pending);
     if (hn::AllFalse(d, rest))
         return;
-    if (splits == kMaxSplits) {
+    if (splits == kMaxEdgeSplits) {
         unclear = hn::Or(unclear, rest);
         return;
     }
@@ -105,21 +103,16 @@ void Winding(const LaneNet& net, int nu, int nv, const PatchPiece::NormalCone& c
         const M coneHolds = hn::Gt(hn::Abs(along), sine);
         V winding = zero;
         M unclear = hn::Lt(zero, zero); // all false
-        auto edge = [&](int first, int step, int count) {
-            EdgeLanes c;
-            c.count = count;
-            for (int k = 0; k < count; ++k) {
-                c.x[k] = hn::Load(d, net.x + (first + k * step) * kPacketLanes + l);
-                c.y[k] = hn::Load(d, net.y + (first + k * step) * kPacketLanes + l);
+        if (!hn::AllFalse(d, coneHolds))
+            for (const BoundaryEdge& e : boundaryEdges(nu, nv)) {
+                EdgeLanes c;
+                c.count = e.count;
+                for (int k = 0; k < e.count; ++k) {
+                    c.x[k] = hn::Load(d, net.x + (e.first + k * e.step) * kPacketLanes + l);
+                    c.y[k] = hn::Load(d, net.y + (e.first + k * e.step) * kPacketLanes + l);
+                }
+                addEdge(d, c, coneHolds, 0, margin, winding, unclear);
             }
-            addEdge(d, c, coneHolds, 0, margin, winding, unclear);
-        };
-        if (!hn::AllFalse(d, coneHolds)) {
-            edge(0, 1, nu);
-            edge(nu - 1, nu, nv);
-            edge(nu * nv - 1, -1, nu);
-            edge(nu * (nv - 1), -nu, nv);
-        }
         const V roots = hn::IfThenElse(unclear, hn::Set(d, -1.0), hn::Abs(winding));
         hn::Store(hn::IfThenElse(coneHolds, roots, hn::Set(d, -1.0)), d, out.roots + l);
     }
