@@ -139,14 +139,10 @@ bool missesBoxOrSlab(const PatchPiece& piece, const PlaneRay& ray, double tMin, 
                   piece.bounds.lo[c] - tolerance,
                   piece.bounds.hi[c] + tolerance))
             return true;
-    const double along = glm::dot(piece.slabAxis, ray.direction);
-    if (!clip(glm::dot(piece.slabAxis, ray.origin), along, 1.0 / along,
-              piece.slabLo - tolerance, piece.slabHi + tolerance))
-        return true;
-    for (int a = 0; a < 2; ++a) {
-        const double across = glm::dot(piece.sideAxis[a], ray.direction);
-        if (!clip(glm::dot(piece.sideAxis[a], ray.origin), across, 1.0 / across,
-                  piece.sideLo[a] - tolerance, piece.sideHi[a] + tolerance))
+    for (const PatchPiece::Slab& slab : piece.slabs) {
+        const double along = glm::dot(slab.axis, ray.direction);
+        if (!clip(glm::dot(slab.axis, ray.origin), along, 1.0 / along, slab.lo - tolerance,
+                  slab.hi + tolerance))
             return true;
     }
     return false;
@@ -169,11 +165,11 @@ glm::dvec2 startingPoint(const PatchPiece& piece, const PlaneRay& ray) {
     constexpr glm::dvec2 kCentre{0.5, 0.5};
     if (!piece.hasNet())
         return kCentre;
-    const double along = glm::dot(piece.slabAxis, ray.direction);
+    const PatchPiece::Slab& slab = piece.slabs[0];
+    const double along = glm::dot(slab.axis, ray.direction);
     if (!(std::abs(along) > 1e-3))
         return kCentre;
-    const double t = (0.5 * (piece.slabLo + piece.slabHi) - glm::dot(piece.slabAxis, ray.origin)) /
-                     along;
+    const double t = (0.5 * (slab.lo + slab.hi) - glm::dot(slab.axis, ray.origin)) / along;
     const glm::dvec3 x = ray.origin + t * ray.direction;
     const StartFrame f = startFrame(piece);
     if (f.degenerate)

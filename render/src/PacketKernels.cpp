@@ -135,18 +135,12 @@ void BoxOrSlab(const PatchPiece& piece, const LaneRays& rays, const double* tMin
              piece.bounds.hi.y + tolerance);
         clip(oz, dz, hn::Load(d, rays.iz + l), piece.bounds.lo.z - tolerance,
              piece.bounds.hi.z + tolerance);
-        const V ax = hn::Set(d, piece.slabAxis.x), ay = hn::Set(d, piece.slabAxis.y),
-                az = hn::Set(d, piece.slabAxis.z);
-        const V along = hn::Add(hn::Add(hn::Mul(ax, dx), hn::Mul(ay, dy)), hn::Mul(az, dz));
-        const V at = hn::Add(hn::Add(hn::Mul(ax, ox), hn::Mul(ay, oy)), hn::Mul(az, oz));
-        clip(at, along, hn::Div(one, along), piece.slabLo - tolerance, piece.slabHi + tolerance);
-        for (int a = 0; a < 2; ++a) {
-            const V sx = hn::Set(d, piece.sideAxis[a].x), sy = hn::Set(d, piece.sideAxis[a].y),
-                    sz = hn::Set(d, piece.sideAxis[a].z);
-            const V across = hn::Add(hn::Add(hn::Mul(sx, dx), hn::Mul(sy, dy)), hn::Mul(sz, dz));
-            const V from = hn::Add(hn::Add(hn::Mul(sx, ox), hn::Mul(sy, oy)), hn::Mul(sz, oz));
-            clip(from, across, hn::Div(one, across), piece.sideLo[a] - tolerance,
-                 piece.sideHi[a] + tolerance);
+        for (const PatchPiece::Slab& slab : piece.slabs) {
+            const V ax = hn::Set(d, slab.axis.x), ay = hn::Set(d, slab.axis.y),
+                    az = hn::Set(d, slab.axis.z);
+            const V along = hn::Add(hn::Add(hn::Mul(ax, dx), hn::Mul(ay, dy)), hn::Mul(az, dz));
+            const V at = hn::Add(hn::Add(hn::Mul(ax, ox), hn::Mul(ay, oy)), hn::Mul(az, oz));
+            clip(at, along, hn::Div(one, along), slab.lo - tolerance, slab.hi + tolerance);
         }
         const auto culled = hn::Or(outside, hn::Not(hn::Le(lo, hi)));
         hn::Store(hn::IfThenElseZero(culled, one), d, out.culled + l);
@@ -205,9 +199,9 @@ void Starts(const PatchPiece& piece, const LaneRays& rays, LaneTests& out) {
     const D d;
     const auto [e1, e2, centre, a, b, c, det, degenerate] = startFrame(piece);
     const V half = hn::Set(d, 0.5);
-    const V ax = hn::Set(d, piece.slabAxis.x), ay = hn::Set(d, piece.slabAxis.y),
-            az = hn::Set(d, piece.slabAxis.z);
-    const V middle = hn::Set(d, 0.5 * (piece.slabLo + piece.slabHi));
+    const PatchPiece::Slab& slab = piece.slabs[0];
+    const V ax = hn::Set(d, slab.axis.x), ay = hn::Set(d, slab.axis.y), az = hn::Set(d, slab.axis.z);
+    const V middle = hn::Set(d, 0.5 * (slab.lo + slab.hi));
     const V lowest = hn::Set(d, 0.02), highest = hn::Set(d, 0.98);
     auto clamp = [&](V v) {
         const V raised = hn::IfThenElse(hn::Lt(v, lowest), lowest, v);

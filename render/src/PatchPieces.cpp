@@ -185,30 +185,24 @@ void describe(PatchPiece& piece, int nu, int nv, const glm::dvec3* points, const
                                         points[nu * (nv - 1)] - points[nu - 1]);
         axis = glm::length(n) > 0 ? glm::normalize(n) : glm::dvec3(0, 0, 1);
     }
-    piece.slabAxis = axis;
-    piece.slabLo = INFINITY;
-    piece.slabHi = -INFINITY;
-    for (int k = 0; k < nu * nv; ++k) {
-        const double d = glm::dot(axis, points[k]);
-        piece.slabLo = std::min(piece.slabLo, d);
-        piece.slabHi = std::max(piece.slabHi, d);
-    }
-    const glm::dvec3 along = (points[nu - 1] - points[0]) + (points[nu * nv - 1] - points[nu * (nv - 1)]);
+    auto slabAlong = [&](const glm::dvec3& a) {
+        PatchPiece::Slab slab{a, INFINITY, -INFINITY};
+        for (int k = 0; k < nu * nv; ++k) {
+            const double d = glm::dot(a, points[k]);
+            slab.lo = std::min(slab.lo, d);
+            slab.hi = std::max(slab.hi, d);
+        }
+        return slab;
+    };
+    piece.slabs[0] = slabAlong(axis);
+    const glm::dvec3 along =
+        (points[nu - 1] - points[0]) + (points[nu * nv - 1] - points[nu * (nv - 1)]);
     glm::dvec3 side = along - glm::dot(along, axis) * axis;
     if (!(glm::length(side) > 0))
-        return; // no s direction: the side slabs stay empty (they cull nothing)
+        return; // no s direction: the slabs along it stay empty (they cull nothing)
     side = glm::normalize(side);
-    piece.sideAxis[0] = side;
-    piece.sideAxis[1] = glm::cross(axis, side);
-    for (int a = 0; a < 2; ++a) {
-        piece.sideLo[a] = INFINITY;
-        piece.sideHi[a] = -INFINITY;
-        for (int k = 0; k < nu * nv; ++k) {
-            const double d = glm::dot(piece.sideAxis[a], points[k]);
-            piece.sideLo[a] = std::min(piece.sideLo[a], d);
-            piece.sideHi[a] = std::max(piece.sideHi[a], d);
-        }
-    }
+    piece.slabs[1] = slabAlong(side);
+    piece.slabs[2] = slabAlong(glm::cross(axis, side));
 }
 
 glm::dvec3 cornerNormal(const core::BezierNetView& net, double s, double t) {
@@ -272,9 +266,7 @@ void subdivide(const OwnedNet& net, const Rect& r, int depth, const SubdivisionS
 PatchPiece::PatchPiece(PatchPiece&& o) noexcept
     : u0(o.u0), u1(o.u1), v0(o.v0), v1(o.v1), bounds(o.bounds), depth(o.depth), net(o.net),
       hull(o.hull), hullSize(o.hullSize), refinementLevels(o.refinementLevels), arena(o.arena),
-      slabAxis(o.slabAxis), slabLo(o.slabLo), slabHi(o.slabHi),
-      sideAxis{o.sideAxis[0], o.sideAxis[1]}, sideLo{o.sideLo[0], o.sideLo[1]},
-      sideHi{o.sideHi[0], o.sideHi[1]},
+      slabs{o.slabs[0], o.slabs[1], o.slabs[2]},
       m_quarters(o.m_quarters.exchange(nullptr)), m_coneState(o.m_coneState.load()),
       m_cone(o.m_cone) {}
 

@@ -35,17 +35,17 @@ struct PatchPiece {
     int hullSize = 0;
     int refinementLevels = 0; // how many levels of quarters may still be made below
     RefinementArena* arena = nullptr; // where they are made: the patch's (null: none are)
-    // A slab holding the net: slabLo <= slabAxis . P <= slabHi for every control point (the
-    // normal cone's axis, or the corners' diagonals' normal; quarters keep their box's):
-    // much thinner than the box for a flat piece, so rays through the box that miss the piece
-    // are dropped at two dot products.
-    glm::dvec3 slabAxis{0.0};
-    double slabLo = 0, slabHi = 0;
-    // Two more slabs across it (along the net's s direction and the third axis): with the
-    // first they make a box aligned with the piece, which a rotated piece fills far better
-    // than its axis-aligned box.
-    glm::dvec3 sideAxis[2]{glm::dvec3(0.0), glm::dvec3(0.0)};
-    double sideLo[2]{0, 0}, sideHi[2]{0, 0};
+    // Slabs holding the net: lo <= axis . P <= hi for every control point. slabs[0] is across
+    // the piece (the normal cone's axis, or the corners' diagonals' normal; quarters keep
+    // their box's): much thinner than the box for a flat piece. slabs[1] and slabs[2] lie
+    // along it (the net's s direction, and the third axis; a zero axis when the net has no
+    // s direction): the three make a box aligned with the piece, which a rotated piece fills
+    // far better than its axis-aligned box.
+    struct Slab {
+        glm::dvec3 axis{0.0};
+        double lo = 0, hi = 0;
+    };
+    Slab slabs[3];
 
     // A cone holding every normal the piece can have (from its tangent generators): a ray
     // whose direction d has |d . axis| > sine is nowhere tangent to the piece, so it meets
