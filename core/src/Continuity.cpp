@@ -63,14 +63,18 @@ struct Edge {
     }
 };
 
-// The parameter on `e` nearest to p: the best of a coarse sampling, then Newton on the
-// squared distance.
-double closest(const Edge& e, const glm::dvec3& p) {
+// The edge's points at t = k / kSamples, k = 0 .. kSamples.
+constexpr int kSamples = 32;
+using EdgeSamples = std::array<glm::dvec3, kSamples + 1>;
+
+// The parameter on `e` nearest to p: the best of its samples, then Newton on the squared
+// distance.
+double closest(const Edge& e, const EdgeSamples& samples, const glm::dvec3& p) {
     double best = 0, bestDistance = 1e300;
-    for (int k = 0; k <= 32; ++k) {
-        const double t = k / 32.0, d = glm::length(e.point(t) - p);
+    for (int k = 0; k <= kSamples; ++k) {
+        const double d = glm::length(samples[size_t(k)] - p);
         if (d < bestDistance)
-            bestDistance = d, best = t;
+            bestDistance = d, best = k / double(kSamples);
     }
     for (int it = 0; it < 20; ++it) {
         const SurfaceDerivatives d = e.at(best);
@@ -106,7 +110,9 @@ double acrossCurvature(const Edge& e, const SurfaceDerivatives& d, const glm::dv
 } // namespace
 
 std::vector<EdgeContinuity> analyzeContinuity(const std::vector<const BSplineSurface*>& surfaces,
-                                              const ContinuityTolerances& tol, int stations) {
+                                              const ContinuityTolerances& tol, int stations,
+                                              const std::atomic<bool>* cancel) {
+    auto cancelled = [cancel] { return cancel && cancel->load(std::memory_order_relaxed); };
     Bounds all;
     for (const auto* s : surfaces)
         for (const auto& p : s->points())
@@ -116,66 +122,95 @@ std::vector<EdgeContinuity> analyzeContinuity(const std::vector<const BSplineSur
     struct Sampled {
         Edge e;
         size_t patch;
-        std::array<glm::dvec3, 9> points;
-        Bounds box;
+        EdgeSamples samples;
+        Bounds box; // of the samples
     };
     std::vector<Sampled> edges;
     for (size_t i = 0; i < surfaces.size(); ++i)
         for (int k = 0; k < 4; ++k) {
+            if (cancelled())
+                return {};
             Sampled s{{surfaces[i], k}, i, {}, {}};
-            for (int j = 0; j < 9; ++j) {
-                s.points[size_t(j)] = s.e.point(j / 8.0);
-                s.box.add(s.points[size_t(j)]);
+            for (int j = 0; j <= kSamples; ++j) {
+                s.samples[size_t(j)] = s.e.point(j / double(kSamples));
+                s.box.add(s.samples[size_t(j)]);
             }
             if (glm::length(s.box.extent()) > tol.match * size)
                 edges.push_back(s);
         }
     const double match = tol.match * size;
+    // Edges coincide when nine points of each along it lie within `match` of the other.
     auto near = [&](const Sampled& from, const Sampled& to) {
-        for (const glm::dvec3& p : from.points)
-            if (glm::length(to.e.point(closest(to.e, p)) - p) > match)
+        for (int j = 0; j <= kSamples; j += kSamples / 8) {
+            const glm::dvec3& p = from.samples[size_t(j)];
+            if (glm::length(to.e.point(closest(to.e, to.samples, p)) - p) > match)
                 return false;
+        }
         return true;
     };
-    std::vector<EdgeContinuity> out;
-    for (size_t x = 0; x < edges.size(); ++x)
-        for (size_t y = x + 1; y < edges.size(); ++y) {
-            const Sampled &A = edges[x], &B = edges[y];
-            const glm::dvec3 slack(match);
-            if (glm::any(glm::greaterThan(A.box.lo - slack, B.box.hi)) ||
-                glm::any(glm::greaterThan(B.box.lo - slack, A.box.hi)) || !near(A, B) || !near(B, A))
+    // The pairs whose boxes (grown by `match`) overlap, by a sweep along x: sorted by the
+    // boxes' low x, an edge meets only those starting before its own box ends. In the order
+    // of the edges (then the results keep it).
+    std::vector<size_t> byLow(edges.size());
+    for (size_t k = 0; k < byLow.size(); ++k)
+        byLow[k] = k;
+    std::sort(byLow.begin(), byLow.end(),
+              [&](size_t a, size_t b) { return edges[a].box.lo.x < edges[b].box.lo.x; });
+    const glm::dvec3 slack(match);
+    std::vector<std::pair<size_t, size_t>> candidates;
+    for (size_t i = 0; i < byLow.size(); ++i) {
+        if (cancelled())
+            return {};
+        for (size_t j = i + 1; j < byLow.size(); ++j) {
+            const Bounds &A = edges[byLow[i]].box, &B = edges[byLow[j]].box;
+            if (B.lo.x - match > A.hi.x)
+                break; // and so does every later one
+            if (glm::any(glm::greaterThan(A.lo - slack, B.hi)) ||
+                glm::any(glm::greaterThan(B.lo - slack, A.hi)))
                 continue;
-            EdgeContinuity c{A.patch, B.patch, A.e.edge, B.e.edge,
-                             glm::dot(A.points[8] - A.points[0], B.points[8] - B.points[0]) < 0};
-            for (int k = 0; k < stations; ++k) {
-                const double t = (k + 0.5) / stations; // away from the corners, where edges meet others
-                const SurfaceDerivatives da = A.e.at(t);
-                const double tb = closest(B.e, da.position);
-                const SurfaceDerivatives db = B.e.at(tb);
-                c.gap = std::max(c.gap, glm::length(da.position - db.position));
-                // The crease: the directions into each patch, across the edge, should be opposite.
-                const glm::dvec3 edge = glm::normalize(A.e.along(da));
-                auto across = [&](const Edge& e, const SurfaceDerivatives& d) {
-                    glm::dvec3 v = e.inward(d);
-                    v -= glm::dot(v, edge) * edge;
-                    return glm::normalize(v);
-                };
-                // atan2, not acos: acos near 1 cannot tell angles below 1e-8 from 0.
-                const glm::dvec3 ia = across(A.e, da), ib = -across(B.e, db);
-                c.angle = std::max(c.angle, std::atan2(glm::length(glm::cross(ia, ib)), glm::dot(ia, ib)));
-                const glm::dvec3 na = glm::normalize(glm::cross(da.du, da.dv));
-                const double ka = acrossCurvature(A.e, da, na), kb = acrossCurvature(B.e, db, na);
-                c.curvatureJump = std::max(c.curvatureJump, std::abs(ka - kb));
-                c.relativeCurvatureJump =
-                    std::max(c.relativeCurvatureJump,
-                             std::abs(ka - kb) / std::max({std::abs(ka), std::abs(kb), 1.0 / size}));
-            }
-            c.continuity = c.gap > tol.position * size ? -1
-                           : c.angle > tol.angle       ? 0
-                           : c.relativeCurvatureJump > tol.curvature ? 1
-                                                             : 2;
-            out.push_back(c);
+            candidates.emplace_back(std::min(byLow[i], byLow[j]), std::max(byLow[i], byLow[j]));
         }
+    }
+    std::sort(candidates.begin(), candidates.end());
+    std::vector<EdgeContinuity> out;
+    for (const auto& [x, y] : candidates) {
+        if (cancelled())
+            return {};
+        const Sampled &A = edges[x], &B = edges[y];
+        if (!near(A, B) || !near(B, A))
+            continue;
+        EdgeContinuity c{A.patch, B.patch, A.e.edge, B.e.edge,
+                         glm::dot(A.samples[kSamples] - A.samples[0],
+                                  B.samples[kSamples] - B.samples[0]) < 0};
+        for (int k = 0; k < stations; ++k) {
+            const double t = (k + 0.5) / stations; // away from the corners, where edges meet others
+            const SurfaceDerivatives da = A.e.at(t);
+            const double tb = closest(B.e, B.samples, da.position);
+            const SurfaceDerivatives db = B.e.at(tb);
+            c.gap = std::max(c.gap, glm::length(da.position - db.position));
+            // The crease: the directions into each patch, across the edge, should be opposite.
+            const glm::dvec3 edge = glm::normalize(A.e.along(da));
+            auto across = [&](const Edge& e, const SurfaceDerivatives& d) {
+                glm::dvec3 v = e.inward(d);
+                v -= glm::dot(v, edge) * edge;
+                return glm::normalize(v);
+            };
+            // atan2, not acos: acos near 1 cannot tell angles below 1e-8 from 0.
+            const glm::dvec3 ia = across(A.e, da), ib = -across(B.e, db);
+            c.angle = std::max(c.angle, std::atan2(glm::length(glm::cross(ia, ib)), glm::dot(ia, ib)));
+            const glm::dvec3 na = glm::normalize(glm::cross(da.du, da.dv));
+            const double ka = acrossCurvature(A.e, da, na), kb = acrossCurvature(B.e, db, na);
+            c.curvatureJump = std::max(c.curvatureJump, std::abs(ka - kb));
+            c.relativeCurvatureJump =
+                std::max(c.relativeCurvatureJump,
+                         std::abs(ka - kb) / std::max({std::abs(ka), std::abs(kb), 1.0 / size}));
+        }
+        c.continuity = c.gap > tol.position * size ? -1
+                       : c.angle > tol.angle       ? 0
+                       : c.relativeCurvatureJump > tol.curvature ? 1
+                                                         : 2;
+        out.push_back(c);
+    }
     return out;
 }
 

@@ -17,7 +17,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
+#include <tuple>
 
 using core::BSplineSurface;
 using core::ParamDir;
@@ -164,4 +166,58 @@ TEST(MatchEdge, WorksAcrossDifferentKnotsDegreesAndDirections) {
     EXPECT_EQ(m.measured.continuity, 2);
     EXPECT_EQ(m.surface.domain(ParamDir::U), other.domain(ParamDir::U)); // trims would stay valid
     EXPECT_EQ(m.surface.domain(ParamDir::V), other.domain(ParamDir::V));
+}
+
+// The pairs come from a sweep over the edges' boxes: on a shuffled grid of tiles (one saddle
+// cut along its knots, so neighbours join G2) it finds exactly the edges tiles share, each
+// once, listed in the order of the surfaces; a stop asked for gives nothing.
+TEST(Continuity, FindsEveryEdgeAShuffledGridSharesOnceAndStopsWhenAsked) {
+    const int columns = 7, rows = 5;
+    std::vector<BSplineSurface> tiles;
+    std::vector<std::pair<int, int>> cell;
+    for (int j = 0; j < rows; ++j)
+        for (int i = 0; i < columns; ++i) {
+            core::SurfaceData d;
+            d.degree[0] = d.degree[1] = 2;
+            d.count[0] = d.count[1] = 3;
+            d.knots[0] = d.knots[1] = core::clampedUniformKnots(2, 3);
+            for (int b = 0; b < 3; ++b)
+                for (int a = 0; a < 3; ++a) {
+                    const double x = i + 0.5 * a, y = j + 0.5 * b;
+                    // A saddle z = 0.1 x y: bilinear, so these control points are its Bezier net
+                    d.points.push_back({x, y, 0.1 * x * y + 0.05 * x});
+                }
+            tiles.emplace_back(d);
+            cell.emplace_back(i, j);
+        }
+    std::mt19937 rng(5);
+    std::vector<size_t> order(tiles.size());
+    for (size_t k = 0; k < order.size(); ++k)
+        order[k] = k;
+    std::shuffle(order.begin(), order.end(), rng);
+    std::vector<BSplineSurface> shuffled;
+    std::vector<std::pair<int, int>> at;
+    for (size_t k : order) {
+        shuffled.push_back(tiles[k]);
+        at.push_back(cell[k]);
+    }
+    const auto edges = analyze(shuffled);
+    ASSERT_EQ(int(edges.size()), (columns - 1) * rows + columns * (rows - 1));
+    for (size_t k = 0; k < edges.size(); ++k) {
+        const auto& e = edges[k];
+        EXPECT_LT(e.a, e.b);
+        const int di = std::abs(at[e.a].first - at[e.b].first);
+        const int dj = std::abs(at[e.a].second - at[e.b].second);
+        EXPECT_EQ(di + dj, 1) << "tiles " << e.a << " and " << e.b << " are not neighbours";
+        EXPECT_EQ(e.continuity, 2); // one quadratic sheet: G2 everywhere
+        if (k > 0) { // in the order of the surfaces
+            const auto& p = edges[k - 1];
+            EXPECT_TRUE(std::tie(p.a, p.edgeA, p.b, p.edgeB) < std::tie(e.a, e.edgeA, e.b, e.edgeB));
+        }
+    }
+    std::vector<const BSplineSurface*> pointers;
+    for (const auto& s : shuffled)
+        pointers.push_back(&s);
+    const std::atomic<bool> stop{true};
+    EXPECT_TRUE(core::analyzeContinuity(pointers, {}, 33, &stop).empty());
 }

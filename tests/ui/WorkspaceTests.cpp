@@ -558,7 +558,17 @@ private slots:
         AnalysisDock* dock = m_window->analysisDock();
         dock->show();
         dock->raise();
+        // Measured off the UI thread: measureNow returns at once, the list follows when done.
+        // A second start overtakes the first: one list comes, the newer one.
+        QSignalSpy measured(dock, &AnalysisDock::measured);
         dock->measureNow();
+        dock->measureNow();
+        auto* summary = dock->findChild<QLabel*>("AnalysisSummary");
+        QVERIFY(summary);
+        QVERIFY2(summary->text().startsWith("Measuring the edges of 32 patches"), qPrintable(summary->text()));
+        QVERIFY(measured.wait(20000));
+        QTest::qWait(100);
+        QCOMPARE(measured.count(), 1);
         QCOMPARE(dock->table()->rowCount(), 52); // 8 x 4 tiles: 7 x 4 + 8 x 3 shared edges
         QCOMPARE(int(dock->edges().size()), 52);
         for (const auto& e : dock->edges())
@@ -592,8 +602,10 @@ private slots:
         QVERIFY2(white >= samples - 1, qPrintable(QString("%1 of %2").arg(white).arg(samples)));
         // Match it to G2: measured G2 afterwards, one undo step.
         const int steps = doc()->historyCount();
+        measured.clear();
         dock->matchSelected(2);
         QCOMPARE(doc()->historyCount(), steps + 1);
+        QVERIFY(measured.wait(20000));
         bool matched = false;
         for (const auto& after : dock->edges())
             if (after.a == e.a && after.b == e.b && after.edgeA == e.edgeA)

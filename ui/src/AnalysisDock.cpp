@@ -3,7 +3,10 @@
 #include "patchwork/editor/Document.h"
 #include "patchwork/editor/Editor.h"
 
+#include <QtConcurrent/QtConcurrentRun>
+
 #include <QComboBox>
+#include <QFutureWatcher>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -22,6 +25,13 @@ const char* className(int continuity) {
 }
 } // namespace
 
+struct AnalysisDock::Measurement {
+    int generation = 0;
+    std::vector<core::EdgeContinuity> edges;
+    std::vector<core::ObjectId> ids;
+    std::vector<QString> names;
+};
+
 AnalysisDock::AnalysisDock(editor::Editor* editor, QWidget* parent)
     : QDockWidget(tr("Analysis"), parent), m_editor(editor), m_document(editor->document()) {
     setObjectName("AnalysisDock");
@@ -29,6 +39,7 @@ AnalysisDock::AnalysisDock(editor::Editor* editor, QWidget* parent)
     auto* layout = new QVBoxLayout(body);
     layout->setContentsMargins(2, 2, 2, 2);
     m_summary = new QLabel(body);
+    m_summary->setObjectName("AnalysisSummary");
     m_summary->setWordWrap(true);
     layout->addWidget(m_summary);
     m_table = new QTableWidget(0, 6, body);
@@ -60,6 +71,12 @@ AnalysisDock::AnalysisDock(editor::Editor* editor, QWidget* parent)
             m_document->setCurrentPatch(m_ids[m_edges[size_t(r)].a]);
         publish();
     });
+    m_watcher = new QFutureWatcher<std::shared_ptr<const Measurement>>(this);
+    connect(m_watcher, &QFutureWatcherBase::finished, this, [this] {
+        const std::shared_ptr<const Measurement> m = m_watcher->future().result();
+        if (m && m->generation == m_generation) // not overtaken by a newer one
+            showMeasurement(*m);
+    });
     m_remeasure.setSingleShot(true);
     m_remeasure.setInterval(250);
     connect(&m_remeasure, &QTimer::timeout, this, &AnalysisDock::measureNow);
@@ -73,17 +90,46 @@ AnalysisDock::AnalysisDock(editor::Editor* editor, QWidget* parent)
     connect(m_document, &editor::Document::patchChanged, this, later);
 }
 
+AnalysisDock::~AnalysisDock() {
+    if (m_cancel)
+        m_cancel->store(true); // the run owns its copies and ends soon; nobody waits for it
+}
+
+bool AnalysisDock::measuring() const {
+    return m_watcher->isRunning();
+}
+
 void AnalysisDock::measureNow() {
     m_remeasure.stop();
-    const int selected = m_table->currentRow();
-    const auto& patches = m_document->scene().patches;
-    std::vector<const core::BSplineSurface*> surfaces;
-    m_ids.clear();
-    for (const auto& p : patches) {
-        surfaces.push_back(&p.surface);
-        m_ids.push_back(p.id);
+    if (m_cancel)
+        m_cancel->store(true);
+    m_cancel = std::make_shared<std::atomic<bool>>(false);
+    auto job = std::make_shared<Measurement>();
+    job->generation = ++m_generation;
+    std::vector<core::BSplineSurface> surfaces;
+    for (const auto& p : m_document->scene().patches) {
+        surfaces.push_back(p.surface);
+        job->ids.push_back(p.id);
+        job->names.push_back(QString::fromStdString(p.name));
     }
-    m_edges = core::analyzeContinuity(surfaces);
+    m_summary->setText(surfaces.size() == 1
+                           ? tr("Measuring the edges of 1 patch…")
+                           : tr("Measuring the edges of %1 patches…").arg(surfaces.size()));
+    m_watcher->setFuture(QtConcurrent::run(
+        [job, surfaces = std::move(surfaces),
+         cancel = m_cancel]() -> std::shared_ptr<const Measurement> {
+            std::vector<const core::BSplineSurface*> pointers;
+            for (const auto& s : surfaces)
+                pointers.push_back(&s);
+            job->edges = core::analyzeContinuity(pointers, {}, 33, cancel.get());
+            return cancel->load() ? nullptr : job;
+        }));
+}
+
+void AnalysisDock::showMeasurement(const Measurement& m) {
+    const int selected = m_table->currentRow();
+    m_ids = m.ids;
+    m_edges = m.edges;
     int counts[4] = {};
     const QSignalBlocker quiet(m_table);
     m_table->setRowCount(int(m_edges.size()));
@@ -97,7 +143,7 @@ void AnalysisDock::measureNow() {
             m_table->setItem(int(i), column, item);
         };
         auto side = [&](size_t patch, int edge) {
-            return QStringLiteral("%1 %2").arg(QString::fromStdString(patches[patch].name),
+            return QStringLiteral("%1 %2").arg(m.names[patch],
                                                QString::fromStdString(core::edgeName(edge)));
         };
         cell(0, side(e.a, e.edgeA));
@@ -109,12 +155,18 @@ void AnalysisDock::measureNow() {
     }
     if (selected >= 0 && selected < m_table->rowCount())
         m_table->selectRow(selected);
-    m_summary->setText(tr("%n shared edge(s): %1 G2, %2 G1, %3 G0, %4 with a gap", nullptr, int(m_edges.size()))
-                           .arg(counts[3])
-                           .arg(counts[2])
-                           .arg(counts[1])
-                           .arg(counts[0]));
+    if (!m_note.isEmpty())
+        m_summary->setText(m_note);
+    else
+        m_summary->setText(tr("%n shared edge(s): %1 G2, %2 G1, %3 G0, %4 with a gap", nullptr,
+                              int(m_edges.size()))
+                               .arg(counts[3])
+                               .arg(counts[2])
+                               .arg(counts[1])
+                               .arg(counts[0]));
+    m_note.clear();
     publish();
+    emit measured();
 }
 
 void AnalysisDock::publish() {
@@ -138,14 +190,14 @@ void AnalysisDock::matchSelected(int level) {
     }
     const core::EdgeContinuity e = m_edges[size_t(r)];
     const auto reached = m_editor->matchEdge(m_ids[e.a], e.edgeA, m_ids[e.b], e.edgeB, level);
-    measureNow();
     if (reached)
-        m_summary->setText(tr("Matched to G%1: now %2 (gap %3, angle %4°, Δk %5)")
-                               .arg(level)
-                               .arg(QString::fromLatin1(className(reached->continuity)))
-                               .arg(reached->gap, 0, 'g', 3)
-                               .arg(glm::degrees(reached->angle), 0, 'g', 3)
-                               .arg(reached->curvatureJump, 0, 'g', 3));
+        m_note = tr("Matched to G%1: now %2 (gap %3, angle %4°, Δk %5)")
+                     .arg(level)
+                     .arg(QString::fromLatin1(className(reached->continuity)))
+                     .arg(reached->gap, 0, 'g', 3)
+                     .arg(glm::degrees(reached->angle), 0, 'g', 3)
+                     .arg(reached->curvatureJump, 0, 'g', 3);
+    measureNow();
 }
 
 } // namespace ui

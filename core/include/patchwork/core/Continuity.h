@@ -5,6 +5,7 @@
 // across the edge (G2), measured on the exact surfaces.
 #include "patchwork/core/BSplineSurface.h"
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -31,9 +32,12 @@ struct ContinuityTolerances {
     double curvature = 1e-2; // G2: jump at most this of max(|k|, 1 / size)
 };
 
-// Every pair of coinciding edges among the surfaces, measured at `stations` points along each.
+// Every pair of coinciding edges among the surfaces, measured at `stations` points along each,
+// in the order of the surfaces and their edges. When *cancel turns true (from another thread)
+// it stops soon and returns nothing.
 std::vector<EdgeContinuity> analyzeContinuity(const std::vector<const BSplineSurface*>& surfaces,
                                               const ContinuityTolerances& tolerances = {},
-                                              int stations = 33);
+                                              int stations = 33,
+                                              const std::atomic<bool>* cancel = nullptr);
 
 } // namespace core
