@@ -49,7 +49,6 @@ AnalysisDock::AnalysisDock(editor::Editor* editor, QWidget* parent)
     m_table->setSelectionMode(QAbstractItemView::SingleSelection);
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_table->verticalHeader()->hide();
-    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_table->setToolTip(tr("Edges patches share. Click one to highlight it in the views."));
     layout->addWidget(m_table);
     auto* row = new QHBoxLayout;
@@ -132,6 +131,10 @@ void AnalysisDock::showMeasurement(const Measurement& m) {
     m_edges = m.edges;
     int counts[4] = {};
     const QSignalBlocker quiet(m_table);
+    // Filled without repaints, then the columns fitted once: fitting them as each cell comes
+    // (ResizeToContents) measures every row again and again (seconds for thousands of edges).
+    m_table->setUpdatesEnabled(false);
+    m_table->clearContents();
     m_table->setRowCount(int(m_edges.size()));
     for (size_t i = 0; i < m_edges.size(); ++i) {
         const auto& e = m_edges[i];
@@ -155,6 +158,8 @@ void AnalysisDock::showMeasurement(const Measurement& m) {
     }
     if (selected >= 0 && selected < m_table->rowCount())
         m_table->selectRow(selected);
+    m_table->resizeColumnsToContents();
+    m_table->setUpdatesEnabled(true);
     if (!m_note.isEmpty())
         m_summary->setText(m_note);
     else
