@@ -114,6 +114,7 @@ core::Status Document::save(const QString& path) {
 void Document::reset(core::Scene scene, const QString& path) {
     m_undo.clear();
     m_scene = std::move(scene);
+    m_patchIndex.clear();
     m_warnings.clear();
     m_hidden.clear();
     m_selectedPoints.clear();
@@ -144,7 +145,7 @@ void Document::setViewCamera(const core::Camera& camera) {
 }
 
 void Document::setTrims(core::ObjectId id, const std::vector<core::TrimLoop>& loops) {
-    if (auto* p = m_scene.findPatch(id)) {
+    if (auto* p = findPatch(id)) {
         p->trims = loops;
         touched();
         emit patchChanged(id); // the visible surface changed: re-tessellate, re-render
@@ -152,7 +153,7 @@ void Document::setTrims(core::ObjectId id, const std::vector<core::TrimLoop>& lo
 }
 
 void Document::setSurface(core::ObjectId id, const core::BSplineSurface& surface) {
-    if (auto* p = m_scene.findPatch(id)) {
+    if (auto* p = findPatch(id)) {
         p->surface = surface;
         // A point selection may now point past the net: keep only what still exists.
         std::erase_if(m_selectedPoints, [&](const ControlPointRef& r) {
@@ -166,7 +167,7 @@ void Document::setSurface(core::ObjectId id, const core::BSplineSurface& surface
 
 void Document::setControlPoints(core::ObjectId id, const std::vector<std::pair<int, int>>& indices,
                                 const std::vector<glm::dvec3>& positions) {
-    auto* p = m_scene.findPatch(id);
+    auto* p = findPatch(id);
     if (!p) {
         if (const int c = curveIndex(id); c >= 0) {
             core::CurveData d = m_scene.curves[size_t(c)].curve.data();
@@ -185,7 +186,7 @@ void Document::setControlPoints(core::ObjectId id, const std::vector<std::pair<i
 }
 
 void Document::setMaterial(core::ObjectId id, const core::Material& material) {
-    if (auto* p = m_scene.findPatch(id)) {
+    if (auto* p = findPatch(id)) {
         p->material = material;
         touched();
         emit materialChanged(id);
@@ -193,11 +194,32 @@ void Document::setMaterial(core::ObjectId id, const core::Material& material) {
 }
 
 void Document::setPatchName(core::ObjectId id, const QString& name) {
-    if (auto* p = m_scene.findPatch(id)) {
+    if (auto* p = findPatch(id)) {
         p->name = name.toStdString();
         touched();
         emit structureChanged();
     }
+}
+
+int Document::patchIndex(core::ObjectId id) const {
+    const auto& patches = m_scene.patches;
+    if (m_patchIndex.size() != patches.size()) {
+        m_patchIndex.clear();
+        for (size_t i = 0; i < patches.size(); ++i)
+            m_patchIndex.emplace(patches[i].id, int(i));
+    }
+    const auto found = m_patchIndex.find(id);
+    return found == m_patchIndex.end() ? -1 : found->second;
+}
+
+const core::PatchObject* Document::patch(core::ObjectId id) const {
+    const int i = patchIndex(id);
+    return i < 0 ? nullptr : &m_scene.patches[size_t(i)];
+}
+
+core::PatchObject* Document::findPatch(core::ObjectId id) {
+    const int i = patchIndex(id);
+    return i < 0 ? nullptr : &m_scene.patches[size_t(i)];
 }
 
 core::ObjectId Document::insertPatch(int index, core::PatchObject patch) {
@@ -206,17 +228,19 @@ core::ObjectId Document::insertPatch(int index, core::PatchObject patch) {
     index = std::clamp(index, 0, static_cast<int>(m_scene.patches.size()));
     const core::ObjectId id = patch.id;
     m_scene.patches.insert(m_scene.patches.begin() + index, std::move(patch));
+    m_patchIndex.clear();
     touched();
     emit structureChanged();
     return id;
 }
 
 core::PatchObject Document::removePatch(core::ObjectId id) {
-    const int index = m_scene.patchIndex(id);
+    const int index = patchIndex(id);
     if (index < 0)
         return {};
     core::PatchObject removed = std::move(m_scene.patches[index]);
     m_scene.patches.erase(m_scene.patches.begin() + index);
+    m_patchIndex.clear();
     std::erase_if(m_selectedPoints, [&](const ControlPointRef& r) { return r.patch == id; });
     if (m_currentPatch == id)
         m_currentPatch = 0;

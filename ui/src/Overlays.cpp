@@ -190,10 +190,13 @@ void addTrimCurves(LineList& lines, const core::PatchObject& patch, const glm::v
         }
 }
 
-OverlayGeometry buildOverlays(const editor::Document& document, DisplayMeshCache& cache,
-                              const OverlayOptions& options, const core::Bounds& bounds,
-                              double radius) {
-    OverlayGeometry out;
+void buildOverlays(const editor::Document& document, DisplayMeshCache& cache,
+                   const OverlayOptions& options, const core::Bounds& bounds, double radius,
+                   OverlayGeometry& out) {
+    out.lines.clear();
+    out.points.clear();
+    out.selected.clear();
+    out.boxes = 0;
     const core::Scene& scene = document.scene();
     if (options.grid)
         addGrid(out.lines, bounds, radius, options.gridPlane);
@@ -234,7 +237,6 @@ OverlayGeometry buildOverlays(const editor::Document& document, DisplayMeshCache
     if (options.wireframe)
         for (const auto& [id, mesh] : cache.meshes(document))
             addWireframe(out.lines, mesh);
-    return out;
 }
 
 } // namespace ui

@@ -305,12 +305,12 @@ void Viewport::paintGL() {
     m_gl->drawMeshes(scene, [this](core::ObjectId id) { return m_document->isVisible(id); });
     m_gl->endSurfaces();
 
-    // --- lines and points, rebuilt every frame (a few thousand vertices at most)
-    OverlayGeometry overlays = buildOverlays(
-        *m_document, m_cache,
-        {m_showGrid, m_showNet, m_showIsolines, m_showBoxes, m_showWireframe, m_showTrimCurves,
-         gridPlane(m_kind), m_continuityEdges},
-        bounds, radius);
+    // --- lines and points, rebuilt every frame into buffers kept from the last one
+    OverlayGeometry& overlays = m_overlays;
+    buildOverlays(*m_document, m_cache,
+                  {m_showGrid, m_showNet, m_showIsolines, m_showBoxes, m_showWireframe,
+                   m_showTrimCurves, gridPlane(m_kind), m_continuityEdges},
+                  bounds, radius, overlays);
     if (m_mode == Mode::DrawHole)
         if (const auto* p = m_document->patch(m_holePatch)) {
             core::PatchObject preview = *p;

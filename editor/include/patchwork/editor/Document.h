@@ -14,6 +14,7 @@ class QAbstractItemModel;
 
 #include <memory>
 #include <optional>
+#include <unordered_map>
 #include <vector>
 
 namespace editor {
@@ -74,8 +75,9 @@ public:
     const core::Camera& viewCamera() const { return m_camera; }
     void setViewCamera(const core::Camera& camera);
 
-    int patchIndex(core::ObjectId id) const { return m_scene.patchIndex(id); }
-    const core::PatchObject* patch(core::ObjectId id) const { return m_scene.findPatch(id); }
+    // By id in constant time (the views look every patch up each frame).
+    int patchIndex(core::ObjectId id) const;
+    const core::PatchObject* patch(core::ObjectId id) const;
 
     const core::CurveObject* curve(core::ObjectId id) const;
     int curveIndex(core::ObjectId id) const; // -1 when absent
@@ -142,6 +144,7 @@ private:
     core::CurveObject removeCurve(core::ObjectId id);
 
     void touched() { m_snapshot.reset(); }
+    core::PatchObject* findPatch(core::ObjectId id);
 
     core::Scene m_scene;
     QUndoStack m_undo;
@@ -153,6 +156,9 @@ private:
     std::vector<core::ObjectId> m_selectedCurves;
     std::vector<ControlPointRef> m_selectedPoints;
     mutable std::shared_ptr<const core::Scene> m_snapshot;
+    // Patch id -> index into m_scene.patches, made on first use after patches were inserted,
+    // removed or the scene replaced (which clear it).
+    mutable std::unordered_map<core::ObjectId, int> m_patchIndex;
     core::ObjectId m_nextId = 1u << 30; // ids for inserted patches that carry none
     bool m_restored = false;            // restored from recovery: unsaved until saved
     HistoryModel* m_history;

@@ -99,9 +99,11 @@ struct OverlayGeometry {
     size_t boxes = 0;                    // boxes drawn
 };
 
-// Everything the viewport draws over the shaded surfaces for the document as it is now.
-OverlayGeometry buildOverlays(const editor::Document& document, DisplayMeshCache& cache,
-                              const OverlayOptions& options, const core::Bounds& bounds,
-                              double radius);
+// Everything the viewport draws over the shaded surfaces for the document as it is now,
+// written into `out` (emptied first; its buffers keep their capacity, so a view repainting a
+// large model every frame does not allocate and copy them again).
+void buildOverlays(const editor::Document& document, DisplayMeshCache& cache,
+                   const OverlayOptions& options, const core::Bounds& bounds, double radius,
+                   OverlayGeometry& out);
 
 } // namespace ui

@@ -168,6 +168,7 @@ private:
     bool m_showBoxes = false, m_showWireframe = false, m_showTrimCurves = true;
     bool m_showTitle = true;
     std::vector<ContinuityEdgeMark> m_continuityEdges;
+    OverlayGeometry m_overlays; // the last frame's lines and points: their buffers are reused
     std::optional<render::AnalysisMode> m_analysis;
     int m_stripes = 12;
     double m_analysisRange = 1.0;
