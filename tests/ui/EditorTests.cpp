@@ -162,6 +162,38 @@ private slots:
     void init() { m_window = gui_tests::showMainWindow(); }
     void cleanup() { gui_tests::closeMainWindow(m_window); }
 
+    // Patches are looked up by id through an index the document rebuilds after inserts and
+    // removals: every id must still name its own patch, a removed one none.
+    void patchesAreFoundByIdAfterInsertsAndRemovals() {
+        openDemo("32-patches.s3d");
+        auto check = [&] {
+            const auto& patches = doc()->scene().patches;
+            for (size_t k = 0; k < patches.size(); ++k) {
+                QCOMPARE(doc()->patchIndex(patches[k].id), int(k));
+                QCOMPARE(doc()->patch(patches[k].id), &patches[k]);
+            }
+        };
+        check();
+        const size_t before = doc()->scene().patches.size();
+        QVERIFY(before >= 1);
+        editor::Editor* edit = m_window->editor();
+        const auto added = edit->duplicatePatch(doc()->scene().patches[0].id);
+        QVERIFY(added.ok());
+        QCOMPARE(doc()->scene().patches.size(), before + 1);
+        QVERIFY(doc()->patch(*added) != nullptr);
+        QCOMPARE(doc()->patch(*added)->id, *added);
+        check();
+        const core::ObjectId gone = doc()->scene().patches[0].id;
+        QVERIFY(edit->removePatch(gone).ok());
+        QCOMPARE(doc()->scene().patches.size(), before);
+        QCOMPARE(doc()->patchIndex(gone), -1);
+        QVERIFY(doc()->patch(gone) == nullptr);
+        check();
+        edit->undo(); // the removed patch comes back where it was
+        QCOMPARE(doc()->patchIndex(gone), 0);
+        check();
+    }
+
     void pickingReturnsThePointUnderTheCursor() {
         openDemo();
         const auto& patch = doc()->scene().patches[1];
