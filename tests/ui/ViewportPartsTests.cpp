@@ -7,6 +7,7 @@
 
 #include "patchwork/editor/Picking.h"
 
+#include "patchwork/core/Evaluator.h"
 #include "patchwork/core/KnotVector.h"
 #include "patchwork/editor/Document.h"
 #include "patchwork/editor/Editor.h"
@@ -120,6 +121,34 @@ TEST(DisplayMeshCache, RebuildsOnlyTheEditedPatch) {
     document.setVisible(*a, false);
     cache.invalidate(*a);
     EXPECT_EQ(cache.meshes(document).count(*a), 0u);
+}
+
+// The continuity overlay's edges are kept per patch: each lies on the exact surface's edge,
+// and an edit (invalidate) makes it again from the new surface.
+TEST(DisplayMeshCache, KeepsEachPatchEdgeOnTheSurfaceUntilThePatchChanges) {
+    DisplayMeshCache cache;
+    core::PatchObject patch;
+    patch.id = 7;
+    patch.surface = net(4, 3);
+    for (int edge = 0; edge < 4; ++edge) {
+        const std::vector<glm::vec3>& points = cache.edge(patch, edge);
+        ASSERT_EQ(int(points.size()), kIsolineSamples + 1);
+        const auto [u0, u1] = patch.surface.domain(core::ParamDir::U);
+        const auto [v0, v1] = patch.surface.domain(core::ParamDir::V);
+        for (int k = 0; k <= kIsolineSamples; k += 8) {
+            const double t = double(k) / kIsolineSamples;
+            const double u = edge == 0 ? u0 : edge == 1 ? u1 : u0 + t * (u1 - u0);
+            const double v = edge == 2 ? v0 : edge == 3 ? v1 : v0 + t * (v1 - v0);
+            const glm::dvec3 exact = core::evaluateDeBoor(patch.surface, u, v).position;
+            EXPECT_LT(glm::length(glm::dvec3(points[size_t(k)]) - exact), 1e-6);
+        }
+    }
+    const glm::vec3 before = cache.edge(patch, 2)[0]; // the corner (u0, v0)
+    patch.surface.setPoint(0, 0, {-1.0, -2.0, 3.0});
+    EXPECT_EQ(cache.edge(patch, 2)[0], before); // kept: nothing said the patch changed
+    cache.invalidate(patch.id);
+    EXPECT_LT(glm::length(glm::dvec3(cache.edge(patch, 2)[0]) - glm::dvec3(-1.0, -2.0, 3.0)),
+              1e-6); // a clamped net's corner is on the surface
 }
 
 TEST(DragController, MovesInTheViewPlaneOrAlongOneAxis) {

@@ -1,6 +1,7 @@
 #include "patchwork/ui/DisplayMeshCache.h"
 
 #include "patchwork/editor/Document.h"
+#include "patchwork/ui/Overlays.h"
 #include "patchwork/tessellation/PatchTessellation.h"
 
 #include <algorithm>
@@ -10,11 +11,13 @@ namespace ui {
 void DisplayMeshCache::invalidate(core::ObjectId id) {
     m_dirty.insert(id);
     m_boxes.erase(id);
+    m_edges.erase(id);
 }
 
 void DisplayMeshCache::invalidateAll() {
     m_allDirty = true;
     m_boxes.clear();
+    m_edges.clear();
 }
 
 void DisplayMeshCache::setSteps(int stepsPerSpan) {
@@ -76,6 +79,13 @@ const render::PatchPieces& DisplayMeshCache::boxes(const core::PatchObject& patc
                  .first;
     }
     return it->second;
+}
+
+const std::vector<glm::vec3>& DisplayMeshCache::edge(const core::PatchObject& patch, int edge) {
+    std::vector<glm::vec3>& points = m_edges[patch.id][size_t(std::clamp(edge, 0, 3))];
+    if (points.empty())
+        points = patchEdgePolyline(patch.surface, edge);
+    return points;
 }
 
 } // namespace ui

@@ -74,16 +74,30 @@ void addKnotIsolines(LineList& lines, const core::BSplineSurface& s) {
     }
 }
 
-void addPatchEdge(LineList& lines, const core::BSplineSurface& s, int edge, const glm::vec3& colour) {
+std::vector<glm::vec3> patchEdgePolyline(const core::BSplineSurface& s, int edge) {
     const auto [u0, u1] = s.domain(core::ParamDir::U);
     const auto [v0, v1] = s.domain(core::ParamDir::V);
-    auto at = [&](double t) {
+    std::vector<glm::vec3> points;
+    points.reserve(kIsolineSamples + 1);
+    for (int k = 0; k <= kIsolineSamples; ++k) {
+        const double t = double(k) / kIsolineSamples;
         const double u = edge == 0 ? u0 : edge == 1 ? u1 : u0 + t * (u1 - u0);
         const double v = edge == 2 ? v0 : edge == 3 ? v1 : v0 + t * (v1 - v0);
-        return core::evaluateDeBoor(s, u, v).position;
-    };
-    for (int k = 0; k < kIsolineSamples; ++k)
-        addSegment(lines, at(double(k) / kIsolineSamples), at(double(k + 1) / kIsolineSamples), colour);
+        points.emplace_back(core::evaluateDeBoor(s, u, v).position);
+    }
+    return points;
+}
+
+void addPolyline(LineList& lines, const std::vector<glm::vec3>& points, const glm::vec3& colour) {
+    for (size_t k = 0; k + 1 < points.size(); ++k) {
+        lines.push_back({points[k].x, points[k].y, points[k].z, colour.x, colour.y, colour.z});
+        lines.push_back(
+            {points[k + 1].x, points[k + 1].y, points[k + 1].z, colour.x, colour.y, colour.z});
+    }
+}
+
+void addPatchEdge(LineList& lines, const core::BSplineSurface& s, int edge, const glm::vec3& colour) {
+    addPolyline(lines, patchEdgePolyline(s, edge), colour);
 }
 
 glm::vec3 continuityColour(int continuity) {
@@ -223,8 +237,8 @@ void buildOverlays(const editor::Document& document, DisplayMeshCache& cache,
     }
     for (const ContinuityEdgeMark& mark : options.continuityEdges)
         if (const auto* p = document.patch(mark.patch); p && document.isVisible(mark.patch))
-            addPatchEdge(out.lines, p->surface, mark.edge,
-                         mark.highlighted ? glm::vec3(1.0f) : continuityColour(mark.continuity));
+            addPolyline(out.lines, cache.edge(*p, mark.edge),
+                        mark.highlighted ? glm::vec3(1.0f) : continuityColour(mark.continuity));
     for (const auto& c : scene.curves)
         if (document.isVisible(c.id))
             addCurve(out.lines, out.points, c.curve, options.controlNet,

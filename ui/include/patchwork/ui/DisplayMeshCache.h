@@ -7,6 +7,9 @@
 
 #include "patchwork/core/Scene.h"
 
+#include <glm/vec3.hpp>
+
+#include <array>
 #include <map>
 #include <set>
 
@@ -34,6 +37,9 @@ public:
     uint64_t version(core::ObjectId id) const;
     // The direct method's boxes of one patch under the current subdivision (no refinement).
     const render::PatchPieces& boxes(const core::PatchObject& patch);
+    // One edge of the patch as points on the exact surface (patchEdgePolyline): the Analysis
+    // overlay draws thousands of them every frame.
+    const std::vector<glm::vec3>& edge(const core::PatchObject& patch, int edge);
 
 private:
     std::map<core::ObjectId, core::TriangleMesh> m_meshes;
@@ -44,6 +50,7 @@ private:
     int m_steps = kDefaultDisplaySteps;
     render::SubdivisionSettings m_subdivision;
     std::map<core::ObjectId, render::PatchPieces> m_boxes;
+    std::map<core::ObjectId, std::array<std::vector<glm::vec3>, 4>> m_edges; // empty: not made
 };
 
 } // namespace ui
