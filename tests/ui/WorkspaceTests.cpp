@@ -611,6 +611,18 @@ private slots:
             if (after.a == e.a && after.b == e.b && after.edgeA == e.edgeA)
                 matched = after.continuity == 2;
         QVERIFY(matched);
+        // A run that ends after the dock was hidden lists its edges but colours none in the
+        // views: they show edges only while the dock does.
+        QSignalSpy coloured(dock, &AnalysisDock::edgesChanged);
+        QVERIFY(coloured.isValid());
+        const size_t listed = dock->edges().size();
+        measured.clear();
+        dock->measureNow();
+        dock->hide();
+        QVERIFY(measured.wait(20000));
+        QCOMPARE(dock->edges().size(), listed);
+        for (const auto& emitted : coloured)
+            QVERIFY(emitted.at(0).value<std::vector<ContinuityEdgeMark>>().empty());
     }
 
     void analysisShadingInAViewIsTheRayTracersMap() {

@@ -175,11 +175,15 @@ void AnalysisDock::showMeasurement(const Measurement& m) {
 }
 
 void AnalysisDock::publish() {
+    // The views colour the edges only while the dock shows (a run may end after it was hidden).
+    if (!isVisible())
+        return;
     std::vector<ContinuityEdgeMark> marks;
     const int selected = m_table->currentRow();
+    const bool anySelected = !m_table->selectedItems().isEmpty();
     for (size_t i = 0; i < m_edges.size(); ++i) {
         const auto& e = m_edges[i];
-        const bool on = int(i) == selected && !m_table->selectedItems().isEmpty();
+        const bool on = int(i) == selected && anySelected;
         marks.push_back({m_ids[e.a], e.edgeA, e.continuity, on});
         if (e.b != e.a || e.edgeB != e.edgeA)
             marks.push_back({m_ids[e.b], e.edgeB, e.continuity, on});
