@@ -29,6 +29,7 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QLabel>
 #include <QApplication>
 #include <QMouseEvent>
@@ -611,14 +612,18 @@ private slots:
             if (after.a == e.a && after.b == e.b && after.edgeA == e.edgeA)
                 matched = after.continuity == 2;
         QVERIFY(matched);
-        // A run that ends after the dock was hidden lists its edges but colours none in the
-        // views: they show edges only while the dock does.
+        // A run that ends after the dock went behind another's tab (where isVisible() still
+        // holds) lists its edges but colours none in the views: they show edges only while
+        // the dock does.
         QSignalSpy coloured(dock, &AnalysisDock::edgesChanged);
         QVERIFY(coloured.isValid());
         const size_t listed = dock->edges().size();
         measured.clear();
         dock->measureNow();
-        dock->hide();
+        auto* points = m_window->findChild<QDockWidget*>("ControlPointDock");
+        QVERIFY(points);
+        points->raise(); // its tab over the Analysis dock's
+        QVERIFY(dock->isVisible());
         QVERIFY(measured.wait(20000));
         QCOMPARE(dock->edges().size(), listed);
         for (const auto& emitted : coloured)

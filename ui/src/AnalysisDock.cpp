@@ -80,8 +80,10 @@ AnalysisDock::AnalysisDock(editor::Editor* editor, QWidget* parent)
     m_remeasure.setInterval(250);
     connect(&m_remeasure, &QTimer::timeout, this, &AnalysisDock::measureNow);
     // Measured while it shows (a large model takes a moment): hidden, it waits to be opened.
+    // isVisible() stays true for a dock behind another's tab: its own signal says what shows.
+    connect(this, &QDockWidget::visibilityChanged, this, [this](bool shown) { m_shown = shown; });
     auto later = [this] {
-        if (isVisible())
+        if (m_shown)
             m_remeasure.start();
     };
     connect(m_document, &editor::Document::sceneReset, this, later);
@@ -176,7 +178,7 @@ void AnalysisDock::showMeasurement(const Measurement& m) {
 
 void AnalysisDock::publish() {
     // The views colour the edges only while the dock shows (a run may end after it was hidden).
-    if (!isVisible())
+    if (!m_shown)
         return;
     std::vector<ContinuityEdgeMark> marks;
     const int selected = m_table->currentRow();

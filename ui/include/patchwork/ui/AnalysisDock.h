@@ -66,6 +66,7 @@ private:
     std::shared_ptr<std::atomic<bool>> m_cancel; // the running measurement's
     int m_generation = 0;                        // of the latest measurement started
     QString m_note; // what Match reached, shown once the list is measured again
+    bool m_shown = false; // on screen (not closed, not behind another dock's tab)
 };
 
 } // namespace ui
