@@ -14,6 +14,11 @@ if(OpenCASCADE_FOUND)
   message(STATUS "evaluator_bench: Open CASCADE ${OpenCASCADE_VERSION} found, timing D1 as a peer")
 endif()
 
+add_executable(analysis_bench AnalysisBench.cpp)
+target_link_libraries(analysis_bench PRIVATE patchwork_core benchmark::benchmark_main
+                      patchwork_warnings)
+target_compile_definitions(analysis_bench PRIVATE PATCHWORK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+
 add_executable(render_bench RenderBench.cpp)
 target_link_libraries(render_bench PRIVATE patchwork_render benchmark::benchmark_main
                       patchwork_warnings)
