@@ -612,9 +612,9 @@ private slots:
             if (after.a == e.a && after.b == e.b && after.edgeA == e.edgeA)
                 matched = after.continuity == 2;
         QVERIFY(matched);
-        // A run that ends after the dock went behind another's tab (where isVisible() still
-        // holds) lists its edges but colours none in the views: they show edges only while
-        // the dock does.
+        // A run still going when the dock goes behind another's tab (where isVisible() still
+        // holds) is given up: it lists nothing and colours nothing. Shown again, the dock
+        // measures and colours the edges.
         QSignalSpy coloured(dock, &AnalysisDock::edgesChanged);
         QVERIFY(coloured.isValid());
         const size_t listed = dock->edges().size();
@@ -624,10 +624,18 @@ private slots:
         QVERIFY(points);
         points->raise(); // its tab over the Analysis dock's
         QVERIFY(dock->isVisible());
-        QVERIFY(measured.wait(20000));
-        QCOMPARE(dock->edges().size(), listed);
+        QTRY_VERIFY_WITH_TIMEOUT(!dock->measuring(), 20000);
+        QTest::qWait(100); // what the worker's end would deliver
+        QVERIFY(measured.isEmpty());
         for (const auto& emitted : coloured)
             QVERIFY(emitted.at(0).value<std::vector<ContinuityEdgeMark>>().empty());
+        coloured.clear();
+        dock->raise();
+        QVERIFY(measured.wait(20000));
+        QCOMPARE(dock->edges().size(), listed);
+        QVERIFY(!coloured.isEmpty());
+        QCOMPARE(coloured.last().at(0).value<std::vector<ContinuityEdgeMark>>().size(),
+                 2 * listed); // both sides of every edge
     }
 
     void analysisShadingInAViewIsTheRayTracersMap() {

@@ -81,7 +81,15 @@ AnalysisDock::AnalysisDock(editor::Editor* editor, QWidget* parent)
     connect(&m_remeasure, &QTimer::timeout, this, &AnalysisDock::measureNow);
     // Measured while it shows (a large model takes a moment): hidden, it waits to be opened.
     // isVisible() stays true for a dock behind another's tab: its own signal says what shows.
-    connect(this, &QDockWidget::visibilityChanged, this, [this](bool shown) { m_shown = shown; });
+    // Hidden, a run still going is given up (a large model's takes seconds of a core); the
+    // dock measures again when it shows.
+    connect(this, &QDockWidget::visibilityChanged, this, [this](bool shown) {
+        m_shown = shown;
+        if (!shown && m_cancel) {
+            m_cancel->store(true);
+            ++m_generation; // and a result already on its way is not shown
+        }
+    });
     auto later = [this] {
         if (m_shown)
             m_remeasure.start();
