@@ -89,15 +89,8 @@ std::vector<glm::vec3> patchEdgePolyline(const core::BSplineSurface& s, int edge
 }
 
 void addPolyline(LineList& lines, const std::vector<glm::vec3>& points, const glm::vec3& colour) {
-    for (size_t k = 0; k + 1 < points.size(); ++k) {
-        lines.push_back({points[k].x, points[k].y, points[k].z, colour.x, colour.y, colour.z});
-        lines.push_back(
-            {points[k + 1].x, points[k + 1].y, points[k + 1].z, colour.x, colour.y, colour.z});
-    }
-}
-
-void addPatchEdge(LineList& lines, const core::BSplineSurface& s, int edge, const glm::vec3& colour) {
-    addPolyline(lines, patchEdgePolyline(s, edge), colour);
+    for (size_t k = 0; k + 1 < points.size(); ++k) // (float -> double -> float is exact)
+        addSegment(lines, glm::dvec3(points[k]), glm::dvec3(points[k + 1]), colour);
 }
 
 glm::vec3 continuityColour(int continuity) {

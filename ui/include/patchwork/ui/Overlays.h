@@ -62,11 +62,8 @@ void addKnotIsolines(LineList& lines, const core::BSplineSurface& surface);
 void addControlNet(LineList& lines, std::vector<ColoredVertex>& points,
                    const core::BSplineSurface& surface, const glm::vec3& colour);
 void addWireframe(LineList& lines, const core::TriangleMesh& mesh);
-// A patch edge (core::edgeName numbering) as kIsolineSamples segments: the continuity overlay.
-void addPatchEdge(LineList& lines, const core::BSplineSurface& surface, int edge,
-                  const glm::vec3& colour);
-// The same edge's kIsolineSamples + 1 points (what DisplayMeshCache keeps per patch), and
-// segments along any such polyline.
+// A patch edge (core::edgeName numbering) as kIsolineSamples + 1 points on the surface, which
+// DisplayMeshCache keeps per patch for the continuity overlay; and segments along a polyline.
 std::vector<glm::vec3> patchEdgePolyline(const core::BSplineSurface& surface, int edge);
 void addPolyline(LineList& lines, const std::vector<glm::vec3>& points, const glm::vec3& colour);
 // The colour of a continuity class (-1 none, 0 G0, 1 G1, 2 G2), as CAD systems draw them.
