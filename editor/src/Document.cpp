@@ -218,8 +218,7 @@ const core::PatchObject* Document::patch(core::ObjectId id) const {
 }
 
 core::PatchObject* Document::findPatch(core::ObjectId id) {
-    const int i = patchIndex(id);
-    return i < 0 ? nullptr : &m_scene.patches[size_t(i)];
+    return const_cast<core::PatchObject*>(patch(id)); // m_scene is this document's own
 }
 
 core::ObjectId Document::insertPatch(int index, core::PatchObject patch) {

@@ -73,7 +73,7 @@ AnalysisDock::AnalysisDock(editor::Editor* editor, QWidget* parent)
     m_watcher = new QFutureWatcher<std::shared_ptr<const Measurement>>(this);
     connect(m_watcher, &QFutureWatcherBase::finished, this, [this] {
         const std::shared_ptr<const Measurement> m = m_watcher->future().result();
-        if (m && m->generation == m_generation) // not overtaken by a newer one
+        if (m->generation == m_generation) // not given up, nor overtaken by a newer one
             showMeasurement(*m);
     });
     m_remeasure.setSingleShot(true);
@@ -85,10 +85,8 @@ AnalysisDock::AnalysisDock(editor::Editor* editor, QWidget* parent)
     // dock measures again when it shows.
     connect(this, &QDockWidget::visibilityChanged, this, [this](bool shown) {
         m_shown = shown;
-        if (!shown && m_cancel) {
-            m_cancel->store(true);
-            ++m_generation; // and a result already on its way is not shown
-        }
+        if (!shown)
+            giveUpRun();
     });
     auto later = [this] {
         if (m_shown)
@@ -100,8 +98,13 @@ AnalysisDock::AnalysisDock(editor::Editor* editor, QWidget* parent)
 }
 
 AnalysisDock::~AnalysisDock() {
+    giveUpRun(); // the run owns its copies and ends soon; nobody waits for it
+}
+
+void AnalysisDock::giveUpRun() {
     if (m_cancel)
-        m_cancel->store(true); // the run owns its copies and ends soon; nobody waits for it
+        m_cancel->store(true);
+    ++m_generation; // what it may still deliver is not shown
 }
 
 bool AnalysisDock::measuring() const {
@@ -110,11 +113,10 @@ bool AnalysisDock::measuring() const {
 
 void AnalysisDock::measureNow() {
     m_remeasure.stop();
-    if (m_cancel)
-        m_cancel->store(true);
+    giveUpRun();
     m_cancel = std::make_shared<std::atomic<bool>>(false);
     auto job = std::make_shared<Measurement>();
-    job->generation = ++m_generation;
+    job->generation = m_generation;
     std::vector<core::BSplineSurface> surfaces;
     for (const auto& p : m_document->scene().patches) {
         surfaces.push_back(p.surface);
@@ -131,7 +133,7 @@ void AnalysisDock::measureNow() {
             for (const auto& s : surfaces)
                 pointers.push_back(&s);
             job->edges = core::analyzeContinuity(pointers, {}, 33, cancel.get());
-            return cancel->load() ? nullptr : job;
+            return job; // given up, its generation is no longer the dock's
         }));
 }
 

@@ -52,6 +52,8 @@ signals:
 private:
     struct Measurement; // what a run measured, and of which patches
     void showMeasurement(const Measurement& m);
+    // Stops the run going, if any; nothing it delivers is shown.
+    void giveUpRun();
     void publish();
 
     editor::Editor* m_editor;
@@ -64,7 +66,7 @@ private:
     std::vector<core::ObjectId> m_ids; // the patch ids behind m_edges' indices
     QFutureWatcher<std::shared_ptr<const Measurement>>* m_watcher;
     std::shared_ptr<std::atomic<bool>> m_cancel; // the running measurement's
-    int m_generation = 0;                        // of the latest measurement started
+    int m_generation = 0; // the one run whose result may show: bumped at each start and give-up
     QString m_note; // what Match reached, shown once the list is measured again
     bool m_shown = false; // on screen (not closed, not behind another dock's tab)
 };
