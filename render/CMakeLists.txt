@@ -14,6 +14,7 @@ patchwork_add_library(render
     src/PacketKernels.cpp
     src/PacketNewton.cpp
     src/PatchPieces.cpp
+    src/PieceExits.cpp
     src/RootCount.cpp
     src/RefinementArena.cpp
     src/ReferenceIntersector.cpp

@@ -34,9 +34,12 @@ void keepInsideRegion(const GeometryRecord& g, unsigned primID, const PlaneRay& 
 }
 
 NewtonResult newtonOn(const GeometryRecord& g, unsigned primID, const PlaneRay& ray,
-                      RayStats& stats, double tMin, double tMax, bool anyHit = false) {
+                      const SurfaceExit* exit, RayStats& stats, double tMin, double tMax,
+                      bool anyHit = false) {
     NewtonSettings settings = *g.newton;
     settings.anyHit = anyHit;
+    settings.exit = exit;
+    settings.patchIndex = g.patchIndex;
     NewtonResult r = intersectPiece(*g.surface, g.evaluator, g.pieces->pieces[primID], ray, tMin,
                                     tMax, settings);
     keepInsideRegion(g, primID, ray, tMax, settings, r);
@@ -50,17 +53,20 @@ void countNewton(const NewtonResult& r, RayStats& stats) {
     stats.newtonFailures += r.failed ? 1 : 0;
 }
 
-// The lanes of a packet query meeting one piece, searched together.
+// Where the lane's ray leaves a patch's surface, or null.
+const SurfaceExit* exitOf(const TraceContext& ctx, unsigned lane) {
+    return ctx.exits && ctx.exits[lane].patchIndex >= 0 ? &ctx.exits[lane] : nullptr;
+}
+
 // The ray leaves the surface of this piece, or of one it shares a region with, and cannot meet
 // it again: nothing to search.
 bool leavesPiece(const GeometryRecord& g, unsigned primID, const TraceContext& ctx, unsigned lane) {
-    if (!ctx.exits)
-        return false;
-    const SurfaceExit& e = ctx.exits[lane];
-    return e.patchIndex == g.patchIndex && e.pieceIndex >= 0 &&
-           g.pieces->cannotMeet(e.pieceIndex, int(primID), ctx.rays[lane].direction, e.side, e.u,
-                                e.v);
+    const SurfaceExit* e = exitOf(ctx, lane);
+    return e && e->patchIndex == g.patchIndex && e->pieceIndex >= 0 && g.pieces->cannotMeet(e->pieceIndex, int(primID), ctx.rays[lane].direction, e->side,
+                                     e->u, e->v);
 }
+
+// The lanes of a packet query meeting one piece, searched together.
 
 void packetOn(const GeometryRecord& g, unsigned primID, TraceContext& ctx, const int* valid,
               RTCRayN* ray, unsigned n, bool anyHit, detail::LaneResults& out) {
@@ -69,6 +75,7 @@ void packetOn(const GeometryRecord& g, unsigned primID, TraceContext& ctx, const
     lanes.soa = ctx.soa;
     for (unsigned i = 0; i < n; ++i) {
         lanes.active[i] = valid[i] != 0;
+        lanes.exits[i] = exitOf(ctx, i);
         if (lanes.active[i] && leavesPiece(g, primID, ctx, i)) {
             lanes.active[i] = false;
             new (&out.lane[i]) NewtonResult(detail::kCulledResult);
@@ -79,10 +86,12 @@ void packetOn(const GeometryRecord& g, unsigned primID, TraceContext& ctx, const
     }
     NewtonSettings settings = *g.newton;
     settings.anyHit = anyHit;
+    settings.patchIndex = g.patchIndex;
     detail::intersectPieceOnPacket(*g.surface, g.evaluator, g.pieces->pieces[primID], lanes,
                                    settings, out);
     for (unsigned i = 0; i < n; ++i)
         if (lanes.active[i]) {
+            settings.exit = lanes.exits[i]; // as newtonOn gives it
             keepInsideRegion(g, primID, ctx.rays[i], lanes.tMax[i], settings, out.lane[i]);
             countNewton(out.lane[i], *ctx.stats);
         }
@@ -127,7 +136,8 @@ void pieceIntersect(const RTCIntersectFunctionNArguments* args) {
         float& tfar = RTCRayN_tfar(ray, args->N, i);
         if (!packet)
             new (&results.lane[i]) NewtonResult(newtonOn(
-                *g, args->primID, ctx.rays[lane], *ctx.stats, RTCRayN_tnear(ray, args->N, i),
+                *g, args->primID, ctx.rays[lane], exitOf(ctx, lane), *ctx.stats,
+                RTCRayN_tnear(ray, args->N, i),
                 std::min(ctx.bestT[lane], static_cast<double>(tfar))));
         const NewtonResult& r = results.lane[i];
         if (!r.hit)
@@ -161,7 +171,8 @@ void pieceOccluded(const RTCOccludedFunctionNArguments* args) {
         const bool hit = packet ? results.lane[i].hit
                          : leavesPiece(*g, args->primID, ctx, lane)
                              ? false
-                             : newtonOn(*g, args->primID, ctx.rays[lane], *ctx.stats,
+                             : newtonOn(*g, args->primID, ctx.rays[lane],
+                                        exitOf(ctx, lane), *ctx.stats,
                                         RTCRayN_tnear(args->ray, args->N, i), tfar,
                                         /*anyHit=*/true)
                                    .hit;

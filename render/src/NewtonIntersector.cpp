@@ -375,7 +375,7 @@ NewtonResult searchAfter(const core::BSplineSurface& surface, core::EvaluatorKin
                          const PlaneRay& ray, double tMin, double tMax,
                          const NewtonSettings& settings, const NewtonResult& first) {
     NewtonResult result = first;
-    if (settles(piece, ray, settings, result))
+    if (settles(piece, ray, settings, result) || provedBelow(piece, ray, tMin, settings.exit, settings.patchIndex, first))
         return result;
     auto runFrom = [&](double s, double t) {
         return newtonOnPiece(surface, evaluator, piece, projected, ray, tMin, tMax, settings,

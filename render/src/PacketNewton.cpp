@@ -179,10 +179,13 @@ void searchPiece(const core::BSplineSurface& surface, core::EvaluatorKind evalua
     const bool packet =
         active >= 2 && usesNet(piece, evaluator) && piece.hullSize <= LaneNet::kMaxPoints;
     if (!packet) {
+        NewtonSettings single = settings;
         for (int l = 0; l < kPacketLanes; ++l)
-            if (lanes.active[l])
+            if (lanes.active[l]) {
+                single.exit = lanes.exits[l];
                 new (&out[l]) NewtonResult(intersectPiece(surface, evaluator, piece, lanes.rays[l],
-                                                          lanes.tMin[l], lanes.tMax[l], settings));
+                                                          lanes.tMin[l], lanes.tMax[l], single));
+            }
         return;
     }
     bool culled[kPacketLanes] = {};
@@ -197,7 +200,9 @@ void searchPiece(const core::BSplineSurface& surface, core::EvaluatorKind evalua
             continue;
         if (culled[l])
             continue; // firstStageOnPacket made it a culled result
-        pending[l] = !settles(piece, lanes.rays[l], settings, out[l]);
+        pending[l] = !settles(piece, lanes.rays[l], settings, out[l]) &&
+                     !provedBelow(piece, lanes.rays[l], lanes.tMin[l], lanes.exits[l],
+                                  settings.patchIndex, out[l]);
         unsettled += pending[l];
     }
     if (unsettled == 0)
@@ -208,7 +213,7 @@ void searchPiece(const core::BSplineSurface& surface, core::EvaluatorKind evalua
         if (pending[l]) {
             const ProjectedNet projected(piece.hullSize, net.x + l, net.y + l, kPacketLanes);
             out[l] = searchAfter(surface, evaluator, piece, projected, lanes.rays[l], lanes.tMin[l],
-                                 lanes.tMax[l], settings, out[l]);
+                                 lanes.tMax[l], settings, out[l]); // provedBelow was asked above
         }
 }
 

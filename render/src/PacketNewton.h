@@ -25,6 +25,7 @@ struct PacketLanes {
     const PacketRays* soa;
     bool active[kPacketLanes];
     double tMin[kPacketLanes], tMax[kPacketLanes];
+    const SurfaceExit* exits[kPacketLanes]; // NewtonSettings::exit per lane
 };
 
 // intersectPiece for every active lane: the same results, with the culling, the first Newton

@@ -300,40 +300,6 @@ PatchPiece::NormalCone PatchPiece::normalCone() const {
     return cone;
 }
 
-namespace {
-// PatchPiece::leavesForGood for a piece with this domain and cone.
-bool leavesForGood(double u0, double u1, double v0, double v1, const PatchPiece::NormalCone& cone,
-                   const glm::dvec3& d, const glm::dvec3& side, double u, double v) {
-    if (!(u >= u0 && u <= u1 && v >= v0 && v <= v1))
-        return false; // H is not on the piece (a hit within the margin beside it)
-    const double alongD = glm::dot(d, cone.axis), alongSide = glm::dot(side, cone.axis);
-    return std::abs(alongD) > cone.sine && std::abs(alongSide) > cone.sine &&
-           (alongD > 0) == (alongSide > 0);
-}
-} // namespace
-
-bool PatchPiece::leavesForGood(const glm::dvec3& d, const glm::dvec3& side, double u,
-                               double v) const {
-    return render::leavesForGood(u0, u1, v0, v1, normalCone(), d, side, u, v);
-}
-
-bool PatchPieces::cannotMeet(int from, int to, const glm::dvec3& d, const glm::dvec3& side,
-                             double u, double v) const {
-    if (from == to)
-        return pieces[size_t(from)].leavesForGood(d, side, u, v);
-    if (size_t(std::max(from, to)) >= ancestry.size())
-        return false; // no regions recorded (a whole patch as one piece)
-    const auto& a = ancestry[size_t(from)];
-    const auto& b = ancestry[size_t(to)];
-    int shared = 0;
-    while (shared < kAncestry && a[shared] >= 0 && a[shared] == b[shared])
-        ++shared;
-    if (shared == 0)
-        return false; // different spans
-    const Region& r = regions[size_t(a[shared - 1])];
-    return render::leavesForGood(r.u0, r.u1, r.v0, r.v1, r.cone, d, side, u, v);
-}
-
 bool PatchPiece::singleRootFor(const glm::dvec3& d) const {
     const NormalCone cone = normalCone();
     return std::abs(glm::dot(d, cone.axis)) > cone.sine;

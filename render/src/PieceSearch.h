@@ -153,6 +153,27 @@ inline bool settles(const PatchPiece& piece, const PlaneRay& ray, const NewtonSe
     return (r.hit && settings.anyHit) || (r.converged && piece.singleRootFor(ray.direction));
 }
 
+// A ray leaving a surface (exit non-null) cannot meet a piece beyond tMin that lies below the
+// plane it leaves across: nothing more to search. The piece is split at H: the exit's (u, v)
+// on the patch it leaves, elsewhere where the first run converged (most often H met again on
+// the edge a neighbour shares), else at its middle.
+inline bool provedBelow(const PatchPiece& piece, const PlaneRay& ray, double tMin,
+                        const SurfaceExit* exit, int patchIndex, const NewtonResult& first) {
+    if (!exit)
+        return false;
+    double u = 0.5 * (piece.u0 + piece.u1), v = 0.5 * (piece.v0 + piece.v1);
+    if (exit->patchIndex == patchIndex) {
+        u = exit->u;
+        v = exit->v;
+    } else if (first.converged) {
+        u = first.u;
+        v = first.v;
+    }
+    return piece.liesBelow(ray.origin, ray.direction, tMin, exit->side,
+                           (u - piece.u0) / (piece.u1 - piece.u0),
+                           (v - piece.v0) / (piece.v1 - piece.v0));
+}
+
 // After a first run on a net that found no root and did not settle the piece, the hull test
 // decides whether the rest of the search is needed.
 inline bool needsHullTest(const PatchPiece& piece, const PlaneRay& ray,

@@ -17,6 +17,11 @@ struct NewtonSettings {
     int maxIterations = 7;
     double pieceMargin = 1e-7; // accept hits this fraction of the piece size outside it
     bool anyHit = false;       // shadow rays: any root in range will do, not the nearest
+    // A ray leaving a patch's surface: a piece it is proved not to meet is not searched
+    // further (set per ray; the packet search keeps it per lane instead). patchIndex: the
+    // patch searched, whose pieces are split at the exit's (u, v) when it leaves this one.
+    const SurfaceExit* exit = nullptr;
+    int patchIndex = -1;
 };
 
 struct NewtonResult {

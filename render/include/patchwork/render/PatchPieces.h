@@ -18,6 +18,17 @@
 
 namespace render {
 
+// Where a secondary ray leaves a patch: the hit it starts from and the side of the surface its
+// origin was moved to (unit). The ray need not search that hit's piece when the piece's normal
+// cone proves it cannot meet the piece again (PatchPiece::leavesForGood), nor any piece that
+// lies below the plane it leaves across (PatchPiece::liesBelow).
+struct SurfaceExit {
+    int patchIndex = -1; // -1: not from a patch hit of the direct method
+    int pieceIndex = -1;
+    double u = 0, v = 0;
+    glm::dvec3 side{0.0};
+};
+
 struct PieceQuarters;
 
 class RefinementArena;
@@ -65,6 +76,15 @@ struct PatchPiece {
     // normal N lies in the cone, and N . (delta side + t d) = 0 gives t < 0. So a secondary
     // ray need not search the piece it leaves.
     bool leavesForGood(const glm::dvec3& d, const glm::dvec3& side, double u, double v) const;
+    // The same conclusion for t > tMin where the cone cannot tell (a grazing ray), for a
+    // piece of any patch: the piece lies below the plane through the ray's origin across
+    // `side` by more than the ray rises above it by tMin. Bounded by the piece's net split at
+    // `split` (local parameters); split at H, H is a corner of all four parts, so a piece
+    // curving away from the ray passes at any grazing angle. False without a net or above
+    // kMaxBelowOrder.
+    static constexpr int kMaxBelowOrder = 8;
+    bool liesBelow(const glm::dvec3& origin, const glm::dvec3& d, double tMin,
+                   const glm::dvec3& side, double splitS, double splitT) const;
     bool hasNet() const { return net.points != nullptr; }
     // The four quarters (u fastest), made on first use by any thread and kept; null when
     // refinementLevels is 0, the piece has no net or no arena (it was not made by

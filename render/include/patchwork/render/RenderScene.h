@@ -29,16 +29,6 @@ struct RayStats {
     RayStats& operator+=(const RayStats& o);
 };
 
-// Where a secondary ray leaves a patch: the hit it starts from and the side of the surface its
-// origin was moved to (unit). The ray need not search that hit's piece when the piece's normal
-// cone proves it cannot meet the piece again (PatchPiece::leavesForGood).
-struct SurfaceExit {
-    int patchIndex = -1; // -1: not from a patch hit of the direct method
-    int pieceIndex = -1;
-    double u = 0, v = 0;
-    glm::dvec3 side{0.0};
-};
-
 struct Hit {
     double t;
     int patchIndex; // index of the T block, -1 for plain meshes
