@@ -62,12 +62,12 @@ const SurfaceExit* exitOf(const TraceContext& ctx, unsigned lane) {
 // it again: nothing to search.
 bool leavesPiece(const GeometryRecord& g, unsigned primID, const TraceContext& ctx, unsigned lane) {
     const SurfaceExit* e = exitOf(ctx, lane);
-    return e && e->patchIndex == g.patchIndex && e->pieceIndex >= 0 && g.pieces->cannotMeet(e->pieceIndex, int(primID), ctx.rays[lane].direction, e->side,
-                                     e->u, e->v);
+    return e && e->patchIndex == g.patchIndex && e->pieceIndex >= 0 &&
+           g.pieces->cannotMeet(e->pieceIndex, int(primID), ctx.rays[lane].direction, e->side, e->u,
+                                e->v);
 }
 
 // The lanes of a packet query meeting one piece, searched together.
-
 void packetOn(const GeometryRecord& g, unsigned primID, TraceContext& ctx, const int* valid,
               RTCRayN* ray, unsigned n, bool anyHit, detail::LaneResults& out) {
     detail::PacketLanes lanes;
@@ -135,10 +135,10 @@ void pieceIntersect(const RTCIntersectFunctionNArguments* args) {
         const unsigned lane = ctx.lane(i, args->N);
         float& tfar = RTCRayN_tfar(ray, args->N, i);
         if (!packet)
-            new (&results.lane[i]) NewtonResult(newtonOn(
-                *g, args->primID, ctx.rays[lane], exitOf(ctx, lane), *ctx.stats,
-                RTCRayN_tnear(ray, args->N, i),
-                std::min(ctx.bestT[lane], static_cast<double>(tfar))));
+            new (&results.lane[i])
+                NewtonResult(newtonOn(*g, args->primID, ctx.rays[lane], exitOf(ctx, lane),
+                                      *ctx.stats, RTCRayN_tnear(ray, args->N, i),
+                                      std::min(ctx.bestT[lane], static_cast<double>(tfar))));
         const NewtonResult& r = results.lane[i];
         if (!r.hit)
             continue;
@@ -171,9 +171,8 @@ void pieceOccluded(const RTCOccludedFunctionNArguments* args) {
         const bool hit = packet ? results.lane[i].hit
                          : leavesPiece(*g, args->primID, ctx, lane)
                              ? false
-                             : newtonOn(*g, args->primID, ctx.rays[lane],
-                                        exitOf(ctx, lane), *ctx.stats,
-                                        RTCRayN_tnear(args->ray, args->N, i), tfar,
+                             : newtonOn(*g, args->primID, ctx.rays[lane], exitOf(ctx, lane),
+                                        *ctx.stats, RTCRayN_tnear(args->ray, args->N, i), tfar,
                                         /*anyHit=*/true)
                                    .hit;
         if (hit)

@@ -359,6 +359,30 @@ NewtonResult intersectPiece(const core::BSplineSurface& surface, core::Evaluator
 
 namespace detail {
 
+namespace {
+// Below this cosine between ray and normal the bound's margin (4 tolerance / rise along the
+// ray) would grow past a few dozen tolerances; grazing hits are left to the quarters.
+constexpr double kMinRise = 0.05;
+} // namespace
+
+bool nearestByTangentPlane(const PatchPiece& piece, const PlaneRay& ray,
+                           const NewtonSettings& settings, const NewtonResult& r) {
+    const glm::dvec3 n = glm::cross(r.point.du, r.point.dv);
+    const double length = glm::length(n);
+    if (!(length > 0))
+        return false;
+    const glm::dvec3 facing = (glm::dot(n, ray.direction) < 0 ? n : -n) / length;
+    const double rise = -glm::dot(facing, ray.direction);
+    if (rise < kMinRise)
+        return false;
+    // From the ray's point at the root (the surface passes within the tolerance of it, so the
+    // parts' heights there may reach sqrt(2) tolerance): no root before t - 4 tolerance / rise.
+    const glm::dvec3 at = ray.origin + r.t * ray.direction;
+    return piece.liesBelow(at, -ray.direction, 4 * settings.tolerance / rise, facing,
+                           (r.u - piece.u0) / (piece.u1 - piece.u0),
+                           (r.v - piece.v0) / (piece.v1 - piece.v0));
+}
+
 NewtonResult newtonOnPiece(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
                            const PatchPiece& piece, const ProjectedNet& projected,
                            const PlaneRay& ray, double tMin, double tMax,
@@ -375,7 +399,8 @@ NewtonResult searchAfter(const core::BSplineSurface& surface, core::EvaluatorKin
                          const PlaneRay& ray, double tMin, double tMax,
                          const NewtonSettings& settings, const NewtonResult& first) {
     NewtonResult result = first;
-    if (settles(piece, ray, settings, result) || provedBelow(piece, ray, tMin, settings.exit, settings.patchIndex, first))
+    if (settles(piece, ray, settings, result) ||
+        provedBelow(piece, ray, tMin, settings.exit, settings.patchIndex, first))
         return result;
     auto runFrom = [&](double s, double t) {
         return newtonOnPiece(surface, evaluator, piece, projected, ray, tMin, tMax, settings,

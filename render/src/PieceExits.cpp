@@ -55,7 +55,8 @@ double highestAfterSplit(const double* h, const double* w, int nu, int nv, doubl
         highest[i] = -INFINITY;
     auto take = [&](int row) {
         for (int i = 0; i < wu; ++i)
-            highest[i] = std::max(highest[i], w ? rows[0][row][i] / rows[1][row][i] : rows[0][row][i]);
+            highest[i] =
+                std::max(highest[i], w ? rows[0][row][i] / rows[1][row][i] : rows[0][row][i]);
     };
     // Along t: level by level, the first row of what is left is a row of the lower parts and
     // the last a row of the upper parts.

@@ -145,12 +145,22 @@ StartFrame startFrame(const PatchPiece& piece);
 // surface). The centre when the ray runs along the plane or the corners are degenerate.
 glm::dvec2 startingPoint(const PatchPiece& piece, const PlaneRay& ray);
 
+// A hit in range is the piece's nearest root when the ray before it cannot meet the piece: the
+// piece lies behind the hit's tangent plane as the ray comes (PatchPiece::liesBelow along the
+// ray backwards, the net split at the hit), as on a surface bulging towards the viewer. Roots
+// within 4 tolerance / rise before it are not told apart (the same point to the tolerance),
+// and rays within kMinRise of grazing are not tried.
+bool nearestByTangentPlane(const PatchPiece& piece, const PlaneRay& ray,
+                           const NewtonSettings& settings, const NewtonResult& r);
+
 // A root settles the piece when the piece cannot hold a second one along this ray (its normal
 // cone keeps the ray off every tangent plane): then it is the nearest, and when it lies outside
-// (tMin, tMax) there is none inside. For shadow rays any root in range settles it.
+// (tMin, tMax) there is none inside. A hit also settles it when nearestByTangentPlane proves it
+// the nearest. For shadow rays any root in range settles it.
 inline bool settles(const PatchPiece& piece, const PlaneRay& ray, const NewtonSettings& settings,
                     const NewtonResult& r) {
-    return (r.hit && settings.anyHit) || (r.converged && piece.singleRootFor(ray.direction));
+    return (r.hit && settings.anyHit) || (r.converged && piece.singleRootFor(ray.direction)) ||
+           (r.hit && nearestByTangentPlane(piece, ray, settings, r));
 }
 
 // A ray leaving a surface (exit non-null) cannot meet a piece beyond tMin that lies below the

@@ -5,6 +5,7 @@
 #include "RenderTestSupport.h"
 
 #include "patchwork/core/BezierPatch.h"
+#include "patchwork/render/NewtonIntersector.h"
 #include "patchwork/render/PatchPieces.h"
 
 #include <glm/geometric.hpp>
@@ -39,7 +40,8 @@ core::BSplineSurface quadraticGraph(double c, double x0, double y0, double w) {
 
 // Unit tangents (e1, e2) completing the unit normal n.
 void tangents(const glm::dvec3& n, glm::dvec3& e1, glm::dvec3& e2) {
-    e1 = glm::normalize(glm::cross(std::abs(n.z) < 0.9 ? glm::dvec3(0, 0, 1) : glm::dvec3(1, 0, 0), n));
+    e1 = glm::normalize(
+        glm::cross(std::abs(n.z) < 0.9 ? glm::dvec3(0, 0, 1) : glm::dvec3(1, 0, 0), n));
     e2 = glm::cross(n, e1);
 }
 
@@ -49,7 +51,8 @@ constexpr double kGrazingElevations[] = {1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 0.1, 1.0}
 
 // Every direction leaving the tangent plane at these angles (radians), all round.
 template <typename F, size_t N = std::size(kElevations)>
-void forEachLeavingDirection(const glm::dvec3& n, F f, const double (&elevations)[N] = kElevations) {
+void forEachLeavingDirection(const glm::dvec3& n, F f,
+                             const double (&elevations)[N] = kElevations) {
     glm::dvec3 e1, e2;
     tangents(n, e1, e2);
     for (const double elevation : elevations)
@@ -115,13 +118,12 @@ TEST(Exits, ADomeLiesBelowEveryRayLeavingItsTopSide) {
             forEachLeavingDirection(h.normal, [&](const glm::dvec3& d) {
                 ASSERT_LT(graphRoot(c, x0, y0, w, origin, d), kTMin) << "the truth";
                 EXPECT_TRUE(piece.liesBelow(origin, d, kTMin, h.normal, st.x, st.y))
-                    << "H at " << st.x << "," << st.y << ", d " << d.x << " " << d.y << " "
-                    << d.z;
+                    << "H at " << st.x << "," << st.y << ", d " << d.x << " " << d.y << " " << d.z;
                 ++rays;
             });
             // Split elsewhere, the parts' nets still rise above H's plane.
-            const glm::dvec3 grazing = glm::normalize(
-                glm::cross(h.normal, glm::dvec3(0, 1, 0)) + 0.01 * h.normal);
+            const glm::dvec3 grazing =
+                glm::normalize(glm::cross(h.normal, glm::dvec3(0, 1, 0)) + 0.01 * h.normal);
             EXPECT_FALSE(piece.liesBelow(origin, grazing, kTMin, h.normal, 0.5 * st.x, st.y));
         }
     EXPECT_EQ(rays, 3 * 2 * 240);
@@ -140,16 +142,20 @@ TEST(Exits, ABowlIsNeverProvedMissedByARayThatMeetsItAgain) {
         for (const double offset : {0.0, 1e-6}) {
             const GraphPoint h = graphPoint(c, 0.3, -0.2);
             const glm::dvec3 origin = h.position + offset * h.normal;
-            forEachLeavingDirection(h.normal, [&](const glm::dvec3& d) {
-                const bool below = piece.liesBelow(origin, d, kTMin, h.normal, 0.4, 0.55);
-                if (graphRoot(c, x0, y0, w, origin, d) > kTMin) {
-                    ++meets;
-                    EXPECT_FALSE(below) << "w " << w << " d " << d.x << " " << d.y << " " << d.z;
-                } else {
-                    ++missesBesideIt;
-                    proved += below;
-                }
-            }, kGrazingElevations);
+            forEachLeavingDirection(
+                h.normal,
+                [&](const glm::dvec3& d) {
+                    const bool below = piece.liesBelow(origin, d, kTMin, h.normal, 0.4, 0.55);
+                    if (graphRoot(c, x0, y0, w, origin, d) > kTMin) {
+                        ++meets;
+                        EXPECT_FALSE(below)
+                            << "w " << w << " d " << d.x << " " << d.y << " " << d.z;
+                    } else {
+                        ++missesBesideIt;
+                        proved += below;
+                    }
+                },
+                kGrazingElevations);
         }
     }
     EXPECT_GT(meets, 300); // every size has rays that meet the bowl again
@@ -175,8 +181,8 @@ TEST(Exits, TheRationalSphereFromOutsideAndFromInside) {
         double toBoundary = INFINITY;
         for (int k = 0; k <= 64; ++k) {
             const double a = k / 64.0;
-            for (const glm::dvec2 st : {glm::dvec2(a, 0), glm::dvec2(a, 1), glm::dvec2(0, a),
-                                        glm::dvec2(1, a)})
+            for (const glm::dvec2 st :
+                 {glm::dvec2(a, 0), glm::dvec2(a, 1), glm::dvec2(0, a), glm::dvec2(1, a)})
                 toBoundary = std::min(
                     toBoundary,
                     glm::length(core::evaluateBezier(piece.net, st.x, st.y).position - hPoint));
@@ -202,4 +208,78 @@ TEST(Exits, TheRationalSphereFromOutsideAndFromInside) {
     }
     EXPECT_GT(outside, 1000);
     EXPECT_GT(inside, 500);
+}
+
+// The same proof read backwards settles a hit as the nearest root of its piece: the ray before
+// the hit cannot meet a piece lying behind the hit's tangent plane (as the ray comes). A bowl
+// seen over its rim is met twice by every low ray that crosses it, so a search that stopped at
+// the far root would be caught: every ray, single and in packets, must get the analytic nearer
+// root.
+TEST(Exits, RaysCrossingABowlGetItsNearerRoot) {
+    constexpr double c = 1, x0 = -1, y0 = -1, w = 2;
+    auto scene = std::make_shared<core::Scene>();
+    scene->addPatch(quadraticGraph(c, x0, y0, w), {});
+    const RenderScene rs(scene, GeometrySettings{});
+    RayStats stats;
+    int crossing = 0;
+    for (int a = 0; a < 16; ++a)
+        for (int b = 0; b < 16; ++b) {
+            core::Ray rays[8];
+            double nearer[8];
+            for (int k = 0; k < 8; ++k) {
+                // From beyond the rim, down at 5 to 40 degrees, towards points inside the bowl.
+                const double azimuth = 2 * M_PI * (a * 8 + k) / 128.0;
+                const double dip = (5 + 35 * b / 15.0) * M_PI / 180;
+                const glm::dvec3 target(0.3 * std::cos(3 * azimuth), 0.3 * std::sin(2 * azimuth),
+                                        0.5);
+                const glm::dvec3 d(-std::cos(azimuth) * std::cos(dip),
+                                   -std::sin(azimuth) * std::cos(dip), -std::sin(dip));
+                rays[k] = {target - 4.0 * d, d};
+                nearer[k] = graphRoot(c, x0, y0, w, rays[k].origin, d);
+            }
+            std::optional<Hit> packet[8];
+            rs.intersectPacket(rays, 8, 0, INFINITY, packet, stats);
+            for (int k = 0; k < 8; ++k) {
+                const auto single = rs.intersect(rays[k], 0, INFINITY, stats);
+                ASSERT_EQ(single.has_value(), nearer[k] > 0);
+                ASSERT_EQ(packet[k].has_value(), nearer[k] > 0);
+                if (nearer[k] < 0)
+                    continue;
+                EXPECT_NEAR(single->t, nearer[k], 1e-7);
+                EXPECT_NEAR(packet[k]->t, nearer[k], 1e-7);
+                // The ray goes on and meets the bowl again beyond the nearer root.
+                const glm::dvec3 past = rays[k].origin + (nearer[k] + 1e-6) * rays[k].direction;
+                crossing += graphRoot(c, x0, y0, w, past, rays[k].direction) > 0;
+            }
+        }
+    EXPECT_GT(crossing, 1000);
+    // The whole bowl as one piece, its normal cone far too wide to settle anything: there the
+    // first Newton run often reaches the far root, and only the proof (or the quarters) may
+    // settle a hit.
+    const core::BSplineSurface bowl = quadraticGraph(c, x0, y0, w);
+    const PatchPieces whole = wholePatchPiece(bowl);
+    NewtonSettings settings;
+    settings.tolerance = 1e-9;
+    int farFirst = 0;
+    for (int a = 0; a < 128; ++a)
+        for (int b = 0; b < 16; ++b) {
+            const double azimuth = 2 * M_PI * a / 128.0, dip = (5 + 35 * b / 15.0) * M_PI / 180;
+            const glm::dvec3 target(0.3 * std::cos(3 * azimuth), 0.3 * std::sin(2 * azimuth), 0.5);
+            const glm::dvec3 d(-std::cos(azimuth) * std::cos(dip),
+                               -std::sin(azimuth) * std::cos(dip), -std::sin(dip));
+            const core::Ray ray{target - 4.0 * d, d};
+            const double nearer = graphRoot(c, x0, y0, w, ray.origin, d);
+            const PlaneRay planes(ray);
+            const NewtonResult r = intersectPiece(bowl, core::EvaluatorKind::DeBoor,
+                                                  whole.pieces[0], planes, 0, INFINITY, settings);
+            ASSERT_EQ(r.hit, nearer > 0);
+            if (r.hit) {
+                EXPECT_NEAR(r.t, nearer, 1e-7);
+            }
+            const NewtonResult first =
+                newtonFrom(bowl, core::EvaluatorKind::DeBoor, whole.pieces[0], planes, 0, INFINITY,
+                           settings, 0.5, 0.5);
+            farFirst += first.hit && first.t > nearer + 1e-6;
+        }
+    EXPECT_GT(farFirst, 0) << "no ray tested the proof against a far root";
 }
