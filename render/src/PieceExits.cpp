@@ -25,7 +25,7 @@ bool leavesForGood(double u0, double u1, double v0, double v1, const PatchPiece:
 // Casteljau at (s, t), h / w for a rational net (heights h weighted, weights w). Rows are
 // split along s first; the t split then runs on whole rows at once. The orders are template
 // arguments where they are known (bicubic nets), so the loops unroll and vectorise.
-template <int NU, int NV>
+template <int NU, int NV, bool kRational>
 double highestAfterSplit(const double* h, const double* w, int nu, int nv, double s, double t) {
     if constexpr (NU > 0) {
         nu = NU;
@@ -34,7 +34,7 @@ double highestAfterSplit(const double* h, const double* w, int nu, int nv, doubl
     constexpr int kOrder = NU > 0 ? NU : PatchPiece::kMaxBelowOrder;
     constexpr int kWidth = 2 * kOrder - 1;
     const int wu = 2 * nu - 1;
-    const int layers = w ? 2 : 1;
+    constexpr int layers = kRational ? 2 : 1;
     double rows[2][kOrder][kWidth]; // [height, weight][row][split column]
     for (int layer = 0; layer < layers; ++layer)
         for (int j = 0; j < nv; ++j) {
@@ -55,8 +55,8 @@ double highestAfterSplit(const double* h, const double* w, int nu, int nv, doubl
         highest[i] = -INFINITY;
     auto take = [&](int row) {
         for (int i = 0; i < wu; ++i)
-            highest[i] =
-                std::max(highest[i], w ? rows[0][row][i] / rows[1][row][i] : rows[0][row][i]);
+            highest[i] = std::max(highest[i], kRational ? rows[0][row][i] / rows[layers - 1][row][i]
+                                                        : rows[0][row][i]);
     };
     // Along t: level by level, the first row of what is left is a row of the lower parts and
     // the last a row of the upper parts.
@@ -77,8 +77,10 @@ double highestAfterSplit(const double* h, const double* w, int nu, int nv, doubl
 
 double highestAfterSplit(const double* h, const double* w, int nu, int nv, double s, double t) {
     if (nu == 4 && nv == 4)
-        return highestAfterSplit<4, 4>(h, w, nu, nv, s, t);
-    return highestAfterSplit<0, 0>(h, w, nu, nv, s, t);
+        return w ? highestAfterSplit<4, 4, true>(h, w, nu, nv, s, t)
+                 : highestAfterSplit<4, 4, false>(h, w, nu, nv, s, t);
+    return w ? highestAfterSplit<0, 0, true>(h, w, nu, nv, s, t)
+             : highestAfterSplit<0, 0, false>(h, w, nu, nv, s, t);
 }
 
 } // namespace
@@ -103,14 +105,15 @@ bool PatchPiece::liesBelow(const glm::dvec3& origin, const glm::dvec3& d, double
     for (const int k : {0, nu - 1, n - nu, n - 1})
         if (glm::dot(side, net.points[k]) - base >= reach)
             return false;
-    double magnitude = std::max({std::abs(origin.x), std::abs(origin.y), std::abs(origin.z)});
+    // The coordinates' size (the box holds the net) for the rounding bound.
+    const glm::dvec3 size =
+        glm::max(glm::max(glm::abs(origin), glm::abs(bounds.lo)), glm::abs(bounds.hi));
+    const double magnitude = std::max({size.x, size.y, size.z});
     double heights[kMaxBelowOrder * kMaxBelowOrder], weights[kMaxBelowOrder * kMaxBelowOrder];
     for (int k = 0; k < n; ++k) {
         const double w = net.weights ? net.weights[k] : 1.0;
         heights[k] = w * (glm::dot(side, net.points[k]) - base);
         weights[k] = w;
-        const glm::dvec3 a = glm::abs(net.points[k]);
-        magnitude = std::max({magnitude, a.x, a.y, a.z});
     }
     // The net itself may do (a piece away from H); else its four parts split at H.
     auto highestOf = [&](const double* h, const double* w, int count) {
