@@ -60,11 +60,10 @@ const SurfaceExit* exitOf(const TraceContext& ctx, unsigned lane) {
 
 // The ray leaves the surface of this piece, or of one it shares a region with, and cannot meet
 // it again: nothing to search.
-bool leavesPiece(const GeometryRecord& g, unsigned primID, const TraceContext& ctx, unsigned lane) {
-    const SurfaceExit* e = exitOf(ctx, lane);
+bool leavesPiece(const GeometryRecord& g, unsigned primID, const SurfaceExit* e,
+                 const glm::dvec3& direction) {
     return e && e->patchIndex == g.patchIndex && e->pieceIndex >= 0 &&
-           g.pieces->cannotMeet(e->pieceIndex, int(primID), ctx.rays[lane].direction, e->side, e->u,
-                                e->v);
+           g.pieces->cannotMeet(e->pieceIndex, int(primID), direction, e->side, e->u, e->v);
 }
 
 // The lanes of a packet query meeting one piece, searched together.
@@ -76,7 +75,7 @@ void packetOn(const GeometryRecord& g, unsigned primID, TraceContext& ctx, const
     for (unsigned i = 0; i < n; ++i) {
         lanes.active[i] = valid[i] != 0;
         lanes.exits[i] = exitOf(ctx, i);
-        if (lanes.active[i] && leavesPiece(g, primID, ctx, i)) {
+        if (lanes.active[i] && leavesPiece(g, primID, lanes.exits[i], ctx.rays[i].direction)) {
             lanes.active[i] = false;
             new (&out.lane[i]) NewtonResult(detail::kCulledResult);
         }
@@ -168,11 +167,12 @@ void pieceOccluded(const RTCOccludedFunctionNArguments* args) {
             continue;
         const unsigned lane = ctx.lane(i, args->N);
         float& tfar = RTCRayN_tfar(args->ray, args->N, i);
+        const SurfaceExit* exit = packet ? nullptr : exitOf(ctx, lane);
         const bool hit = packet ? results.lane[i].hit
-                         : leavesPiece(*g, args->primID, ctx, lane)
+                         : leavesPiece(*g, args->primID, exit, ctx.rays[lane].direction)
                              ? false
-                             : newtonOn(*g, args->primID, ctx.rays[lane], exitOf(ctx, lane),
-                                        *ctx.stats, RTCRayN_tnear(args->ray, args->N, i), tfar,
+                             : newtonOn(*g, args->primID, ctx.rays[lane], exit, *ctx.stats,
+                                        RTCRayN_tnear(args->ray, args->N, i), tfar,
                                         /*anyHit=*/true)
                                    .hit;
         if (hit)

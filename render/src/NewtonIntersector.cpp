@@ -251,10 +251,11 @@ NewtonResult newtonOnNet(const PatchPiece& piece, const ProjectedNet& projected,
 NewtonResult newtonFrom(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,
                         const PatchPiece& piece, const PlaneRay& ray, double tMin, double tMax,
                         const NewtonSettings& settings, double u, double v) {
-    if (usesNet(piece, evaluator))
-        return newtonOnNet(piece, ProjectedNet(piece, ray), ray, tMin, tMax, settings,
-                           (u - piece.u0) / (piece.u1 - piece.u0),
-                           (v - piece.v0) / (piece.v1 - piece.v0));
+    if (usesNet(piece, evaluator)) {
+        const glm::dvec2 local = localParameters(piece, u, v);
+        return newtonOnNet(piece, ProjectedNet(piece, ray), ray, tMin, tMax, settings, local.x,
+                           local.y);
+    }
     NewtonResult result;
     core::SurfacePoint sp{};
     auto evaluate = [&](double uu, double vv) {
@@ -378,9 +379,9 @@ bool nearestByTangentPlane(const PatchPiece& piece, const PlaneRay& ray,
     // From the ray's point at the root (the surface passes within the tolerance of it, so the
     // parts' heights there may reach sqrt(2) tolerance): no root before t - 4 tolerance / rise.
     const glm::dvec3 at = ray.origin + r.t * ray.direction;
-    return piece.liesBelow(at, -ray.direction, 4 * settings.tolerance / rise, facing,
-                           (r.u - piece.u0) / (piece.u1 - piece.u0),
-                           (r.v - piece.v0) / (piece.v1 - piece.v0));
+    const glm::dvec2 split = localParameters(piece, r.u, r.v);
+    return piece.liesBelow(at, -ray.direction, 4 * settings.tolerance / rise, facing, split.x,
+                           split.y);
 }
 
 NewtonResult newtonOnPiece(const core::BSplineSurface& surface, core::EvaluatorKind evaluator,

@@ -109,25 +109,22 @@ bool PatchPiece::liesBelow(const glm::dvec3& origin, const glm::dvec3& d, double
     const glm::dvec3 size =
         glm::max(glm::max(glm::abs(origin), glm::abs(bounds.lo)), glm::abs(bounds.hi));
     const double magnitude = std::max({size.x, size.y, size.z});
-    double heights[kMaxBelowOrder * kMaxBelowOrder], weights[kMaxBelowOrder * kMaxBelowOrder];
-    for (int k = 0; k < n; ++k) {
-        const double w = net.weights ? net.weights[k] : 1.0;
-        heights[k] = w * (glm::dot(side, net.points[k]) - base);
-        weights[k] = w;
-    }
+    double heights[kMaxBelowOrder * kMaxBelowOrder];
+    for (int k = 0; k < n; ++k)
+        heights[k] = (net.weights ? net.weights[k] : 1.0) * (glm::dot(side, net.points[k]) - base);
+    const double* weights = net.weights; // null: polynomial
     // The net itself may do (a piece away from H); else its four parts split at H.
     auto highestOf = [&](const double* h, const double* w, int count) {
         double highest = -INFINITY;
         for (int k = 0; k < count; ++k)
-            highest = std::max(highest, net.weights ? h[k] / w[k] : h[k]);
+            highest = std::max(highest, w ? h[k] / w[k] : h[k]);
         return highest;
     };
     const double rounding = 1e-12 * magnitude;
     if (highestOf(heights, weights, n) + rounding < reach)
         return true;
-    const double highest =
-        highestAfterSplit(heights, net.weights ? weights : nullptr, nu, nv,
-                          std::clamp(splitS, 0.0, 1.0), std::clamp(splitT, 0.0, 1.0));
+    const double highest = highestAfterSplit(heights, weights, nu, nv, std::clamp(splitS, 0.0, 1.0),
+                                             std::clamp(splitT, 0.0, 1.0));
     // The ray is rise * t above the plane at t: a point of the piece on the ray has
     // rise * t <= highest (plus rounding, bounded generously by the coordinates' size).
     return highest + rounding < reach;

@@ -145,6 +145,11 @@ StartFrame startFrame(const PatchPiece& piece);
 // surface). The centre when the ray runs along the plane or the corners are degenerate.
 glm::dvec2 startingPoint(const PatchPiece& piece, const PlaneRay& ray);
 
+// (u, v) of the surface in the piece's local parameters, where its net runs over [0, 1]^2.
+inline glm::dvec2 localParameters(const PatchPiece& piece, double u, double v) {
+    return {(u - piece.u0) / (piece.u1 - piece.u0), (v - piece.v0) / (piece.v1 - piece.v0)};
+}
+
 // A hit in range is the piece's nearest root when the ray before it cannot meet the piece: the
 // piece lies behind the hit's tangent plane as the ray comes (PatchPiece::liesBelow along the
 // ray backwards, the net split at the hit), as on a surface bulging towards the viewer. Roots
@@ -179,9 +184,8 @@ inline bool provedBelow(const PatchPiece& piece, const PlaneRay& ray, double tMi
         u = first.u;
         v = first.v;
     }
-    return piece.liesBelow(ray.origin, ray.direction, tMin, exit->side,
-                           (u - piece.u0) / (piece.u1 - piece.u0),
-                           (v - piece.v0) / (piece.v1 - piece.v0));
+    const glm::dvec2 split = localParameters(piece, u, v);
+    return piece.liesBelow(ray.origin, ray.direction, tMin, exit->side, split.x, split.y);
 }
 
 // After a first run on a net that found no root and did not settle the piece, the hull test
