@@ -82,7 +82,8 @@ const render::PatchPieces& DisplayMeshCache::boxes(const core::PatchObject& patc
 }
 
 const std::vector<glm::vec3>& DisplayMeshCache::edge(const core::PatchObject& patch, int edge) {
-    std::vector<glm::vec3>& points = m_edges[patch.id][size_t(std::clamp(edge, 0, 3))];
+    edge = std::clamp(edge, 0, 3); // the slot and the polyline are the same edge
+    std::vector<glm::vec3>& points = m_edges[patch.id][size_t(edge)];
     if (points.empty())
         points = patchEdgePolyline(patch.surface, edge);
     return points;
