@@ -11,6 +11,7 @@ patchwork_add_library(render
     src/AnalysisComparison.cpp
     src/FrameSplit.cpp
     src/NewtonIntersector.cpp
+    src/NormalCones.cpp
     src/PacketKernels.cpp
     src/PacketNewton.cpp
     src/PatchPieces.cpp

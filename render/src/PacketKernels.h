@@ -65,9 +65,11 @@ void boxOrSlabOnLanes(const PatchPiece& piece, const LaneRays& rays, const doubl
 void hullOnLanes(const LaneNet& net, int count, double tolerance, LaneTests& out);
 // startingPoint per lane, into s and t.
 void startsOnLanes(const PatchPiece& piece, const LaneRays& rays, LaneTests& out);
-// rootCountByWinding per lane for a polynomial net of nu x nv points (WindingKernel.cpp).
-void windingOnLanes(const LaneNet& net, int nu, int nv, const PatchPiece::NormalCone& cone,
-                    const LaneRays& rays, double tolerance, LaneRoots& out);
+// rootCountByWinding per lane for a polynomial net of nu x nv points (WindingKernel.cpp), on
+// the lanes whose ray the piece meets at most once (single[l] != 0, as singleRootFor says);
+// -1 on the others.
+void windingOnLanes(const LaneNet& net, int nu, int nv, const double* single, double tolerance,
+                    LaneRoots& out);
 // The first Newton run of every running lane (LaneNewton says which), in lockstep.
 void newtonOnLanes(const PatchPiece& piece, const LaneNet& net, const NewtonSettings& settings,
                    LaneNewton& io);

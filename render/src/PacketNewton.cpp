@@ -43,9 +43,11 @@ void rootCountsOnPacket(const PatchPiece& piece, const PacketLanes& lanes, const
                                               lanes.rays[l].direction, tolerance);
         return;
     }
+    alignas(64) double single[kPacketLanes];
+    for (int l = 0; l < kPacketLanes; ++l)
+        single[l] = counted[l] && piece.singleRootFor(lanes.rays[l].direction) ? 1.0 : 0.0;
     LaneRoots found;
-    windingOnLanes(net, piece.net.du + 1, piece.net.dv + 1, piece.normalCone(), lanes.soa->rays,
-                   tolerance, found);
+    windingOnLanes(net, piece.net.du + 1, piece.net.dv + 1, single, tolerance, found);
     for (int l = 0; l < kPacketLanes; ++l)
         if (counted[l])
             roots[l] = int(found.roots[l]);

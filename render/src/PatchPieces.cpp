@@ -1,5 +1,6 @@
 #include "patchwork/render/PatchPieces.h"
 
+#include "NormalCones.h"
 #include "RefinementArena.h"
 
 #include "patchwork/core/SurfaceEdits.h"
@@ -80,92 +81,6 @@ std::array<OwnedNet, 4> quarterNets(const core::BezierNetView& net) {
     }
     quarterNetsInto(net, points, weights);
     return out;
-}
-
-// Weights w(i, j) = a(i) b(j), as surfaces of revolution and extrusions have: then each row
-// of the net is one rational curve with the same weights in every row.
-bool separableWeights(int nu, int nv, const double* weights) {
-    const double w00 = weights[0];
-    for (int j = 0; j < nv; ++j)
-        for (int i = 0; i < nu; ++i) {
-            const double product = weights[i] * weights[j * nu];
-            if (std::abs(weights[i + j * nu] * w00 - product) > 1e-12 * product)
-                return false;
-        }
-    return true;
-}
-
-// The generators of the piece's tangent directions: S_u is a non-negative combination of the
-// u-differences of the net (consecutive ones for polynomial nets; for rational ones every
-// P(k, l) - P(i, j) with k > i, or with separable weights every P(k, j) - P(i, j): a rational
-// curve's derivative is a non-negative combination of its control points' forward
-// differences, Floater 1992), likewise S_v; so every normal S_u x S_v is a non-negative
-// combination of the generators' cross products. Their cone bounds the normals.
-PatchPiece::NormalCone normalConeOf(int nu, int nv, const glm::dvec3* points,
-                                    const double* weights) {
-    PatchPiece::NormalCone cone;
-    auto point = [&](int i, int j) { return points[i + j * nu]; };
-    thread_local std::vector<glm::dvec3> alongU, alongV; // no allocation per call
-    alongU.clear();
-    alongV.clear();
-    auto add = [](std::vector<glm::dvec3>& out, const glm::dvec3& d) {
-        const double length = glm::length(d);
-        if (length > 0) // coincident points (collapsed edges) add nothing
-            out.push_back(d / length);
-    };
-    if (!weights) {
-        for (int j = 0; j < nv; ++j)
-            for (int i = 0; i < nu; ++i) {
-                if (i + 1 < nu)
-                    add(alongU, point(i + 1, j) - point(i, j));
-                if (j + 1 < nv)
-                    add(alongV, point(i, j + 1) - point(i, j));
-            }
-    } else if (separableWeights(nu, nv, weights)) {
-        for (int j = 0; j < nv; ++j)
-            for (int i = 0; i < nu; ++i) {
-                for (int k = i + 1; k < nu; ++k)
-                    add(alongU, point(k, j) - point(i, j));
-                for (int l = j + 1; l < nv; ++l)
-                    add(alongV, point(i, l) - point(i, j));
-            }
-    } else {
-        for (int j = 0; j < nv; ++j)
-            for (int i = 0; i < nu; ++i)
-                for (int l = 0; l < nv; ++l)
-                    for (int k = 0; k < nu; ++k) {
-                        if (k > i)
-                            add(alongU, point(k, l) - point(i, j));
-                        if (l > j)
-                            add(alongV, point(k, l) - point(i, j));
-                    }
-    }
-    // The cone's axis: the mean of the generators' normals; its width: the widest of them.
-    thread_local std::vector<glm::dvec3> normals; // no allocation per call
-    normals.clear();
-    glm::dvec3 sum(0.0);
-    for (const auto& a : alongU)
-        for (const auto& b : alongV) {
-            const glm::dvec3 c = glm::cross(a, b);
-            const double length = glm::length(c);
-            if (!(length > 0))
-                return cone; // parallel generators: no cone
-            normals.push_back(c / length);
-            sum += normals.back();
-        }
-    if (alongU.empty() || alongV.empty() || !(glm::length(sum) > 0))
-        return cone;
-    const glm::dvec3 axis = glm::normalize(sum);
-    double minCos = 1.0;
-    for (const glm::dvec3& n : normals)
-        minCos = std::min(minCos, glm::dot(n, axis));
-    if (!(minCos > 0))
-        return cone; // a cone of 90 degrees or more certifies nothing
-    cone.axis = axis;
-    // |d . axis| > sin(half-angle) keeps d . n away from 0 for every n in the cone; a small
-    // margin covers rounding in the generators.
-    cone.sine = std::sqrt(std::max(0.0, 1.0 - minCos * minCos)) + 1e-9;
-    return cone;
 }
 
 // Box, slab and normal cone from a net of nu x nv points. With lazyCone the cone is left for
@@ -268,7 +183,7 @@ PatchPiece::PatchPiece(PatchPiece&& o) noexcept
       hull(o.hull), hullSize(o.hullSize), refinementLevels(o.refinementLevels), arena(o.arena),
       slabs{o.slabs[0], o.slabs[1], o.slabs[2]},
       m_quarters(o.m_quarters.exchange(nullptr)), m_coneState(o.m_coneState.load()),
-      m_cone(o.m_cone) {}
+      m_cone(o.m_cone), m_fan(o.m_fan.exchange(nullptr)) {}
 
 PatchPiece::~PatchPiece() {
     if (PieceQuarters* q = m_quarters.load())
@@ -300,9 +215,31 @@ PatchPiece::NormalCone PatchPiece::normalCone() const {
     return cone;
 }
 
+const PatchPiece::NormalFan* PatchPiece::normalFan() const {
+    if (const NormalFan* made = m_fan.load(std::memory_order_acquire))
+        return made;
+    if (!hasNet() || !arena)
+        return nullptr;
+    // Made outside any lock; when two threads race, one is kept (the other's bytes stay
+    // unused until the patch goes). Not counted against the refinement cache: a piece has at
+    // most one, and the cache bounds how many pieces there are.
+    void* block = arena->allocate(sizeof(NormalFan));
+    const NormalFan* made =
+        new (block) NormalFan(normalFanOf(net.du + 1, net.dv + 1, net.points, net.weights));
+    const NormalFan* expected = nullptr;
+    if (m_fan.compare_exchange_strong(expected, made, std::memory_order_acq_rel))
+        return made;
+    return expected;
+}
+
 bool PatchPiece::singleRootFor(const glm::dvec3& d) const {
     const NormalCone cone = normalCone();
-    return std::abs(glm::dot(d, cone.axis)) > cone.sine;
+    if (std::abs(glm::dot(d, cone.axis)) > cone.sine)
+        return true;
+    if (!(cone.sine < 1))
+        return false; // no cone, so no fan either
+    const NormalFan* fan = normalFan();
+    return fan && fan->keepsOff(d);
 }
 
 const PatchPiece* PatchPiece::quarters() const {

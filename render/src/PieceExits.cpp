@@ -87,7 +87,14 @@ double highestAfterSplit(const double* h, const double* w, int nu, int nv, doubl
 
 bool PatchPiece::leavesForGood(const glm::dvec3& d, const glm::dvec3& side, double u,
                                double v) const {
-    return render::leavesForGood(u0, u1, v0, v1, normalCone(), d, side, u, v);
+    const NormalCone cone = normalCone();
+    if (render::leavesForGood(u0, u1, v0, v1, cone, d, side, u, v))
+        return true;
+    // The fan, where the round cone is too wide (as singleRootFor asks it).
+    if (!(cone.sine < 1) || !(u >= u0 && u <= u1 && v >= v0 && v <= v1))
+        return false;
+    const NormalFan* fan = normalFan();
+    return fan && fan->keepsOnOneSide(d, side);
 }
 
 bool PatchPiece::liesBelow(const glm::dvec3& origin, const glm::dvec3& d, double tMin,

@@ -90,20 +90,15 @@ void addEdge(const D d, const EdgeLanes& c, M pending, int splits, V margin, V& 
     addEdge(d, hi, rest, splits + 1, margin, winding, unclear);
 }
 
-void Winding(const LaneNet& net, int nu, int nv, const PatchPiece::NormalCone& cone,
-             const LaneRays& rays, double tolerance, LaneRoots& out) {
+void Winding(const LaneNet& net, int nu, int nv, const double* single, double tolerance,
+             LaneRoots& out) {
     const D d;
     const V zero = hn::Zero(d), margin = hn::Set(d, tolerance);
-    const V ax = hn::Set(d, cone.axis.x), ay = hn::Set(d, cone.axis.y),
-            az = hn::Set(d, cone.axis.z), sine = hn::Set(d, cone.sine);
     for (size_t l = 0; l < size_t(kPacketLanes); l += hn::Lanes(d)) {
-        const V along = hn::Add(
-            hn::Add(hn::Mul(hn::Load(d, rays.dx + l), ax), hn::Mul(hn::Load(d, rays.dy + l), ay)),
-            hn::Mul(hn::Load(d, rays.dz + l), az));
-        const M coneHolds = hn::Gt(hn::Abs(along), sine);
+        const M once = hn::Ne(hn::LoadU(d, single + l), zero);
         V winding = zero;
         M unclear = hn::Lt(zero, zero); // all false
-        if (!hn::AllFalse(d, coneHolds))
+        if (!hn::AllFalse(d, once))
             for (const BoundaryEdge& e : boundaryEdges(nu, nv)) {
                 EdgeLanes c;
                 c.count = e.count;
@@ -111,10 +106,10 @@ void Winding(const LaneNet& net, int nu, int nv, const PatchPiece::NormalCone& c
                     c.x[k] = hn::Load(d, net.x + (e.first + k * e.step) * kPacketLanes + l);
                     c.y[k] = hn::Load(d, net.y + (e.first + k * e.step) * kPacketLanes + l);
                 }
-                addEdge(d, c, coneHolds, 0, margin, winding, unclear);
+                addEdge(d, c, once, 0, margin, winding, unclear);
             }
         const V roots = hn::IfThenElse(unclear, hn::Set(d, -1.0), hn::Abs(winding));
-        hn::Store(hn::IfThenElse(coneHolds, roots, hn::Set(d, -1.0)), d, out.roots + l);
+        hn::Store(hn::IfThenElse(once, roots, hn::Set(d, -1.0)), d, out.roots + l);
     }
 }
 
@@ -127,9 +122,9 @@ namespace render::detail {
 
 HWY_EXPORT(Winding);
 
-void windingOnLanes(const LaneNet& net, int nu, int nv, const PatchPiece::NormalCone& cone,
-                    const LaneRays& rays, double tolerance, LaneRoots& out) {
-    HWY_DYNAMIC_DISPATCH(Winding)(net, nu, nv, cone, rays, tolerance, out);
+void windingOnLanes(const LaneNet& net, int nu, int nv, const double* single, double tolerance,
+                    LaneRoots& out) {
+    HWY_DYNAMIC_DISPATCH(Winding)(net, nu, nv, single, tolerance, out);
 }
 
 } // namespace render::detail

@@ -2,6 +2,7 @@
 // cannot meet a piece again. Checked against analytic truth: graphs z = c (x^2 + y^2) (bicubic
 // nets of the exact quadratic) curving away from the ray and towards it, and the exact rational
 // unit sphere from outside and from inside.
+#include "QuadraticGraphs.h"
 #include "RenderTestSupport.h"
 
 #include "patchwork/core/BezierPatch.h"
@@ -12,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 
@@ -22,20 +24,8 @@ namespace {
 
 constexpr double kTMin = 1e-7; // as the renderer's shadow rays, for a scene of size 1
 
-// z = c (x^2 + y^2) over [x0, x0 + w] x [y0, y0 + w] as one bicubic Bezier patch: x and y
-// linear in (s, t), z from the blossom of x^2 (and y^2) at the degree-3 knots.
 core::BSplineSurface quadraticGraph(double c, double x0, double y0, double w) {
-    auto blossom = [](double a, double b, int i) { // i arguments at b, 3 - i at a
-        const double v[3] = {i > 2 ? b : a, i > 1 ? b : a, i > 0 ? b : a};
-        return (v[0] * v[1] + v[0] * v[2] + v[1] * v[2]) / 3.0;
-    };
-    core::BSplineSurface s;
-    for (int j = 0; j < 4; ++j)
-        for (int i = 0; i < 4; ++i)
-            s.setPoint(i, j,
-                       {x0 + w * i / 3.0, y0 + w * j / 3.0,
-                        c * (blossom(x0, x0 + w, i) + blossom(y0, y0 + w, j))});
-    return s;
+    return render_test::quadraticGraph(c, c, x0, y0, w);
 }
 
 // Unit tangents (e1, e2) completing the unit normal n.
@@ -66,30 +56,8 @@ void forEachLeavingDirection(const glm::dvec3& n, F f,
 // The nearest t > 0 where O + t d meets z = c (x^2 + y^2) inside the square, or -1.
 double graphRoot(double c, double x0, double y0, double w, const glm::dvec3& o,
                  const glm::dvec3& d) {
-    const double a = c * (d.x * d.x + d.y * d.y);
-    const double b = 2 * c * (o.x * d.x + o.y * d.y) - d.z;
-    const double k = c * (o.x * o.x + o.y * o.y) - o.z;
-    double roots[2];
-    int count = 0;
-    if (std::abs(a) < 1e-300) {
-        roots[count++] = -k / b;
-    } else {
-        const double disc = b * b - 4 * a * k;
-        if (disc < 0)
-            return -1;
-        const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b)); // stable pair
-        roots[count++] = q / a;
-        if (q != 0)
-            roots[count++] = k / q;
-    }
-    double best = -1;
-    for (int r = 0; r < count; ++r) {
-        const glm::dvec3 p = o + roots[r] * d;
-        const bool inside = p.x >= x0 && p.x <= x0 + w && p.y >= y0 && p.y <= y0 + w;
-        if (roots[r] > 0 && inside && (best < 0 || roots[r] < best))
-            best = roots[r];
-    }
-    return best;
+    const std::vector<double> roots = render_test::graphRoots(c, c, x0, x0 + w, y0, y0 + w, o, d);
+    return roots.empty() ? -1 : *std::min_element(roots.begin(), roots.end());
 }
 
 struct GraphPoint {

@@ -69,6 +69,26 @@ struct PatchPiece {
     };
     NormalCone normalCone() const;
     void setNormalCone(const NormalCone& cone);
+    // Tighter than the round cone: the extreme rays of the cone the piece's generator normals
+    // span (every normal is a non-negative combination of them), or eight rays round it when
+    // it has more. d is off every tangent plane when d . r has one strict sign for every ray
+    // r. Made when a ray first finds the round cone too wide (count 0: no fan).
+    struct NormalFan {
+        static constexpr int kRays = 8;
+        // The rays' coordinates, structure of arrays; slots past `count` repeat the last ray.
+        double x[kRays], y[kRays], z[kRays];
+        int count = 0;
+        void add(const glm::dvec3& ray);
+        // d . r has one strict sign for every ray r.
+        bool keepsOff(const glm::dvec3& d) const;
+        // d . r and side . r have one strict sign, the same, for every ray r.
+        bool keepsOnOneSide(const glm::dvec3& d, const glm::dvec3& side) const;
+    };
+    // The piece's fan, made on first use by any thread and kept in its arena; null without a
+    // net or an arena.
+    const NormalFan* normalFan() const;
+    // The ray along d meets the piece at most once: the round cone or, where it is too wide,
+    // the fan keeps d off every tangent plane (the ray's projection of the piece is one to one).
     bool singleRootFor(const glm::dvec3& d) const;
     // A ray from H + delta * side (delta > 0), H the piece's point at (u, v), in direction d
     // (both unit) meets the piece at no t > 0 when the normal cone keeps d and side on one
@@ -102,6 +122,7 @@ private:
     mutable std::atomic<PieceQuarters*> m_quarters{nullptr};
     mutable std::atomic<int> m_coneState{0}; // 0: not worked out, 1: being stored, 2: stored
     mutable NormalCone m_cone;
+    mutable std::atomic<const NormalFan*> m_fan{nullptr};
 };
 
 // One patch's boxes and the nets they point into.
