@@ -1,5 +1,7 @@
 // Both methods on the scenes of the real-scale issue: scene build time and memory, rays per
-// second at 800 x 600 with shadows on 1 and 2 threads. Compare ratios from one run.
+// second at 800 x 600 with shadows on 1 and 2 threads; the speed-up from 1 to 2 threads and
+// the direct method's rays/s over tessellation's, from interleaved frames. Compare ratios from
+// one run.
 #include "BenchScenes.h"
 
 #include "patchwork/render/BlockingRender.h"
@@ -11,6 +13,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <memory>
 
@@ -93,9 +96,82 @@ void BM_Render(benchmark::State& state) {
     state.SetLabel(label(index, method));
 }
 
+// Ratios from one run: two kinds of frame alternate, in the order A B B A ... (the frame run
+// second in a pair is some 10% faster here, whichever it is), and the ratio of their rays per
+// second is the geometric mean of the pairs' ratios, which cancels that. Separate runs on this
+// shared machine drift by more than the differences being measured.
+struct Frame {
+    double seconds, rays;
+};
+template <class A, class B> void interleave(benchmark::State& state, A frameA, B frameB) {
+    double logRatios = 0, secondsA = 0, secondsB = 0, raysA = 0, raysB = 0;
+    int pairs = 0;
+    for (auto _ : state) {
+        const bool aFirst = pairs % 2 == 0;
+        Frame a{}, b{};
+        if (aFirst) {
+            a = frameA();
+            b = frameB();
+        } else {
+            b = frameB();
+            a = frameA();
+        }
+        logRatios += std::log((a.rays / a.seconds) / (b.rays / b.seconds));
+        secondsA += a.seconds;
+        secondsB += b.seconds;
+        raysA += a.rays;
+        raysB += b.rays;
+        ++pairs;
+        state.SetIterationTime(a.seconds + b.seconds);
+    }
+    state.counters["ratio"] = std::exp(logRatios / pairs);
+    state.counters["ratio_of_totals"] = (raysA / secondsA) / (raysB / secondsB);
+    state.counters["pairs"] = pairs;
+}
+
+render::RenderJob benchJob(const core::Scene& s, int threads) {
+    render::RenderJob job;
+    job.width = 800;
+    job.height = 600;
+    job.settings.threads = threads;
+    job.camera = s.effectiveCamera(800.0 / 600.0);
+    return job;
+}
+
+Frame frameOf(const render::RenderScene& rs, const render::RenderJob& job) {
+    const render::RenderResult r = render::renderBlocking(rs, job);
+    return {r.stats.seconds, double(r.stats.rays.rays)};
+}
+
+// Rays per second on 2 threads over 1 thread, one method.
+void BM_ThreadScaling(benchmark::State& state) {
+    const int index = static_cast<int>(state.range(0)), method = static_cast<int>(state.range(1));
+    const auto s = scene(index);
+    const render::RenderScene rs(s, geometryFor(method));
+    const render::RenderJob one = benchJob(*s, 1), two = benchJob(*s, 2);
+    frameOf(rs, two); // the lazily made refinement belongs to the scene, not to a frame
+    interleave(
+        state, [&] { return frameOf(rs, two); }, [&] { return frameOf(rs, one); });
+    state.SetLabel(label(index, method));
+}
+
+// Rays per second of the direct method over tessellated-16's, on 2 threads.
+void BM_MethodRatio(benchmark::State& state) {
+    const int index = static_cast<int>(state.range(0));
+    const auto s = scene(index);
+    const render::RenderScene direct(s, geometryFor(0)), tessellated(s, geometryFor(1));
+    const render::RenderJob job = benchJob(*s, 2);
+    frameOf(direct, job);
+    frameOf(tessellated, job);
+    interleave(
+        state, [&] { return frameOf(direct, job); }, [&] { return frameOf(tessellated, job); });
+    state.SetLabel(std::string(bench::kScenes[index].label) + " direct / tessellated-16");
+}
+
 // The trimmed scenes with their trims and without them, both methods: what the trim test costs
 // the direct method in rays/s, and the trimmed tessellation's build against the grid's.
-const char* const kTrimmedScenes[] = {"trimmed-plate.s3d", "trimmed-sphere.s3d", "trimmed-blob.s3d"};
+const char* const kTrimmedScenes[] = {"trimmed-plate.s3d", "trimmed-sphere.s3d",
+                                      "trimmed-blob.s3d"};
 
 std::shared_ptr<const core::Scene> trimmedScene(int index, bool trimmed) {
     static std::map<int, std::shared_ptr<const core::Scene>> made;
@@ -119,7 +195,8 @@ void BM_Trims(benchmark::State& state) {
     auto build = [&] {
         const auto t0 = std::chrono::steady_clock::now();
         auto rs = std::make_unique<render::RenderScene>(s, geometryFor(method));
-        buildSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        buildSeconds +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         ++builds;
         return rs;
     };
@@ -142,7 +219,8 @@ void BM_Trims(benchmark::State& state) {
     state.counters["Mrays_per_s"] = rays / seconds * 1e-6;
     state.counters["build_ms"] = buildSeconds / builds * 1e3;
     state.counters["triangles"] = double(rs->triangleCount());
-    state.SetLabel(std::string(kTrimmedScenes[index]) + (method == 0 ? " direct" : " tessellated-16") +
+    state.SetLabel(std::string(kTrimmedScenes[index]) +
+                   (method == 0 ? " direct" : " tessellated-16") +
                    (trimmed ? " trimmed" : " untrimmed"));
 }
 
@@ -197,6 +275,18 @@ BENCHMARK(BM_Trims)
 BENCHMARK(BM_Build)
     ->ArgNames({"scene", "method"})
     ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ThreadScaling)
+    ->ArgNames({"scene", "method"})
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})
+    ->UseManualTime()
+    ->MinTime(5)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MethodRatio)
+    ->ArgNames({"scene"})
+    ->DenseRange(0, 4)
+    ->UseManualTime()
+    ->MinTime(5)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Render)
     ->ArgNames({"scene", "method", "threads"})
