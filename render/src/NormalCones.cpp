@@ -150,11 +150,9 @@ std::vector<Point2> supportOctagon(const std::vector<Point2>& points) {
     return corners;
 }
 
-} // namespace
-
-namespace {
 // The cone's margin: rounding in the generators cannot turn a sign.
 constexpr double kFanMargin = 1e-9;
+
 } // namespace
 
 void PatchPiece::NormalFan::add(const glm::dvec3& ray) {

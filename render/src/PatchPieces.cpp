@@ -222,7 +222,7 @@ const PatchPiece::NormalFan* PatchPiece::normalFan() const {
         return nullptr;
     // Made outside any lock; when two threads race, one is kept (the other's bytes stay
     // unused until the patch goes). Not counted against the refinement cache: a piece has at
-    // most one, and the cache bounds how many pieces there are.
+    // most one, so fans are bounded by the boxes and by the quarters the cache allows.
     void* block = arena->allocate(sizeof(NormalFan));
     const NormalFan* made =
         new (block) NormalFan(normalFanOf(net.du + 1, net.dv + 1, net.points, net.weights));

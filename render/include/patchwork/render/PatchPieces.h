@@ -76,7 +76,7 @@ struct PatchPiece {
     struct NormalFan {
         static constexpr int kRays = 8;
         // The rays' coordinates, structure of arrays; slots past `count` repeat the last ray.
-        double x[kRays], y[kRays], z[kRays];
+        double x[kRays]{}, y[kRays]{}, z[kRays]{};
         int count = 0;
         void add(const glm::dvec3& ray);
         // d . r has one strict sign for every ray r.
