@@ -218,7 +218,8 @@ PatchPiece::NormalCone PatchPiece::normalCone() const {
 const PatchPiece::NormalFan* PatchPiece::normalFan() const {
     if (const NormalFan* made = m_fan.load(std::memory_order_acquire))
         return made;
-    if (!hasNet() || !arena)
+    // Without a round cone (a normal 90 degrees or more from the mean) there is no fan.
+    if (!hasNet() || !arena || !(normalCone().sine < 1))
         return nullptr;
     // Made outside any lock; when two threads race, one is kept (the other's bytes stay
     // unused until the patch goes). Not counted against the refinement cache: a piece has at
@@ -236,9 +237,7 @@ bool PatchPiece::singleRootFor(const glm::dvec3& d) const {
     const NormalCone cone = normalCone();
     if (std::abs(glm::dot(d, cone.axis)) > cone.sine)
         return true;
-    if (!(cone.sine < 1))
-        return false; // no cone, so no fan either
-    const NormalFan* fan = normalFan();
+    const NormalFan* fan = normalFan(); // where the round cone is too wide
     return fan && fan->keepsOff(d);
 }
 

@@ -11,11 +11,14 @@ namespace render {
 
 namespace {
 
-// PatchPiece::leavesForGood for a piece with this domain and cone.
-bool leavesForGood(double u0, double u1, double v0, double v1, const PatchPiece::NormalCone& cone,
-                   const glm::dvec3& d, const glm::dvec3& side, double u, double v) {
-    if (!(u >= u0 && u <= u1 && v >= v0 && v <= v1))
-        return false; // H is not on the piece (a hit within the margin beside it)
+// H at (u, v) lies on the piece with this domain (not a hit within the margin beside it).
+bool onDomain(double u0, double u1, double v0, double v1, double u, double v) {
+    return u >= u0 && u <= u1 && v >= v0 && v <= v1;
+}
+
+// The cone keeps d and side on one side of every tangent plane.
+bool keepsOnOneSide(const PatchPiece::NormalCone& cone, const glm::dvec3& d,
+                    const glm::dvec3& side) {
     const double alongD = glm::dot(d, cone.axis), alongSide = glm::dot(side, cone.axis);
     return std::abs(alongD) > cone.sine && std::abs(alongSide) > cone.sine &&
            (alongD > 0) == (alongSide > 0);
@@ -87,13 +90,11 @@ double highestAfterSplit(const double* h, const double* w, int nu, int nv, doubl
 
 bool PatchPiece::leavesForGood(const glm::dvec3& d, const glm::dvec3& side, double u,
                                double v) const {
-    const NormalCone cone = normalCone();
-    if (render::leavesForGood(u0, u1, v0, v1, cone, d, side, u, v))
-        return true;
-    // The fan, where the round cone is too wide (as singleRootFor asks it).
-    if (!(cone.sine < 1) || !(u >= u0 && u <= u1 && v >= v0 && v <= v1))
+    if (!onDomain(u0, u1, v0, v1, u, v))
         return false;
-    const NormalFan* fan = normalFan();
+    if (keepsOnOneSide(normalCone(), d, side))
+        return true;
+    const NormalFan* fan = normalFan(); // where the round cone is too wide
     return fan && fan->keepsOnOneSide(d, side);
 }
 
@@ -151,7 +152,7 @@ bool PatchPieces::cannotMeet(int from, int to, const glm::dvec3& d, const glm::d
     if (shared == 0)
         return false; // different spans
     const Region& r = regions[size_t(a[shared - 1])];
-    return render::leavesForGood(r.u0, r.u1, r.v0, r.v1, r.cone, d, side, u, v);
+    return onDomain(r.u0, r.u1, r.v0, r.v1, u, v) && keepsOnOneSide(r.cone, d, side);
 }
 
 } // namespace render

@@ -50,6 +50,15 @@ double peakRssMegabytes() {
     return usage.ru_maxrss / 1024.0;
 }
 
+render::RenderJob benchJob(const core::Scene& s, int threads) {
+    render::RenderJob job;
+    job.width = 800;
+    job.height = 600;
+    job.settings.threads = threads;
+    job.camera = s.effectiveCamera(800.0 / 600.0);
+    return job;
+}
+
 void BM_Build(benchmark::State& state) {
     const int index = static_cast<int>(state.range(0)), method = static_cast<int>(state.range(1));
     const auto s = scene(index);
@@ -73,11 +82,7 @@ void BM_Render(benchmark::State& state) {
     const int index = static_cast<int>(state.range(0)), method = static_cast<int>(state.range(1));
     const auto s = scene(index);
     const render::RenderScene rs(s, geometryFor(method));
-    render::RenderJob job;
-    job.width = 800;
-    job.height = 600;
-    job.settings.threads = static_cast<int>(state.range(2));
-    job.camera = s->effectiveCamera(800.0 / 600.0);
+    const render::RenderJob job = benchJob(*s, static_cast<int>(state.range(2)));
     // One untimed frame first: lazily made refinement belongs to the scene, not to a frame.
     render::renderBlocking(rs, job);
     double rays = 0, seconds = 0;
@@ -127,15 +132,6 @@ template <class A, class B> void interleave(benchmark::State& state, A frameA, B
     state.counters["ratio"] = std::exp(logRatios / pairs);
     state.counters["ratio_of_totals"] = (raysA / secondsA) / (raysB / secondsB);
     state.counters["pairs"] = pairs;
-}
-
-render::RenderJob benchJob(const core::Scene& s, int threads) {
-    render::RenderJob job;
-    job.width = 800;
-    job.height = 600;
-    job.settings.threads = threads;
-    job.camera = s.effectiveCamera(800.0 / 600.0);
-    return job;
 }
 
 Frame frameOf(const render::RenderScene& rs, const render::RenderJob& job) {
@@ -203,11 +199,7 @@ void BM_Trims(benchmark::State& state) {
     const auto rs = build();
     for (int i = 0; i < 4; ++i)
         build();
-    render::RenderJob job;
-    job.width = 800;
-    job.height = 600;
-    job.settings.threads = 2;
-    job.camera = s->effectiveCamera(800.0 / 600.0);
+    const render::RenderJob job = benchJob(*s, 2);
     render::renderBlocking(*rs, job);
     double rays = 0, seconds = 0;
     for (auto _ : state) {

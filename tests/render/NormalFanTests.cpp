@@ -112,9 +112,10 @@ TEST(NormalFans, KeepEveryNormalOfThePieceOnTheSideTheySay) {
         const PatchPieces pieces = subdividePatch(s, oneSplit());
         for (const PatchPiece& piece : pieces.pieces) {
             const PatchPiece::NormalFan* fan = piece.normalFan();
-            ASSERT_NE(fan, nullptr);
-            if (fan->count == 0)
+            ASSERT_EQ(fan != nullptr, piece.normalCone().sine < 1); // a fan where a cone is
+            if (!fan)
                 continue;
+            ASSERT_GT(fan->count, 0);
             ++fans;
             const std::vector<glm::dvec3> normals = sampledNormals(piece);
             const std::vector<glm::dvec3> products =

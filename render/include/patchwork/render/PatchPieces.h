@@ -85,7 +85,7 @@ struct PatchPiece {
         bool keepsOnOneSide(const glm::dvec3& d, const glm::dvec3& side) const;
     };
     // The piece's fan, made on first use by any thread and kept in its arena; null without a
-    // net or an arena.
+    // net, an arena or a round cone.
     const NormalFan* normalFan() const;
     // The ray along d meets the piece at most once: the round cone or, where it is too wide,
     // the fan keeps d off every tangent plane (the ray's projection of the piece is one to one).
