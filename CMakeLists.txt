@@ -12,7 +12,7 @@ endif()
 
 option(PATCHWORK_BUILD_TESTS "Build the test suite" ON)
 option(PATCHWORK_BUILD_BENCHMARKS "Build the benchmarks in tests/bench (when Google Benchmark is found)" ON)
-option(PATCHWORK_BUILD_GUI "Build the Qt editor (editor/, ui/ and the patchwork app)" ON)
+option(PATCHWORK_BUILD_GUI "Build the Qt editor (ui/ and the patchwork app)" ON)
 option(PATCHWORK_FUZZ "Build only core and the s3d reader fuzzer (needs clang)" OFF)
 
 # Warnings apply to our targets only; third-party headers come in as SYSTEM.
@@ -71,14 +71,11 @@ endif()
 find_package(Qt6 6.4 REQUIRED COMPONENTS ${qt_components})
 qt_standard_project_setup()
 
-# The library direction: core <- tessellation <- io <- render <- editor <- ui <- app.
+# The card's shape: core (model, modeling, tessellation, io) <- render <- ui (document, widgets)
+# <- app (every front end). docs/architecture.md draws the libraries inside each.
 add_subdirectory(core)
-add_subdirectory(modeling)
-add_subdirectory(tessellation)
-add_subdirectory(io)
 add_subdirectory(render)
 if(PATCHWORK_BUILD_GUI)
-  add_subdirectory(editor)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)

@@ -1,5 +1,5 @@
 // patchwork: the editor. Parses arguments, sets up the GL format, opens the window.
-#include "patchwork/ui/MainWindow.h"
+#include "patchwork/ui/windows/MainWindow.h"
 
 #include <QApplication>
 #include <QCommandLineParser>

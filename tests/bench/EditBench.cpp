@@ -6,7 +6,7 @@
 #include "patchwork/editor/Document.h"
 #include "patchwork/editor/Editor.h"
 #include "patchwork/render/ProgressiveRenderer.h"
-#include "patchwork/ui/Viewport.h"
+#include "patchwork/ui/views/Viewport.h"
 
 #include <QApplication>
 #include <QElapsedTimer>

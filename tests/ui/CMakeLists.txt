@@ -27,3 +27,10 @@ if(PATCHWORK_SANITIZE MATCHES "address")
   set_tests_properties(workspace_tests PROPERTIES ENVIRONMENT
     "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:detect_stack_use_after_return=1")
 endif()
+
+# The viewport's tools, each on a host without GL (tools/ToolTestHost.h): no display needed.
+add_executable(tool_tests tools/main.cpp tools/NavigationToolTests.cpp tools/SelectToolTests.cpp
+               tools/GizmoToolTests.cpp tools/RubberBandToolTests.cpp tools/CurveToolTests.cpp
+               tools/HoleToolTests.cpp tools/ToolChainTests.cpp)
+target_link_libraries(tool_tests PRIVATE patchwork_ui GTest::gtest patchwork_warnings)
+gtest_discover_tests(tool_tests DISCOVERY_TIMEOUT 120 PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen)

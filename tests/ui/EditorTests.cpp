@@ -2,21 +2,22 @@
 // docks' models, undo/redo, files. Runs under Xvfb (xcb), not offscreen (see ecosystem.md).
 #include "patchwork/core/BezierPatch.h"
 #include "patchwork/editor/CameraControl.h"
-#include "patchwork/ui/CompareDialog.h"
-#include "patchwork/ui/ControlPointModel.h"
-#include "patchwork/ui/KnotDock.h"
-#include "patchwork/ui/PropertiesDock.h"
-#include "patchwork/ui/SceneDock.h"
-#include "patchwork/ui/TrimDock.h"
-#include "patchwork/ui/ControlPointDock.h"
+#include "patchwork/ui/dialogs/CompareDialog.h"
+#include "patchwork/ui/docks/ControlPointModel.h"
+#include "patchwork/ui/docks/KnotDock.h"
+#include "patchwork/ui/docks/PropertiesDock.h"
+#include "patchwork/ui/docks/SceneDock.h"
+#include "patchwork/ui/docks/TrimDock.h"
+#include "patchwork/ui/docks/ControlPointDock.h"
 #include "patchwork/editor/Document.h"
 #include "GuiTestSetup.h"
 
-#include "patchwork/ui/MainWindow.h"
+#include "patchwork/ui/windows/MainWindow.h"
 #include "patchwork/editor/Picking.h"
-#include "patchwork/ui/RenderWindow.h"
-#include "patchwork/ui/ViewLayout.h"
-#include "patchwork/ui/Viewport.h"
+#include "patchwork/ui/windows/RenderWindow.h"
+#include "patchwork/ui/views/ViewLayout.h"
+#include "patchwork/ui/tools/HoleTool.h"
+#include "patchwork/ui/views/Viewport.h"
 #include "patchwork/editor/Editor.h"
 
 #include "patchwork/core/BezierPatch.h"
@@ -765,7 +766,7 @@ private slots:
         QVERIFY(doc()->scene().patches[0].trims == before.trims);
         doc()->undo();
         // A round hole drawn by dragging on the plate from its centre out: one undo step.
-        view()->setHoleTool(Viewport::HoleTool::Round);
+        view()->setTool(std::make_unique<ui::HoleTool>(*view(), ui::HoleTool::Shape::Round));
         const int loopsBefore = int(doc()->scene().patches[0].trims.size());
         const QPointF from = windowPosition({-2 + 4 * 0.5, -2 + 4 * 0.15, 1});
         const QPointF to = windowPosition({-2 + 4 * 0.56, -2 + 4 * 0.15, 1});
@@ -774,7 +775,7 @@ private slots:
         QTest::mouseMove(view(), to.toPoint());
         QTest::mouseRelease(view(), Qt::LeftButton, {}, to.toPoint());
         QCOMPARE(int(doc()->scene().patches[0].trims.size()), loopsBefore + 1);
-        QCOMPARE(view()->holeTool(), Viewport::HoleTool::None); // one hole per use
+        QVERIFY(!view()->tool()); // one hole per use
         const core::TrimCurve& drawn = doc()->scene().patches[0].trims.back().curves[0];
         const glm::dvec2 rightmost = drawn.evaluate(0); // the circle starts at centre + (r, 0)
         // Pixel-rounded cursor positions: the drawn circle is within a pixel's worth in (u, v).
@@ -785,9 +786,9 @@ private slots:
         doc()->undo();
         QVERIFY(shown(0.5, 0.15));
         // Esc leaves the tool without cutting anything.
-        view()->setHoleTool(Viewport::HoleTool::Rectangle);
+        view()->setTool(std::make_unique<ui::HoleTool>(*view(), ui::HoleTool::Shape::Rectangle));
         QTest::keyClick(view(), Qt::Key_Escape);
-        QCOMPARE(view()->holeTool(), Viewport::HoleTool::None);
+        QVERIFY(!view()->tool());
         // Saved and opened again: the same loops.
         QTemporaryDir dir;
         const QString path = dir.filePath("trimmed.s3d");

@@ -3,7 +3,7 @@
 // depth buffer (the viewport's shaders), settings and recovery files of its own, not the user's;
 // and what every test function does with the main window.
 #include "patchwork/editor/Document.h"
-#include "patchwork/ui/MainWindow.h"
+#include "patchwork/ui/windows/MainWindow.h"
 
 #include <QAction>
 #include <QCoreApplication>

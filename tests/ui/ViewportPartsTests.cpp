@@ -1,9 +1,9 @@
 // The viewport's parts that need no GL: overlay builders, the display-mesh cache and the drag
 // geometry, checked against the model they draw.
-#include "patchwork/ui/DisplayMeshCache.h"
-#include "patchwork/ui/DragController.h"
-#include "patchwork/ui/Gizmo.h"
-#include "patchwork/ui/Overlays.h"
+#include "patchwork/ui/views/DisplayMeshCache.h"
+#include "patchwork/ui/views/DragController.h"
+#include "patchwork/ui/views/Gizmo.h"
+#include "patchwork/ui/views/Overlays.h"
 
 #include "patchwork/editor/Picking.h"
 
@@ -174,7 +174,13 @@ TEST(DragController, MovesInTheViewPlaneOrAlongOneAxis) {
     EXPECT_EQ(drag.positions(*alongZ).front(), anchor + *alongZ);
     const int id = drag.id();
     drag.end();
+    drag.begin({{1, 0, 0}}, {anchor}, anchor, press);
     EXPECT_NE(drag.id(), id); // the next drag is a new undo step
+    // ... and a drag in another view never shares an id with this one (the undo stack would
+    // merge them into one step).
+    DragController other;
+    other.begin(drag.points(), drag.start(), anchor, press);
+    EXPECT_NE(other.id(), drag.id());
 }
 
 TEST(Gizmo, KeepsItsSizeOnScreenAndOffersOnlyArrowsThatCanBeDragged) {

@@ -2,18 +2,19 @@
 // on the modal dialog itself): typed transforms against the affine map computed here, copies,
 // mirror keeping normals, split/join/reverse/refine/rebuild against the surface before, exact
 // primitives against their equations; each one undo step.
-#include "patchwork/ui/AnalysisDock.h"
-#include "patchwork/ui/Gizmo.h"
+#include "patchwork/ui/docks/AnalysisDock.h"
+#include "patchwork/ui/views/Gizmo.h"
 #include "GuiTestSetup.h"
 
-#include "patchwork/ui/MainWindow.h"
-#include "patchwork/ui/ViewLayout.h"
-#include "patchwork/ui/Viewport.h"
-#include "patchwork/ui/ModelingController.h"
-#include "patchwork/ui/PatchOperationDialogs.h"
-#include "patchwork/ui/PrimitiveDialog.h"
-#include "patchwork/ui/RenderWindow.h"
-#include "patchwork/ui/TransformDialog.h"
+#include "patchwork/ui/windows/MainWindow.h"
+#include "patchwork/ui/views/ViewLayout.h"
+#include "patchwork/ui/tools/CurveTool.h"
+#include "patchwork/ui/views/Viewport.h"
+#include "patchwork/ui/controllers/ModelingController.h"
+#include "patchwork/ui/dialogs/PatchOperationDialogs.h"
+#include "patchwork/ui/dialogs/PrimitiveDialog.h"
+#include "patchwork/ui/windows/RenderWindow.h"
+#include "patchwork/ui/dialogs/TransformDialog.h"
 
 #include "patchwork/editor/Document.h"
 #include "patchwork/editor/Editor.h"
@@ -394,14 +395,14 @@ private slots:
         // Four clicks on the XY plane where these world points show; Enter makes the curve.
         const std::vector<glm::dvec3> wanted = {{-0.5, -0.4, 0}, {0.1, 0.6, 0}, {0.7, -0.2, 0}, {1.2, 0.5, 0}};
         action("Curve by Points")->trigger();
-        QVERIFY(top->isDrawingCurve());
+        QVERIFY(top->toolAs<ui::CurveTool>());
         for (const glm::dvec3& q : wanted) {
             const glm::dvec2 w = *projectToWindow(camera, q, W, H);
             QTest::mouseClick(top, Qt::LeftButton, {}, QPoint(int(std::lround(w.x)), int(std::lround(w.y))));
         }
         const int steps = doc()->historyCount();
         QTest::keyClick(top, Qt::Key_Return);
-        QVERIFY(!top->isDrawingCurve());
+        QVERIFY(!top->tool());
         QCOMPARE(doc()->historyCount(), steps + 1);
         QCOMPARE(doc()->scene().curves.size(), size_t(1));
         const core::CurveObject drawn = doc()->scene().curves[0];
