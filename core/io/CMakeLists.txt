@@ -26,6 +26,7 @@ patchwork_add_library(io
     src/SceneFile.cpp
     src/ImageFile.cpp
     src/ObjReader.cpp
+    src/ObjStatements.cpp
     src/ObjWriter.cpp
     src/MeshExport.cpp
   PUBLIC patchwork_tessellation Qt6::Core

@@ -7,6 +7,7 @@ patchwork_add_library(render_intersect HEADERS_IN render
     src/BezierBatch.cpp
     src/BezierClip.cpp
     src/NewtonIntersector.cpp
+    src/NewtonKernel.cpp
     src/NormalCones.cpp
     src/PacketKernels.cpp
     src/PacketNewton.cpp
@@ -21,5 +22,6 @@ patchwork_add_library(render_intersect HEADERS_IN render
 set_target_properties(patchwork_render_intersect PROPERTIES AUTOMOC OFF)
 # Highway's per-target re-inclusion (foreach_target.h) wants a file of its own, also in CI's
 # unity builds.
-set_source_files_properties(src/BezierBatch.cpp src/PacketKernels.cpp src/WindingKernel.cpp
+set_source_files_properties(src/BezierBatch.cpp src/NewtonKernel.cpp src/PacketKernels.cpp
+  src/WindingKernel.cpp
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -40,8 +40,10 @@ patchwork_add_library(ui
     src/views/ViewLayout.cpp
     src/views/Viewport.cpp
     src/views/ViewportRenderer.cpp
+    src/windows/ImageView.cpp
     src/windows/MainWindow.cpp
     src/windows/RenderWindow.cpp
+    src/windows/RenderWindowAnalysis.cpp
   PUBLIC patchwork_editor Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent)
 # Shaders and the icon, compiled in.
 qt_add_resources(patchwork_ui "patchwork_resources"

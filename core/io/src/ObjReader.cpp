@@ -3,13 +3,14 @@
 // surf at its `end`.
 #include "patchwork/io/ObjFile.h"
 
+#include "ObjStatements.h"
+
 #include "patchwork/core/Error.h"
 #include "patchwork/core/SurfaceEdits.h"
 #include "patchwork/core/Text.h"
 #include "patchwork/core/Trim.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -19,38 +20,6 @@
 
 namespace io {
 namespace {
-
-struct Statement {
-    int line = 0; // where it starts
-    std::vector<std::string> words;
-};
-
-std::vector<Statement> statementsOf(const std::string& text) {
-    std::vector<Statement> out;
-    std::istringstream in(text);
-    std::string raw;
-    int lineNo = 0;
-    bool continued = false;
-    while (std::getline(in, raw)) {
-        ++lineNo;
-        if (const size_t hash = raw.find('#'); hash != std::string::npos)
-            raw.resize(hash);
-        while (!raw.empty() && (raw.back() == '\r' || raw.back() == ' ' || raw.back() == '\t'))
-            raw.pop_back();
-        const bool continues = !raw.empty() && raw.back() == '\\';
-        if (continues)
-            raw.pop_back();
-        std::istringstream words(raw);
-        if (!continued)
-            out.push_back({lineNo, {}});
-        for (std::string w; words >> w;)
-            out.back().words.push_back(w);
-        if (!continued && out.back().words.empty())
-            out.pop_back();
-        continued = continues && !out.empty();
-    }
-    return out;
-}
 
 enum class Basis { None, Bezier, BSpline, Other };
 
@@ -93,29 +62,9 @@ private:
         m_result.warnings.push_back(core::cat(m_file, ":", line, ": ", message));
     }
 
-    double number(const Statement& s, size_t i) const {
-        if (i >= s.words.size())
-            fail(s.line, core::cat("'", s.words[0], "' needs more numbers"));
-        const std::string& w = s.words[i];
-        double value = 0;
-        const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), value);
-        if (ec != std::errc() || end != w.data() + w.size() || !std::isfinite(value))
-            fail(s.line, core::cat("'", w, "' is not a finite number (", s.words[0], ")"));
-        return value;
-    }
-
-    // 1-based, or negative counting back from the latest; "7/2/3": the first number.
+    double number(const Statement& s, size_t i) const { return objNumber(s, i, m_file); }
     size_t index(const Statement& s, const std::string& word, size_t count, const char* what) const {
-        const std::string first = word.substr(0, word.find('/'));
-        long value = 0;
-        const auto [end, ec] = std::from_chars(first.data(), first.data() + first.size(), value);
-        if (ec != std::errc() || end != first.data() + first.size() || value == 0)
-            fail(s.line, core::cat("'", word, "' is not a ", what, " index"));
-        const long resolved = value > 0 ? value - 1 : long(count) + value;
-        if (resolved < 0 || resolved >= long(count))
-            fail(s.line, core::cat(what, " index ", value, " does not exist (", count, " ", what,
-                                   "(s) so far)"));
-        return size_t(resolved);
+        return objIndex(s, word, count, what, m_file);
     }
 
     void statement(const Statement& s) {

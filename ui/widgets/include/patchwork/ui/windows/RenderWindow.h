@@ -3,6 +3,7 @@
 // they finish, with progress, timing and rays per second. "Live" re-renders on every edit.
 // Shading: lighting, or analysis from the exact surface (curvature with a legend in real
 // units, zebra, isophotes, normals; render/Analysis.h) on a worker thread, cancellable.
+#include "patchwork/ui/windows/ImageView.h"
 #include "patchwork/editor/Document.h"
 
 #include "patchwork/render/Analysis.h"
@@ -28,20 +29,6 @@ class QSpinBox;
 namespace ui {
 
 class ViewLayout;
-
-class ImageView : public QWidget {
-    Q_OBJECT
-public:
-    using QWidget::QWidget;
-    void setImage(const QImage& image);
-    QSize sizeHint() const override { return m_image.isNull() ? QSize(640, 480) : m_image.size(); }
-
-protected:
-    void paintEvent(QPaintEvent* event) override;
-
-private:
-    QImage m_image;
-};
 
 class RenderWindow : public QWidget {
     Q_OBJECT
