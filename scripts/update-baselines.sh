@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 cmake --build build --target render_tests
 before=$(mktemp -d)
 cp tests/data/baselines/*.png "$before"/ 2>/dev/null || true
-PATCHWORK_UPDATE_BASELINES=1 build/tests/render/render_tests --gtest_filter='Shading/Baselines.*' >/dev/null
+PATCHWORK_UPDATE_BASELINES=1 build/tests/render/render_tests --gtest_filter='Shading/OwnOutputRegression.*' >/dev/null
 for f in tests/data/baselines/*.png; do
   name=$(basename "$f")
   if [ -f "$before/$name" ]; then

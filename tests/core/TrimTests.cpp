@@ -205,7 +205,9 @@ TEST(TrimLoops, CrossingsOfALoopWithItselfOrAnotherAreFoundAndValidLoopsPass) {
     ASSERT_TRUE(self);
     EXPECT_EQ(self->loopA, 0u);
     EXPECT_EQ(self->loopB, 0u);
-    EXPECT_NEAR(self->at.x, 0.5, 0.31); // on one of the crossing chords
+    // The diagonals (0.2, 0.2)-(0.8, 0.8) and (0.8, 0.2)-(0.2, 0.8) cross at (0.5, 0.5).
+    EXPECT_NEAR(self->at.x, 0.5, 1e-9);
+    EXPECT_NEAR(self->at.y, 0.5, 1e-9);
     // Two overlapping circles cross at two points; circles side by side or nested do not.
     const TrimLoop a{TrimLoop::Kind::Hole, {circle({0.4, 0.5}, 0.2)}};
     const TrimLoop b{TrimLoop::Kind::Hole, {circle({0.6, 0.5}, 0.2)}};
@@ -213,9 +215,41 @@ TEST(TrimLoops, CrossingsOfALoopWithItselfOrAnotherAreFoundAndValidLoopsPass) {
     ASSERT_TRUE(both);
     EXPECT_EQ(both->loopA, 0u);
     EXPECT_EQ(both->loopB, 1u);
-    // The crossings are at u = 0.5, v = 0.5 +- sqrt(0.2^2 - 0.1^2).
-    EXPECT_NEAR(both->at.x, 0.5, 0.02);
-    EXPECT_NEAR(std::abs(both->at.y - 0.5), std::sqrt(0.03), 0.02);
+    // The crossings are at u = 0.5, v = 0.5 +- sqrt(0.2^2 - 0.1^2), on the exact circles.
+    EXPECT_NEAR(both->at.x, 0.5, 1e-9);
+    EXPECT_NEAR(std::abs(both->at.y - 0.5), std::sqrt(0.03), 1e-9);
+    // A cubic loop crossed by a bar off any symmetry: the point reported lies on both loops'
+    // curves to 1e-9 (distance to a curve: the nearest of 4,000 samples, refined by golden
+    // section in its neighbourhood).
+    const core::TrimCurve cubic{3, {0, 0, 0, 0, 1, 1, 1, 1}, {{0.1, 0.1}, {0.9, 0.3}, {0.1, 0.6}, {0.8, 0.9}}, {}};
+    const TrimLoop wave{TrimLoop::Kind::Hole, {cubic, polyline({{0.8, 0.9}, {0.05, 0.9}, {0.05, 0.1}, {0.1, 0.1}})}};
+    const TrimLoop bar{TrimLoop::Kind::Hole, {polyline({{0.3, 0.437}, {0.95, 0.437}, {0.95, 0.52}, {0.3, 0.52}, {0.3, 0.437}})}};
+    const auto cut = core::findTrimCrossing({wave, bar});
+    ASSERT_TRUE(cut);
+    auto distance = [](const TrimLoop& loop, glm::dvec2 p) {
+        double best = 1e9;
+        for (const core::TrimCurve& c : loop.curves) {
+            const auto [t0, t1] = c.domain();
+            const int n = 4000;
+            int k = 0;
+            for (int i = 1; i <= n; ++i)
+                if (glm::length(c.evaluate(t0 + (t1 - t0) * i / n) - p) <
+                    glm::length(c.evaluate(t0 + (t1 - t0) * k / n) - p))
+                    k = i;
+            double lo = t0 + (t1 - t0) * std::max(0, k - 1) / n, hi = t0 + (t1 - t0) * std::min(n, k + 1) / n;
+            for (int i = 0; i < 200; ++i) {
+                const double m1 = lo + (hi - lo) * 0.382, m2 = lo + (hi - lo) * 0.618;
+                if (glm::length(c.evaluate(m1) - p) < glm::length(c.evaluate(m2) - p))
+                    hi = m2;
+                else
+                    lo = m1;
+            }
+            best = std::min(best, glm::length(c.evaluate(0.5 * (lo + hi)) - p));
+        }
+        return best;
+    };
+    EXPECT_LT(distance(wave, cut->at), 1e-9);
+    EXPECT_LT(distance(bar, cut->at), 1e-9);
     const TrimLoop apart{TrimLoop::Kind::Hole, {circle({0.8, 0.5}, 0.19)}};
     const TrimLoop inner{TrimLoop::Kind::Outer, {circle({0.4, 0.5}, 0.1)}};
     EXPECT_FALSE(core::findTrimCrossing({a, apart, inner}));

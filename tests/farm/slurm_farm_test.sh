@@ -3,17 +3,25 @@
 # slurm_cluster.sh), scripts/render-slurm.sh submitting a 16-tile render with one task killed
 # by the failure drill, then the same command again redoing only that task; the stitched frame
 # against a single-process render, byte for byte; a 4-frame turntable likewise, frame by frame.
-# Usage: slurm_farm_test.sh PATCHWORK_CLI SCENES_DIR. Skips (exit 0, saying so) where Slurm and
-# munge are not installed or not run as root; scripts/setup.sh installs them.
+# Usage: slurm_farm_test.sh PATCHWORK_CLI SCENES_DIR. Where Slurm and munge are not installed or
+# it is not run as root, it skips (exit 0, saying so) on a developer's machine and fails in CI
+# (CI=true, or PATCHWORK_REQUIRE_FARM=1): scripts/setup.sh installs them there, so a missing
+# tool is a broken install step, not a reason to stay green.
 set -u
 cli=$(realpath "$1")
 scenes=$(realpath "$2")
 here=$(cd "$(dirname "$0")" && pwd)
 submit=$here/../../scripts/render-slurm.sh
+cannot() { # cannot REASON: skip here, fail where the farm must run
+    if [ "${CI:-}" = true ] || [ "${PATCHWORK_REQUIRE_FARM:-0}" = 1 ]; then
+        echo "farm: FAILED ($1; CI runs this test)"; exit 1
+    fi
+    echo "farm: SKIPPED ($1)"; exit 0
+}
 for tool in slurmctld slurmd sbatch munged; do
-    if ! command -v "$tool" >/dev/null; then echo "farm: SKIPPED ($tool not installed)"; exit 0; fi
+    command -v "$tool" >/dev/null || cannot "$tool not installed"
 done
-if [ "$(id -u)" != 0 ]; then echo "farm: SKIPPED (the test cluster's slurmd needs root)"; exit 0; fi
+[ "$(id -u)" = 0 ] || cannot "the test cluster's slurmd needs root"
 
 tmp=$(mktemp -d)
 cluster=$tmp/cluster

@@ -1,4 +1,4 @@
-add_executable(render_tests BaselineTests.cpp BezierBatchTests.cpp PacketTests.cpp TrimTests.cpp ComparisonTests.cpp ReferenceTests.cpp ReferenceAuditTests.cpp PoleTests.cpp DirectMethodTests.cpp RendererTests.cpp
+add_executable(render_tests OwnOutputRegressionTests.cpp BezierBatchTests.cpp PacketTests.cpp TrimTests.cpp ComparisonTests.cpp ReferenceTests.cpp ReferenceAuditTests.cpp PoleTests.cpp DirectMethodTests.cpp RendererTests.cpp
                RobustnessTests.cpp AnalysisTests.cpp CropTests.cpp ExitTests.cpp NormalFanTests.cpp)
 target_link_libraries(render_tests PRIVATE patchwork_render patchwork_io patchwork_testsupport OpenImageIO::OpenImageIO OpenMeshCore Qt6::Core
                       GTest::gtest_main patchwork_warnings)

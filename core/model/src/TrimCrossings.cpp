@@ -1,6 +1,7 @@
 #include "patchwork/core/Trim.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace core {
 namespace {
@@ -11,6 +12,15 @@ struct Chord {
     glm::dvec2 a, b;
     size_t loop, index; // index along the loop's closed chain
     double uLo, uHi;
+    const TrimCurve* curve; // the part of the curve it stands for: [t0, t1]
+    double t0, t1;
+};
+
+// A loop sampled as trimLoopPolygon samples it, each point with its curve and parameter.
+struct Sample {
+    glm::dvec2 p;
+    const TrimCurve* curve;
+    double t;
 };
 
 double cross(glm::dvec2 o, glm::dvec2 p, glm::dvec2 q) {
@@ -28,8 +38,48 @@ bool properlyCross(const Chord& c, const Chord& d) {
 
 // Shifted by an irrational fraction of a step, so that symmetric crossings (a figure of eight's
 // middle) fall inside chords, not on their ends.
-std::vector<glm::dvec2> sampleLoop(const TrimLoop& loop) {
-    return trimLoopPolygon(loop, kChordsPerSpan, 0.3819660112501051);
+std::vector<Sample> sampleLoop(const TrimLoop& loop) {
+    constexpr double kShift = 0.3819660112501051;
+    std::vector<Sample> samples;
+    for (const TrimCurve& c : loop.curves) {
+        const std::vector<double> breaks = c.spanBreaks();
+        for (size_t i = 0; i + 1 < breaks.size(); ++i) {
+            const double t0 = breaks[i], step = (breaks[i + 1] - t0) / kChordsPerSpan;
+            samples.push_back({c.evaluate(t0), &c, t0});
+            for (int k = 0; k + 1 < kChordsPerSpan; ++k)
+                samples.push_back({c.evaluate(t0 + (k + kShift) * step), &c, t0 + (k + kShift) * step});
+        }
+    }
+    return samples;
+}
+
+// Where two crossing chords' curves meet: the chords' crossing, then Newton on
+// c(t) - d(s) = 0 (derivatives by central differences: they steer the steps, the root is
+// the curves' own). The chords' crossing when Newton leaves their parameter ranges.
+glm::dvec2 crossingOf(const Chord& c, const Chord& d) {
+    const glm::dvec2 e = c.b - c.a, f = d.b - d.a, g = d.a - c.a;
+    const double det = e.x * f.y - e.y * f.x;
+    const double alpha = (g.x * f.y - g.y * f.x) / det, beta = (g.x * e.y - g.y * e.x) / det;
+    const glm::dvec2 chords = c.a + alpha * e;
+    double t = c.t0 + alpha * (c.t1 - c.t0), s = d.t0 + beta * (d.t1 - d.t0);
+    const double ht = 1e-7 * (c.t1 - c.t0), hs = 1e-7 * (d.t1 - d.t0);
+    for (int iteration = 0; iteration < 20; ++iteration) {
+        const glm::dvec2 r = c.curve->evaluate(t) - d.curve->evaluate(s);
+        if (r.x == 0 && r.y == 0)
+            break;
+        const glm::dvec2 ct = (c.curve->evaluate(t + ht) - c.curve->evaluate(t - ht)) / (2 * ht);
+        const glm::dvec2 ds = (d.curve->evaluate(s + hs) - d.curve->evaluate(s - hs)) / (2 * hs);
+        const double j = -ct.x * ds.y + ct.y * ds.x; // det [ct, -ds]
+        if (!(std::abs(j) > 0))
+            return chords;
+        const double dt = (-r.x * -ds.y + r.y * -ds.x) / j, dsStep = (ct.x * -r.y - ct.y * -r.x) / j;
+        t += dt;
+        s += dsStep;
+        if (t < c.t0 - (c.t1 - c.t0) || t > c.t1 + (c.t1 - c.t0) || s < d.t0 - (d.t1 - d.t0) ||
+            s > d.t1 + (d.t1 - d.t0))
+            return chords;
+    }
+    return c.curve->evaluate(t);
 }
 
 } // namespace
@@ -38,11 +88,14 @@ std::optional<TrimCrossing> findTrimCrossing(const std::vector<TrimLoop>& loops)
     std::vector<Chord> chords;
     std::vector<size_t> loopSize;
     for (size_t l = 0; l < loops.size(); ++l) {
-        const std::vector<glm::dvec2> p = sampleLoop(loops[l]);
+        const std::vector<Sample> p = sampleLoop(loops[l]);
         loopSize.push_back(p.size());
         for (size_t i = 0; i < p.size(); ++i) {
-            const glm::dvec2 a = p[i], b = p[(i + 1) % p.size()];
-            chords.push_back({a, b, l, i, std::min(a.x, b.x), std::max(a.x, b.x)});
+            const Sample &a = p[i], &b = p[(i + 1) % p.size()];
+            // The chord's part of its curve: to the next sample, or to the curve's end.
+            const double t1 = b.curve == a.curve && b.t > a.t ? b.t : a.curve->domain().second;
+            chords.push_back({a.p, b.p, l, i, std::min(a.p.x, b.p.x), std::max(a.p.x, b.p.x),
+                              a.curve, a.t, t1});
         }
     }
     // Sweep along u: only chords whose u ranges overlap are compared.
@@ -61,7 +114,7 @@ std::optional<TrimCrossing> findTrimCrossing(const std::vector<TrimLoop>& loops)
                 continue;
             if (properlyCross(c, d))
                 return TrimCrossing{std::min(c.loop, d.loop), std::max(c.loop, d.loop),
-                                    0.5 * (c.a + c.b)};
+                                    crossingOf(c, d)};
         }
     return std::nullopt;
 }

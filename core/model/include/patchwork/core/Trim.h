@@ -86,7 +86,7 @@ double trimLoopSignedArea(const TrimLoop& loop);
 // rule's answer depend on the crossing's details: the reader warns, naming the loop's line.
 struct TrimCrossing {
     size_t loopA, loopB; // equal: the loop crosses itself
-    glm::dvec2 at;
+    glm::dvec2 at;       // where: on both curves, to rounding (Newton from the chords' crossing)
 };
 std::optional<TrimCrossing> findTrimCrossing(const std::vector<TrimLoop>& loops);
 

@@ -1,5 +1,7 @@
-// Shading regressions: small renders of a few scenes compared with committed baseline images
-// (tests/data/baselines). Tolerance: no pixel channel off by more than kMaxLevels, and at
+// Regression tests of our own output, not of correctness: small renders of a few scenes compared
+// with images this renderer made before (tests/data/baselines). They catch a change to the
+// pictures that nobody meant; the truth the pictures are held to is in the other tests
+// (analytic surfaces, the reference, pixel read-backs). Tolerance: no pixel channel off by more than kMaxLevels, and at
 // most kMaxOffFraction of the pixels off at all (room for rounding in another compiler or
 // CPU, none for a changed shading rule). scripts/update-baselines.sh regenerates them on
 // purpose and shows what changed.
@@ -36,11 +38,11 @@ void PrintTo(const Baseline& b, std::ostream* os) {
     *os << baselineName(b);
 }
 
-class Baselines : public ::testing::TestWithParam<Baseline> {};
+class OwnOutputRegression : public ::testing::TestWithParam<Baseline> {};
 
 } // namespace
 
-TEST_P(Baselines, RenderMatchesTheCommittedImage) {
+TEST_P(OwnOutputRegression, RenderIsTheImageWeCommittedBefore) {
     const Baseline& b = GetParam();
     const auto scene = loadScene(b.scene);
     RenderJob job;
@@ -81,7 +83,7 @@ TEST_P(Baselines, RenderMatchesTheCommittedImage) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Shading, Baselines,
+    Shading, OwnOutputRegression,
     ::testing::Values(Baseline{"two-patches.s3d", Method::Direct, 1},
                       Baseline{"two-patches.s3d", Method::Tessellated, 1},
                       Baseline{"rational-sphere.s3d", Method::Direct, 4},
