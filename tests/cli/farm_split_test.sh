@@ -2,7 +2,7 @@
 # Frames split for a render farm, without a farm: 16 tiles rendered one process each and
 # stitched are the single-process frame bit for bit (PNG byte for byte; EXR pixel for pixel,
 # its header carries the write time); a 4-frame turntable names its files by '#' runs and
-# orbits exactly; stitch names what is missing, mismatched or overlapping.
+# each frame is the camera turned analytically; stitch names what is missing, mismatched or overlapping.
 # Usage: farm_split_test.sh PATCHWORK_CLI SCENES_DIR
 set -u
 cli=$1
@@ -23,8 +23,9 @@ check() { # description, expected status, command...
 expect_in() { # description, file, pattern
     if grep -q -- "$3" "$2"; then pass; else fail "$1: '$3' not in:"; cat "$2"; fi
 }
-same_pixels() { # a b: every pixel value equal (oiiotool reads both; no tolerance)
-    oiiotool --diff --fail 0 --failpercent 0 --hardfail 0 --warn 0 "$1" "$2" >"$tmp/diff" 2>&1
+same_pixels() { # a b: every pixel value equal (oiiotool read both and said PASS; no tolerance)
+    oiiotool --diff --fail 0 --failpercent 0 --hardfail 0 --warn 0 "$1" "$2" >"$tmp/diff" 2>&1 &&
+        grep -q '^PASS' "$tmp/diff"
 }
 scene=$scenes/32-patches.s3d
 common=(--size 200x150 --spp 4 --seed 11)
@@ -66,15 +67,33 @@ check "crop outside the frame" 2 "$cli" render "$scene" -o "$tmp/x.png" --size 2
 check "tile 16 of 16" 2 "$cli" render "$scene" -o "$tmp/x.png" --tile 16/16
 check "frame without turntable" 2 "$cli" render "$scene" -o "$tmp/x.png" --frame 2
 
-# Turntable: '#' runs become the zero-padded frame; frame 0 is the scene's own camera, and a
-# half turn of this scene's camera looks at it from the opposite side (a different picture).
+# Turntable: '#' runs become the zero-padded frame, and frame k of 4 is the scene rendered from
+# its camera turned k quarter turns about its up axis (z here) through the target, worked out
+# here exactly (a quarter turn maps (x, y) to (-y, x)) and written into a copy of the scene.
 for k in 0 1 2 3; do
     check "turntable frame $k" 0 "$cli" render "$scene" -o "$tmp/turn.###.png" --size 200x150 --turntable 4 --frame "$k"
 done
 if [ -s "$tmp/turn.000.png" ] && [ -s "$tmp/turn.003.png" ]; then pass; else fail "turn.000.png .. turn.003.png not written"; ls "$tmp"; fi
-"$cli" render "$scene" -o "$tmp/plain.png" --size 200x150 >/dev/null 2>&1
-if same_pixels "$tmp/plain.png" "$tmp/turn.000.png"; then pass; else fail "frame 0 of the turntable is not the scene's view"; fi
-if ! same_pixels "$tmp/turn.000.png" "$tmp/turn.002.png"; then pass; else fail "frame 2 (half a turn) shows the same picture"; fi
+"$cli" info "$scene" --json >"$tmp/info.json"
+read -r ex ey ez tx ty tz < <(tr -d ' \n' <"$tmp/info.json" |
+    sed -E 's/.*"camera":\{"eye":\[([^]]*)\],"fovy":[^,]*,"target":\[([^]]*)\].*/\1,\2/' | tr ',' ' ')
+[ "$(grep -c '"up"' "$tmp/info.json")" -ge 1 ] && grep -A4 '"up"' "$tmp/info.json" | tr -d ' \n' | grep -q '\[0,0,1\]' &&
+    pass || fail "the test's scene should look with up = z"
+for k in 0 1 2 3; do
+    eye=$(awk -v k="$k" -v ex="$ex" -v ey="$ey" -v ez="$ez" -v tx="$tx" -v ty="$ty" 'BEGIN {
+        dx = ex - tx; dy = ey - ty
+        for (i = 0; i < k; i++) { t = dx; dx = -dy; dy = t }
+        printf "v %.17g %.17g %.17g", tx + dx, ty + dy, ez }')
+    awk -v eye="$eye" 'prev == "C" && !done { print eye; done = 1; prev = ""; next }
+                       { prev = $1; print }' "$scene" >"$tmp/turned-$k.s3d"
+    "$cli" render "$tmp/turned-$k.s3d" -o "$tmp/turned-$k.png" --size 200x150 >/dev/null 2>&1
+    if [ -s "$tmp/turned-$k.png" ] && same_pixels "$tmp/turned-$k.png" "$(printf "$tmp/turn.%03d.png" "$k")"; then pass; else
+        fail "turntable frame $k is not the camera turned $k quarter turns (eye ${eye#v })"; fi
+done
+# A half turn looks from the other side: a different picture (and oiiotool must have compared
+# them: its FAILURE, not an error reading them, counts).
+oiiotool --diff --fail 0 --failpercent 0 --hardfail 0 --warn 0 "$tmp/turn.000.png" "$tmp/turn.002.png" >"$tmp/diff" 2>&1
+if grep -q '^FAILURE' "$tmp/diff"; then pass; else fail "frame 2 (half a turn) shows the same picture, or did not compare"; cat "$tmp/diff"; fi
 
 echo "farm split: $passes passed, $failures failed"
 [ "$failures" -eq 0 ]
