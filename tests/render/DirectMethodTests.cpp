@@ -25,8 +25,12 @@ TEST(DirectMethod, SphereHitsLieOnTheSphereAndCoverageMatchesTheAnalyticTest) {
         settings.evaluator = evaluator;
         const RenderScene rs(scene, settings);
         RayStats stats;
-        int mismatches = 0, hits = 0, grazingDepthErrors = 0;
-        double worst = 0;
+        // The grazing band: rays passing within kBand of the silhouette (their distance from
+        // the centre within kBand of the radius), where hit or miss is decided by roots closer
+        // together than the Newton tolerance allows telling apart. Outside it, no mismatch.
+        constexpr double kBand = 1e-7;
+        int hits = 0, inBand = 0;
+        double worst = 0, worstDepth = 0;
         for (int y = 0; y < H; ++y)
             for (int x = 0; x < W; ++x) {
                 const core::Ray ray = camera.ray(x + 0.5, y + 0.5, W, H);
@@ -36,29 +40,33 @@ TEST(DirectMethod, SphereHitsLieOnTheSphereAndCoverageMatchesTheAnalyticTest) {
                 const double c = glm::dot(ray.origin, ray.origin) - 1.0;
                 const double disc = b * b - c;
                 const bool analytic = disc >= 0 && -b - std::sqrt(disc) > 0;
+                const double missDistance = std::sqrt(std::max(0.0, glm::dot(ray.origin, ray.origin) - b * b));
+                const bool grazing = std::abs(missDistance - 1.0) < kBand;
+                inBand += grazing;
                 if (hit) {
                     ++hits;
                     worst = std::max(worst, std::abs(glm::length(hit->position) - 1.0));
                     const glm::dvec3 onRay = ray.origin + hit->t * ray.direction;
                     worst = std::max(worst, std::abs(glm::length(onRay) - 1.0));
                     if (analytic) {
-                        // The nearest root: exact where the ray meets the sphere clearly; at a
-                        // grazing angle the two roots nearly merge and t is ill-conditioned.
+                        // The nearest root, to the tolerance over the cosine at the hit: a
+                        // point within the tolerance of the surface lies that far along a ray
+                        // crossing it at that angle.
                         const double t = -b - std::sqrt(disc);
                         const double cosine = std::abs(glm::dot(hit->normal, ray.direction));
-                        if (cosine > 0.2)
-                            EXPECT_NEAR(hit->t, t, 1e-7);
-                        else
-                            grazingDepthErrors += std::abs(hit->t - t) > 1e-6;
+                        worstDepth = std::max(worstDepth, std::abs(hit->t - t) * cosine);
                     }
                 }
-                mismatches += hit.has_value() != analytic;
+                if (!grazing) {
+                    EXPECT_EQ(hit.has_value(), analytic)
+                        << "pixel " << x << ", " << y << " passes " << missDistance - 1.0
+                        << " from the silhouette (" << core::toString(evaluator) << ")";
+                }
             }
         EXPECT_GT(hits, W * H / 10);
         EXPECT_LT(worst, 1e-7) << core::toString(evaluator);
-        EXPECT_LE(mismatches, 4) << core::toString(evaluator); // silhouette pixels at most
-        EXPECT_LE(grazingDepthErrors, 12) << core::toString(evaluator);
-        RecordProperty("grazing_depth_errors", grazingDepthErrors);
+        EXPECT_LT(worstDepth, 1e-7) << core::toString(evaluator);
+        RecordProperty("rays_in_the_grazing_band", inBand);
     }
 }
 

@@ -267,9 +267,39 @@ private slots:
         QVERIFY(done.wait(60000));
         QCOMPARE(rw->renderer().film()->width(), front->width());
         const render::Film& film = *rw->renderer().film();
-        const glm::dvec2 middle = *projectToWindow(front->camera(), {0, 0, 0}, W, H);
-        const glm::dvec3 background(film.pixel(2, 2)), centre(film.pixel(int(middle.x), int(middle.y)));
-        QVERIFY(glm::length(centre - background) > 0.05); // the vase, where the view shows it
+        // Its coverage against the analytic silhouette: seen along y, a surface of revolution
+        // about z covers |x| <= r(z) between its end heights, where (r, z) is the profile
+        // (z increases along it: bisection finds the v at a height).
+        const auto covered = [&](const QPointF& pixel) {
+            const glm::dvec3 o = front->camera().ray(pixel.x(), pixel.y(), W, H).origin;
+            if (o.z < drawn.evaluate(0).z || o.z > drawn.evaluate(1).z)
+                return false;
+            double lo = 0, hi = 1;
+            for (int i = 0; i < 60; ++i)
+                (drawn.evaluate(0.5 * (lo + hi)).z < o.z ? lo : hi) = 0.5 * (lo + hi);
+            return std::abs(o.x) <= drawn.evaluate(0.5 * (lo + hi)).x;
+        };
+        const glm::dvec3 background(film.pixel(0, 0));
+        QVERIFY(!covered({0.5, 0.5}));
+        int inside = 0, checked = 0;
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) {
+                const QPointF c(x + 0.5, y + 0.5);
+                const bool analytic = covered(c);
+                bool nearEdge = false; // within 1.5 pixels of the silhouette: a blend of both
+                for (const QPointF d : {QPointF(1.5, 0), QPointF(-1.5, 0), QPointF(0, 1.5), QPointF(0, -1.5)})
+                    nearEdge |= covered(c + d) != analytic;
+                if (nearEdge)
+                    continue;
+                ++checked;
+                inside += analytic;
+                const bool shown = glm::length(glm::dvec3(film.pixel(x, y)) - background) > 1e-6;
+                if (shown != analytic)
+                    QFAIL(qPrintable(QString("pixel %1, %2: %3 in the render, %4 analytically")
+                                         .arg(x).arg(y).arg(shown ? "vase" : "background")
+                                         .arg(analytic ? "vase" : "background")));
+            }
+        QVERIFY(inside > checked / 20); // the vase fills a good part of the view
         rw->close();
     }
 };
