@@ -1,11 +1,13 @@
-// Analysis shading against the analytic sphere, pixel by pixel: the exact unit sphere of
-// rational-sphere.s3d (its floor hidden) has K = 1 and H = -1 at every hit; zebra stripes agree
+// Analysis shading against closed forms, pixel by pixel: the exact unit sphere of
+// rational-sphere.s3d (its floor hidden) has K = 1 and H = -1 at every hit; a torus and a
+// paraboloid have K, H, k1 and k2 varying over the image; zebra stripes agree
 // with stripes computed from the analytic ray/sphere intersection wherever a pixel is not on a
 // stripe's edge.
 #include "patchwork/render/Analysis.h"
 #include "patchwork/render/AnalysisComparison.h"
 
 #include "patchwork/core/S3dReader.h"
+#include "patchwork/modeling/Primitives.h"
 
 #include <glm/geometric.hpp>
 
@@ -122,4 +124,118 @@ TEST(Analysis, TessellatedCurvatureIsTheVertexValuesBlended) {
                 rmse[1], vaseExact.range);
     EXPECT_GT(rmse[1], 0.0);
     EXPECT_GT(rmse[0], 4 * rmse[1]);
+}
+
+// Surfaces whose curvature varies from pixel to pixel, against closed forms at the hit: an
+// exact torus (major radius R, tube radius a, normals outward) and a paraboloid z = c (x^2 + y^2)
+// as a biquadratic Bezier patch (normals up). Evaluating at the wrong (u, v), or swapping k1
+// and k2, fails here where it passes on a sphere. Curvature signs as on the sphere: negative
+// where the surface bends away from its normal.
+namespace {
+
+struct Principal {
+    double kMax, kMin;
+};
+
+Principal torusCurvature(const glm::dvec3& p, double R, double a) {
+    const double rho = std::hypot(p.x, p.y), cosTheta = (rho - R) / a;
+    const double tube = -1.0 / a, parallel = -cosTheta / rho;
+    return {std::max(tube, parallel), std::min(tube, parallel)};
+}
+
+Principal paraboloidCurvature(const glm::dvec3& p, double c) {
+    const double w = std::sqrt(1 + 4 * c * c * (p.x * p.x + p.y * p.y));
+    const double meridian = 2 * c / (w * w * w), parallel = 2 * c / w;
+    return {std::max(meridian, parallel), std::min(meridian, parallel)};
+}
+
+double expectedValue(render::AnalysisMode mode, Principal k) {
+    switch (mode) {
+    case render::AnalysisMode::Gaussian:
+        return k.kMax * k.kMin;
+    case render::AnalysisMode::Mean:
+        return 0.5 * (k.kMax + k.kMin);
+    case render::AnalysisMode::MaxPrincipal:
+        return k.kMax;
+    default:
+        return k.kMin;
+    }
+}
+
+// Every pixel the ray tracer hits: the analysis value there against the closed form at the hit.
+template <class Truth>
+void expectCurvatureMaps(const std::shared_ptr<const core::Scene>& scene, const core::Camera& camera,
+                         Truth truth, const char* what) {
+    const render::RenderScene traced(scene, render::GeometrySettings{});
+    const render::RenderJob job{camera, 120, 90, {}};
+    for (auto mode : {render::AnalysisMode::Gaussian, render::AnalysisMode::Mean,
+                      render::AnalysisMode::MaxPrincipal, render::AnalysisMode::MinPrincipal}) {
+        render::AnalysisSettings settings;
+        settings.mode = mode;
+        const render::AnalysisImage a = render::renderAnalysis(traced, job, settings);
+        size_t checked = 0;
+        double lowest = INFINITY, highest = -INFINITY;
+        render::RayStats stats;
+        for (int y = 0; y < job.height; ++y)
+            for (int x = 0; x < job.width; ++x) {
+                const auto hit = traced.intersect(camera.ray(x + 0.5, y + 0.5, job.width, job.height),
+                                                  0, INFINITY, stats);
+                const float value = a.values[size_t(y) * job.width + x];
+                ASSERT_EQ(hit.has_value(), std::isfinite(value)) << what << " pixel " << x << "," << y;
+                if (!hit)
+                    continue;
+                const double expected = expectedValue(mode, truth(hit->position));
+                ASSERT_NEAR(value, expected, 2e-6 * std::max(1.0, std::abs(expected)))
+                    << what << " " << render::toString(mode) << " at pixel " << x << "," << y;
+                lowest = std::min(lowest, expected);
+                highest = std::max(highest, expected);
+                ++checked;
+            }
+        EXPECT_GT(checked, size_t(job.width * job.height / 8)) << what;
+        // (The torus' smaller principal curvature is the tube's, -1/a, everywhere.)
+        if (mode == render::AnalysisMode::Gaussian || mode == render::AnalysisMode::Mean) {
+            EXPECT_GT(highest - lowest, 0.05 * std::max(std::abs(highest), std::abs(lowest)))
+                << what << " " << render::toString(mode) << ": the value should vary over the image";
+        }
+    }
+}
+
+} // namespace
+
+TEST(Analysis, CurvatureMapsOfATorusAreItsClosedFormsAtEveryPixel) {
+    const double R = 1.6, a = 0.55;
+    core::Scene scene;
+    scene.patches.push_back({1, "torus", modeling::torus({0, 0, 0}, {0, 0, 1}, R, a), {}, {}});
+    const auto shared = std::make_shared<const core::Scene>(std::move(scene));
+    const core::Camera camera{{0.5, -5.5, 3.5}, {0, 0, 0}, {0, 0, 1}, 40};
+    expectCurvatureMaps(shared, camera, [&](const glm::dvec3& p) {
+        // The hit lies on the torus: (rho - R)^2 + z^2 = a^2.
+        EXPECT_NEAR(std::hypot(std::hypot(p.x, p.y) - R, p.z), a, 1e-7);
+        return torusCurvature(p, R, a);
+    }, "torus");
+}
+
+TEST(Analysis, CurvatureMapsOfAParaboloidAreItsClosedFormsAtEveryPixel) {
+    const double c = 0.6;
+    // z = c (x^2 + y^2) on [-1, 1]^2 exactly: x and y linear in (u, v), so x^2 has the Bernstein
+    // coefficients (1, -1, 1); u along x and v along y make Su x Sv point up.
+    std::vector<glm::dvec3> points;
+    const double b[3] = {1, -1, 1};
+    for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i)
+            points.push_back({-1.0 + i, -1.0 + j, c * (b[i] + b[j])});
+    core::SurfaceData d;
+    d.degree[0] = d.degree[1] = 2;
+    d.count[0] = d.count[1] = 3;
+    d.knots[0] = d.knots[1] = {0, 0, 0, 1, 1, 1};
+    d.points = points; // u fastest
+    const core::BSplineSurface bowl(d);
+    core::Scene scene;
+    scene.patches.push_back({1, "paraboloid", bowl, {}, {}});
+    const auto shared = std::make_shared<const core::Scene>(std::move(scene));
+    const core::Camera camera{{0.8, -3.2, 3.0}, {0, 0, 0.4}, {0, 0, 1}, 45};
+    expectCurvatureMaps(shared, camera, [&](const glm::dvec3& p) {
+        EXPECT_NEAR(p.z, c * (p.x * p.x + p.y * p.y), 1e-7);
+        return paraboloidCurvature(p, c);
+    }, "paraboloid");
 }
