@@ -32,6 +32,7 @@ patchwork_add_library(ui
     src/tools/SelectTool.cpp
     src/tools/ToolChain.cpp
     src/tools/TypedNumber.cpp
+    src/tools/ViewportTool.cpp
     src/views/AnalysisShading.cpp
     src/views/DisplayMeshCache.cpp
     src/views/DragController.cpp

@@ -8,7 +8,6 @@
 
 #include "patchwork/core/KnotVector.h"
 
-#include <QCoreApplication>
 #include <QKeyEvent>
 
 #include <glm/geometric.hpp>
@@ -18,9 +17,6 @@
 namespace ui {
 
 namespace {
-QString tr(const char* text, int n = -1) {
-    return QCoreApplication::translate("ui::CurveTool", text, nullptr, n);
-}
 // The construction plane's normal axis: z from the top and in perspective, y from the front,
 // x from the right.
 int planeAxis(editor::StandardView kind) {
@@ -29,7 +25,7 @@ int planeAxis(editor::StandardView kind) {
 } // namespace
 
 QString constructionPlaneName(editor::StandardView kind) {
-    return QStringList{tr("YZ"), tr("XZ"), tr("XY")}[planeAxis(kind)];
+    return QStringList{toolText("YZ"), toolText("XZ"), toolText("XY")}[planeAxis(kind)];
 }
 
 std::optional<glm::dvec3> onConstructionPlane(ToolHost& host, const QPointF& position) {
@@ -58,7 +54,7 @@ std::optional<glm::dvec3> onConstructionPlane(ToolHost& host, const QPointF& pos
 
 CurveTool::CurveTool(ToolHost& host) : ViewportTool(host) {
     host.setToolCursor(Qt::CrossCursor);
-    host.showStatus(tr("Click control points on the %1 plane; Enter makes the curve, "
+    host.showStatus(toolText("Click control points on the %1 plane; Enter makes the curve, "
                        "Backspace takes back a point, Esc cancels")
                         .arg(constructionPlaneName(host.kind())));
     host.redraw();
@@ -69,7 +65,7 @@ bool CurveTool::press(const ToolInput& in) {
         return false;
     if (const auto p = onConstructionPlane(host(), in.position)) {
         m_points.push_back(*p);
-        host().showStatus(tr("%n point(s); Enter makes the curve", int(m_points.size())));
+        host().showStatus(toolText("%n point(s); Enter makes the curve", int(m_points.size())));
         host().redraw();
     }
     return true;
@@ -97,11 +93,11 @@ void CurveTool::finish() {
     m_finished = true;
     host().redraw();
     if (!curve) {
-        host().showStatus(tr("A curve needs two points at least: nothing made"));
+        host().showStatus(toolText("A curve needs two points at least: nothing made"));
         return;
     }
     editor::Document& document = host().toolDocument();
-    (void)host().toolEditor().addCurve(*curve, tr("Curve %1").arg(document.scene().curves.size() + 1));
+    (void)host().toolEditor().addCurve(*curve, toolText("Curve %1").arg(document.scene().curves.size() + 1));
 }
 
 void CurveTool::cancel() {
@@ -122,7 +118,7 @@ bool CurveTool::key(QKeyEvent* event) {
         return true;
     case Qt::Key_Escape:
         cancel();
-        host().showStatus(tr("Curve cancelled"));
+        host().showStatus(toolText("Curve cancelled"));
         return true;
     default:
         return false;

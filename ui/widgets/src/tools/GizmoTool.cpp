@@ -5,14 +5,9 @@
 
 #include "patchwork/modeling/Transform.h"
 
-#include <QCoreApplication>
 #include <QKeyEvent>
 
 namespace ui {
-
-namespace {
-QString tr(const char* text) { return QCoreApplication::translate("ui::GizmoTool", text); }
-} // namespace
 
 std::optional<Gizmo> selectionGizmo(const editor::Document& document, const core::Camera& camera,
                                     int viewHeight) {
@@ -103,7 +98,7 @@ bool GizmoTool::key(QKeyEvent* event) {
         return false;
     switch (m_typed.feed(event)) {
     case TypedNumber::Outcome::Edited:
-        host().showStatus(tr("Distance: %1 (Enter moves exactly that far, Esc cancels)").arg(m_typed.text()));
+        host().showStatus(toolText("Distance: %1 (Enter moves exactly that far, Esc cancels)").arg(m_typed.text()));
         return true;
     case TypedNumber::Outcome::Enter:
         applyTypedValue();
@@ -115,7 +110,7 @@ bool GizmoTool::key(QKeyEvent* event) {
         return false;
     host().toolEditor().cancelDrag(m_handleDragId); // back where they were
     endHandleDrag();
-    host().showStatus(tr("Transform cancelled"));
+    host().showStatus(toolText("Transform cancelled"));
     return true;
 }
 
@@ -133,9 +128,9 @@ void GizmoTool::dragHandle(const QPointF& position) {
         return;
     const QChar axis = QChar("XYZ"[m_handle.axis]);
     const QString value = QString::number(amount, 'g', 6);
-    applyHandleMap(*m, m_handle.kind == GizmoPick::Ring    ? tr("Rotating %1 degrees about %2").arg(value).arg(axis)
-                       : m_handle.kind == GizmoPick::Scale ? tr("Scaling %1 times along %2").arg(value).arg(axis)
-                                                           : tr("Moving %1 in the plane across %2").arg(value).arg(axis));
+    applyHandleMap(*m, m_handle.kind == GizmoPick::Ring    ? toolText("Rotating %1 degrees about %2").arg(value).arg(axis)
+                       : m_handle.kind == GizmoPick::Scale ? toolText("Scaling %1 times along %2").arg(value).arg(axis)
+                                                           : toolText("Moving %1 in the plane across %2").arg(value).arg(axis));
 }
 
 void GizmoTool::applyHandleMap(const glm::dmat4& m, const QString& what) {
@@ -143,20 +138,20 @@ void GizmoTool::applyHandleMap(const glm::dmat4& m, const QString& what) {
     for (const glm::dvec3& p : m_handleStart)
         to.push_back(modeling::apply(m, p));
     if (host().toolEditor().moveControlPoints(m_handlePoints, m_handleStart, to, m_handleDragId))
-        host().showStatus(what + tr(" · type a value, Enter"));
+        host().showStatus(what + toolText(" · type a value, Enter"));
 }
 
 void GizmoTool::applyTypedValue() { // degrees for a ring, a factor for a scale square
     bool ok = false;
     const double value = m_typed.text().toDouble(&ok);
     if (!ok || m_handle.kind == GizmoPick::Plane || (m_handle.kind == GizmoPick::Scale && value == 0)) {
-        host().showStatus(tr("Not a usable value here: %1").arg(m_typed.text()));
+        host().showStatus(toolText("Not a usable value here: %1").arg(m_typed.text()));
         m_typed.clear();
         return;
     }
     applyHandleMap(typedHandleMap(m_handle, m_handleGizmo, value),
-                   m_handle.kind == GizmoPick::Ring ? tr("Rotated %1 degrees").arg(value)
-                                                    : tr("Scaled %1 times").arg(value));
+                   m_handle.kind == GizmoPick::Ring ? toolText("Rotated %1 degrees").arg(value)
+                                                    : toolText("Scaled %1 times").arg(value));
     endHandleDrag(); // releasing the button changes nothing more
 }
 

@@ -3,7 +3,6 @@
 #include "patchwork/editor/Editor.h"
 #include "patchwork/editor/Picking.h"
 
-#include <QCoreApplication>
 #include <QKeyEvent>
 
 #include <glm/common.hpp>
@@ -11,14 +10,10 @@
 
 namespace ui {
 
-namespace {
-QString tr(const char* text) { return QCoreApplication::translate("ui::HoleTool", text); }
-} // namespace
-
 HoleTool::HoleTool(ToolHost& host, Shape shape) : ViewportTool(host), m_shape(shape) {
     host.setToolCursor(Qt::CrossCursor);
-    host.showStatus(shape == Shape::Round ? tr("Drag on a patch from the hole's centre out (Esc cancels)")
-                                          : tr("Drag on a patch from corner to corner (Esc cancels)"));
+    host.showStatus(shape == Shape::Round ? toolText("Drag on a patch from the hole's centre out (Esc cancels)")
+                                          : toolText("Drag on a patch from corner to corner (Esc cancels)"));
 }
 
 bool HoleTool::press(const ToolInput& in) {
@@ -26,7 +21,7 @@ bool HoleTool::press(const ToolInput& in) {
         return false;
     const auto pick = editor::pickSurface(host().displayMeshes(), host().cursorRay(in.position));
     if (!pick) {
-        host().showStatus(tr("Press on a patch to cut a hole in it"));
+        host().showStatus(toolText("Press on a patch to cut a hole in it"));
         return true;
     }
     host().toolDocument().setCurrentPatch(pick->patch);
@@ -68,7 +63,7 @@ bool HoleTool::key(QKeyEvent* event) {
     if (event->key() != Qt::Key_Escape)
         return false;
     cancel();
-    host().showStatus(tr("Hole cancelled"));
+    host().showStatus(toolText("Hole cancelled"));
     return true;
 }
 

@@ -5,18 +5,11 @@
 #include "patchwork/editor/Editor.h"
 #include "patchwork/editor/Picking.h"
 
-#include <QCoreApplication>
 #include <QKeyEvent>
 
 #include <glm/geometric.hpp>
 
 namespace ui {
-
-namespace {
-QString tr(const char* text, int n = -1) {
-    return QCoreApplication::translate("ui::PointDrag", text, nullptr, n);
-}
-} // namespace
 
 char axisOfKey(int key) {
     switch (key) {
@@ -68,7 +61,7 @@ void PointDrag::dragTo(const QPointF& position) {
     auto to = m_drag.destination(camera, m_host.cursorRay(position));
     if (!to)
         return;
-    QString snapped = m_drag.gridSnap() > 0 ? tr("grid") : QString();
+    QString snapped = m_drag.gridSnap() > 0 ? toolText("grid") : QString();
     const QSize size = m_host.viewSize();
     if (m_host.snapToPoints())
         if (const auto target = editor::pickSnapTarget(m_host.toolDocument(), camera,
@@ -92,13 +85,13 @@ void PointDrag::dragTo(const QPointF& position) {
         return;
     m_pushed = true;
     const char axis = m_drag.axis();
-    m_host.showStatus(tr("Moving %n point(s) by (%1, %2, %3)%4%5 · type a distance, Enter",
+    m_host.showStatus(toolText("Moving %n point(s) by (%1, %2, %3)%4%5 · type a distance, Enter",
                          int(m_drag.points().size()))
                           .arg(delta.x, 0, 'g', 6)
                           .arg(delta.y, 0, 'g', 6)
                           .arg(delta.z, 0, 'g', 6)
-                          .arg(axis ? tr(" along %1").arg(QChar(axis).toUpper()) : QString())
-                          .arg(snapped.isEmpty() ? QString() : tr(", snapped to %1").arg(snapped)));
+                          .arg(axis ? toolText(" along %1").arg(QChar(axis).toUpper()) : QString())
+                          .arg(snapped.isEmpty() ? QString() : toolText(", snapped to %1").arg(snapped)));
 }
 
 void PointDrag::release() {
@@ -119,7 +112,7 @@ bool PointDrag::key(QKeyEvent* event) {
     if (dragging()) {
         switch (m_typed.feed(event)) {
         case TypedNumber::Outcome::Edited:
-            m_host.showStatus(tr("Distance: %1 (Enter moves exactly that far, Esc cancels)").arg(m_typed.text()));
+            m_host.showStatus(toolText("Distance: %1 (Enter moves exactly that far, Esc cancels)").arg(m_typed.text()));
             return true;
         case TypedNumber::Outcome::Enter:
             applyTypedDistance();
@@ -131,7 +124,7 @@ bool PointDrag::key(QKeyEvent* event) {
             if (m_pushed)
                 m_host.toolEditor().cancelDrag(m_drag.id());
             finish();
-            m_host.showStatus(tr("Drag cancelled"));
+            m_host.showStatus(toolText("Drag cancelled"));
             return true;
         }
     }
@@ -159,16 +152,16 @@ void PointDrag::applyTypedDistance() {
     const double distance = m_typed.text().toDouble(&ok);
     const char axis = m_drag.axis();
     if (!ok || !axis) {
-        m_host.showStatus(ok ? tr("A typed distance needs an axis: hold X, Y or Z, or drag a "
+        m_host.showStatus(ok ? toolText("A typed distance needs an axis: hold X, Y or Z, or drag a "
                                   "gizmo arrow")
-                             : tr("Not a number: %1").arg(m_typed.text()));
+                             : toolText("Not a number: %1").arg(m_typed.text()));
         m_typed.clear();
         return;
     }
     const glm::dvec3 delta = distance * glm::dvec3(axis == 'x', axis == 'y', axis == 'z');
     if (m_host.toolEditor().moveControlPoints(m_drag.points(), m_drag.start(), m_drag.positions(delta),
                                               m_drag.id()))
-        m_host.showStatus(tr("Moved %n point(s) %1 along %2", int(m_drag.points().size()))
+        m_host.showStatus(toolText("Moved %n point(s) %1 along %2", int(m_drag.points().size()))
                               .arg(distance)
                               .arg(QChar(axis).toUpper()));
     finish(); // the drag is over; releasing the button changes nothing more

@@ -2,7 +2,6 @@
 
 #include "patchwork/editor/Document.h"
 
-#include <QCoreApplication>
 
 #include <algorithm>
 
@@ -45,12 +44,11 @@ bool SelectTool::press(const ToolInput& in) {
 
 bool SelectTool::hover(const ToolInput& in) {
     editor::Document& document = host().toolDocument();
-    const auto tr = [](const char* text) { return QCoreApplication::translate("ui::SelectTool", text); };
     if (const auto hit = pointUnder(in.position)) {
         const glm::dvec3 q = *document.pointPosition(*hit);
         const auto* p = document.patch(hit->patch);
         const auto* c = document.curve(hit->patch);
-        host().showHover(tr("%1 · control point %2 at (%3, %4, %5)")
+        host().showHover(toolText("%1 · control point %2 at (%3, %4, %5)")
                              .arg(QString::fromStdString(p ? p->name : c->name))
                              .arg(p ? QStringLiteral("(%1, %2)").arg(hit->i).arg(hit->j)
                                     : QString::number(hit->i))
@@ -60,7 +58,7 @@ bool SelectTool::hover(const ToolInput& in) {
         return true;
     }
     if (const auto pick = editor::pickSurface(host().displayMeshes(), host().cursorRay(in.position))) {
-        host().showHover(tr("%1 · (u, v) = (%2, %3)")
+        host().showHover(toolText("%1 · (u, v) = (%2, %3)")
                              .arg(QString::fromStdString(document.patch(pick->patch)->name))
                              .arg(pick->u, 0, 'f', 4)
                              .arg(pick->v, 0, 'f', 4));

@@ -28,6 +28,9 @@ class Editor;
 
 namespace ui {
 
+// The tools' messages, translated in one context ("ui::ViewportTool"); %n takes `n`.
+QString toolText(const char* text, int n = -1);
+
 // What a tool may ask of and do to the view it works in.
 class ToolHost {
 public:
