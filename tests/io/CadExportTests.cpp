@@ -10,7 +10,9 @@
 
 #include "patchwork/core/Evaluator.h"
 
+#include <BRepBndLib.hxx>
 #include <BRepGProp.hxx>
+#include <Bnd_Box.hxx>
 #include <BRep_Tool.hxx>
 #include <GProp_GProps.hxx>
 #include <IGESControl_Reader.hxx>
@@ -142,6 +144,35 @@ TEST(CadExport, TrimmedPlateHasItsAnalyticAreaInStepAndIges) {
         const TopoDS_Shape shape = readBack(path);
         EXPECT_EQ(count(shape, TopAbs_FACE), 2) << name;
         EXPECT_NEAR(occtArea(shape) / exact, 1.0, 1e-6) << name;
+    }
+}
+
+TEST(CadExport, AnExportInInchesReadsBackAtItsSizeInMillimetres) {
+    // The plate's coordinates taken as inches: Open CASCADE, reading in millimetres, must find
+    // every coordinate 25.4 times larger (its tight box) and the area 25.4^2 times.
+    TempDir dir;
+    const double pi = glm::pi<double>();
+    const double exact = 80.0 * (1 - pi * 0.15 * 0.15 - 0.3 * 0.6 + pi * 0.1 * 0.1);
+    const core::Bounds inches = plateWithHolesAndIsland().bounds();
+    for (const char* name : {"inch.step", "inch.igs"}) {
+        const std::string path = dir.file(name);
+        io::CadExportOptions options;
+        options.lengthUnit = "INCH";
+        const io::CadExportReport report = io::exportCad(plateWithHolesAndIsland(), path, options);
+        EXPECT_TRUE(report.warnings.empty()) << report.warnings.front();
+        const TopoDS_Shape shape = readBack(path);
+        EXPECT_NEAR(occtArea(shape) / (exact * 25.4 * 25.4), 1.0, 1e-6) << name;
+        Bnd_Box box;
+        BRepBndLib::AddOptimal(shape, box, false, false);
+        double x0, y0, z0, x1, y1, z1;
+        box.Get(x0, y0, z0, x1, y1, z1);
+        const glm::dvec3 lo(x0, y0, z0), hi(x1, y1, z1);
+        EXPECT_LT(glm::length(lo - 25.4 * inches.lo), 1e-6 * 25.4 * 10) << name;
+        EXPECT_LT(glm::length(hi - 25.4 * inches.hi), 1e-6 * 25.4 * 10) << name;
+        // And our own importer reads the unit back and keeps the inches.
+        const io::CadImportResult again = io::importCad(path);
+        EXPECT_EQ(again.report.lengthUnit, "INCH") << name;
+        EXPECT_LT(glm::length(again.scene.bounds().hi - inches.hi), 1e-9 * 10) << name;
     }
 }
 

@@ -2,6 +2,7 @@
 // drilled hole, a sphere, a torus) written by its writers, read by Patchwork; areas of the
 // trimmed tessellation against Open CASCADE's own surface integrals, normals out of the solid
 // by its point classifier, units kept, bad files refused with their name.
+#include "CadTestSupport.h"
 #include "TempDir.h"
 
 #include "patchwork/io/CadImport.h"
@@ -44,77 +45,8 @@
 #include <atomic>
 #include <fstream>
 
+using namespace cad_tests;
 using test_support::TempDir;
-
-namespace {
-
-TopoDS_Shape drilledBlock() {
-    const TopoDS_Shape block = BRepPrimAPI_MakeBox(gp_Pnt(-20, -15, 0), 40, 30, 20).Shape();
-    const TopoDS_Shape drill =
-        BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(5, 0, -5), gp_Dir(0, 0, 1)), 6, 30).Shape();
-    return BRepAlgoAPI_Cut(block, drill).Shape();
-}
-
-TopoDS_Shape sphere() {
-    return BRepPrimAPI_MakeSphere(gp_Pnt(60, 0, 10), 8).Shape();
-}
-
-TopoDS_Shape torus() {
-    return BRepPrimAPI_MakeTorus(gp_Ax2(gp_Pnt(0, 60, 5), gp_Dir(0, 1, 1)), 10, 3).Shape();
-}
-
-double area(const TopoDS_Shape& shape) {
-    GProp_GProps props;
-    BRepGProp::SurfaceProperties(shape, props);
-    return props.Mass();
-}
-
-std::string writeStep(const TopoDS_Shape& shape, const std::string& path, const char* unit = "MM") {
-    STEPControl_Controller::Init(); // defines write.step.unit
-    EXPECT_TRUE(Interface_Static::SetCVal("write.step.unit", unit));
-    STEPControl_Writer writer;
-    EXPECT_EQ(writer.Transfer(shape, STEPControl_AsIs), IFSelect_RetDone);
-    EXPECT_EQ(writer.Write(path.c_str()), IFSelect_RetDone);
-    Interface_Static::SetCVal("write.step.unit", "MM");
-    return path;
-}
-
-std::string writeIges(const TopoDS_Shape& shape, const std::string& path) {
-    IGESControl_Controller::Init();
-    IGESControl_Writer writer("MM", 1); // faces as B-rep entities (186/510)
-    EXPECT_TRUE(writer.AddShape(shape));
-    writer.ComputeModel();
-    EXPECT_TRUE(writer.Write(path.c_str()));
-    return path;
-}
-
-// The area of every patch's trimmed region on the exact surface: |Su x Sv| integrated over the
-// trimmed tessellation's (u, v) triangles (three-point rule at the edge midpoints, exact for
-// quadratics), so only the region's chords along the curves (1e-5) are approximate.
-double importedArea(const core::Scene& scene) {
-    double sum = 0;
-    for (const core::PatchObject& p : scene.patches) {
-        const auto us = core::uniformParameters(p.surface, core::ParamDir::U, 24);
-        const auto vs = core::uniformParameters(p.surface, core::ParamDir::V, 24);
-        const core::TriangleMesh m =
-            tessellation::tessellateGridTrimmed(p.surface, p.trims, us, vs, 1e-5);
-        for (size_t t = 0; t < m.indices.size(); t += 3) {
-            const glm::dvec2 a = m.uvs[m.indices[t]], b = m.uvs[m.indices[t + 1]],
-                             c = m.uvs[m.indices[t + 2]];
-            const double uvArea = 0.5 * std::abs((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
-            double jacobians = 0;
-            for (const glm::dvec2 q : {0.5 * (a + b), 0.5 * (b + c), 0.5 * (c + a)}) {
-                const core::SurfacePoint sp =
-                    core::evaluate(core::EvaluatorKind::DeBoor, p.surface, q.x, q.y);
-                jacobians += glm::length(glm::cross(sp.du, sp.dv));
-            }
-            sum += uvArea * jacobians / 3;
-        }
-    }
-    return sum;
-}
-
-} // namespace
 
 TEST(CadImport, StepAndIgesSolidsKeepOpenCascadesAreas) {
     const TempDir dir;
@@ -328,8 +260,8 @@ TEST(CadImport, AFileWrittenByCatiaMatchesOpenCascadeAndCatiasOwnArea) {
     const double occt = area(shape), ours = importedArea(r.scene), catia = 24628.3256671;
     std::printf("AREA CATIA l-bracket: CATIA %.4f Open CASCADE %.4f Patchwork %.4f (relative %.2e, %.2e)\n",
                 catia, occt, ours, std::abs(ours - occt) / occt, std::abs(ours - catia) / catia);
-    EXPECT_NEAR(ours / occt, 1.0, 1e-3);
-    EXPECT_NEAR(ours / catia, 1.0, 1e-3);
+    EXPECT_NEAR(ours / occt, 1.0, 1e-6); // measured 4e-8 (every face: CadFaceAreas)
+    EXPECT_NEAR(ours / catia, 1.0, 1e-6); // measured 2.3e-7
     // Bounding boxes: Open CASCADE's tight box against the trimmed surfaces' sampled points.
     Bnd_Box box;
     BRepBndLib::AddOptimal(shape, box, false, false);

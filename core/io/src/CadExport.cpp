@@ -166,8 +166,12 @@ CadExportReport exportCad(const core::Scene& scene, const std::string& path,
     } else {
         IGESControl_Controller::Init();
     }
+    // The scene's coordinates are in lengthUnit: the writer converts from the session's unit
+    // (xstep.cascade.unit) to the file's, so both are set to it and nothing is converted.
+    const detail::SessionUnitGuard session;
     if (!Interface_Static::SetCVal(step ? "write.step.unit" : "write.iges.unit",
-                                   options.lengthUnit.c_str()))
+                                   options.lengthUnit.c_str()) ||
+        !Interface_Static::SetCVal("xstep.cascade.unit", options.lengthUnit.c_str()))
         throw core::Error::badInput(core::cat("'", options.lengthUnit,
                                               "' is not a length unit Open CASCADE writes (MM, "
                                               "CM, M, KM, INCH, FT, MI, MIL, UM, UIN)"),

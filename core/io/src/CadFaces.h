@@ -10,6 +10,7 @@
 
 #include <TopoDS_Face.hxx>
 
+#include <string>
 #include <vector>
 
 namespace io::detail {
@@ -27,5 +28,19 @@ FacePatch convertFace(const TopoDS_Face& face);
 // it (3D curves built from them within `tolerance`), outer wires counter-clockwise in (u, v) and
 // holes clockwise. Throws core::Error naming what Open CASCADE refused.
 std::vector<TopoDS_Face> makeFaces(const core::PatchObject& patch, double tolerance);
+
+// Open CASCADE's session length unit (xstep.cascade.unit) as it was, put back when this goes:
+// an import transfers in its file's unit and an export writes without converting, and neither
+// may leave the process-wide setting changed for the next reader or writer.
+class SessionUnitGuard {
+public:
+    SessionUnitGuard();
+    ~SessionUnitGuard();
+    SessionUnitGuard(const SessionUnitGuard&) = delete;
+    SessionUnitGuard& operator=(const SessionUnitGuard&) = delete;
+
+private:
+    std::string m_before;
+};
 
 } // namespace io::detail

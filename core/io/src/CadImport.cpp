@@ -221,6 +221,7 @@ CadImportResult importCad(const std::string& path, const std::function<void(doub
     silenceOpenCascade();
     if (!std::filesystem::exists(path))
         throw core::Error::io("no such file", path);
+    const detail::SessionUnitGuard session; // the transfer is in the file's unit
     CadImportResult result;
     CadImportReport& report = result.report;
     const bool step = isStepFile(path);
