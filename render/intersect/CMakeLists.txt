@@ -16,6 +16,7 @@ patchwork_add_library(render_intersect HEADERS_IN render
     src/RootCount.cpp
     src/RefinementArena.cpp
     src/ReferenceIntersector.cpp
+    src/ReferenceSearch.cpp
     src/WindingKernel.cpp
   PUBLIC patchwork_render_settings
   PRIVATE hwy::hwy)

@@ -1,6 +1,7 @@
 #include "HoleCount.h"
 
 #include "patchwork/core/Lighting.h"
+#include "patchwork/render/ReferenceIntersector.h"
 #include "patchwork/render/Shading.h"
 
 #include <glm/geometric.hpp>
@@ -12,33 +13,6 @@ namespace render {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-// Whether the ray meets the patch at all: Newton from a 24 x 24 grid of starts, anywhere in the
-// domain.
-bool trulyHits(const core::BSplineSurface& s, const core::Ray& ray, double tolerance) {
-    const PlaneRay planes(ray);
-    const auto [u0, u1] = s.domain(core::ParamDir::U);
-    const auto [v0, v1] = s.domain(core::ParamDir::V);
-    PatchPiece whole; // the domain only: Newton runs from every start
-    whole.u0 = u0;
-    whole.u1 = u1;
-    whole.v0 = v0;
-    whole.v1 = v1;
-    NewtonSettings settings;
-    settings.tolerance = tolerance;
-    settings.maxIterations = 30;
-    constexpr int kStarts = 24;
-    for (int j = 0; j < kStarts; ++j)
-        for (int i = 0; i < kStarts; ++i) {
-            const double u = u0 + (u1 - u0) * (i + 0.5) / kStarts;
-            const double v = v0 + (v1 - v0) * (j + 0.5) / kStarts;
-            if (newtonFrom(s, core::EvaluatorKind::DeBoor, whole, planes, 0, kInfinity, settings, u,
-                           v)
-                    .hit)
-                return true;
-        }
-    return false;
-}
 
 } // namespace
 
@@ -64,7 +38,9 @@ HoleReport countHoles(const RenderScene& scene, const core::Camera& camera, int 
                             near[size_t(ny) * width + nx] = 1;
                     }
         }
-    const double tolerance = 1e-9 * scene.sceneSize();
+    // The truth: the independent reference intersector (it shares no code with the direct
+    // method's search), a hit only where its subdivision reached the tolerance.
+    const ReferenceIntersector truth(scene.scene());
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
             const size_t i = size_t(y) * width + x;
@@ -73,11 +49,8 @@ HoleReport countHoles(const RenderScene& scene, const core::Camera& camera, int 
                 continue;
             ++report.candidates;
             const core::Ray ray = camera.ray(x + 0.5, y + 0.5, width, height);
-            for (const auto& patch : scene.scene().patches)
-                if (trulyHits(patch.surface, ray, tolerance)) {
-                    ++report.holes;
-                    break;
-                }
+            if (const auto hit = truth.nearest(ray, 0, kInfinity); hit && hit->certain)
+                ++report.holes;
         }
     return report;
 }

@@ -1,7 +1,7 @@
 #pragma once
-// Holes of the direct method: pixels whose centre ray truly meets a patch (confirmed by an
-// exhaustive Newton search from a dense grid of starts over the whole patch) but that the
-// scene under test misses. Candidates come from a fine tessellation, dilated by a pixel, so
+// Holes of the direct method: pixels whose centre ray truly meets a patch (confirmed by the
+// independent ReferenceIntersector, which shares no code with the direct method's search) but
+// that the scene under test misses. Candidates come from a fine tessellation, dilated by a pixel, so
 // silhouettes are examined too.
 #include "patchwork/render/RenderScene.h"
 

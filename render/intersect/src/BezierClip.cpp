@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <algorithm>
 
 namespace render {
 
@@ -154,8 +153,7 @@ std::vector<BezierNet> bezierNets(const core::BSplineSurface& surface, double u0
 }
 
 std::optional<ClipHit> nearestRoot(const std::vector<const BezierNet*>& nets, const PlaneRay& frame,
-                                   double tMin, double tMax, double tolerance, size_t* boxes,
-                                   HullTest test) {
+                                   double tMin, double tMax, double tolerance, size_t* boxes) {
     // Nets live in one arena per thread, boxes in a heap by their nearest possible distance:
     // no allocation per box.
     thread_local std::vector<glm::dvec4> arena;
@@ -172,8 +170,7 @@ std::optional<ClipHit> nearestRoot(const std::vector<const BezierNet*>& nets, co
         if (!mayContainRoot(e) || e.tHi <= tMin || e.tLo >= tMax)
             return false;
         const glm::dvec4* net = arena.data() + box.offset;
-        if (test == HullTest::ConvexHull &&
-            hullMissesRay(int(count), [&](int k, double& x, double& y, double& near) {
+        if (hullMissesRay(int(count), [&](int k, double& x, double& y, double& near) {
                 x = net[k].x; // (f1 w, f2 w): the same angles as (f1, f2), w > 0
                 y = net[k].y;
                 near = tolerance * net[k].w;

@@ -320,8 +320,7 @@ NewtonResult clipSearch(const core::BSplineSurface& surface, core::EvaluatorKind
     for (const BezierNet& net : nets)
         pointers.push_back(&net);
     size_t boxes = 0;
-    const auto hit = nearestRoot(pointers, ray, tMin, tMax,
-                                 settings.tolerance, &boxes, HullTest::ConvexHull);
+    const auto hit = nearestRoot(pointers, ray, tMin, tMax, settings.tolerance, &boxes);
     result.iterations = int(std::min<size_t>(boxes, 1u << 20));
     if (!hit)
         return result;

@@ -1,5 +1,7 @@
 #include "patchwork/render/ReferenceIntersector.h"
 
+#include "ReferenceSearch.h"
+
 #include "patchwork/render/RenderSettings.h"
 
 #include "patchwork/core/SurfaceEdits.h"
@@ -65,12 +67,8 @@ ReferenceIntersector::ReferenceIntersector(const core::Scene& scene, double tole
         const auto [u0, u1] = surface.domain(core::ParamDir::U);
         const auto [v0, v1] = surface.domain(core::ParamDir::V);
         m_regions.emplace_back(scene.patches[index].trims, u0, u1, v0, v1);
-        for (BezierNet& net : bezierNets(surface, u0, u1, v0, v1)) {
-            Piece piece{int(index), std::move(net), {}};
-            for (const glm::dvec4& h : piece.net.points)
-                piece.bounds.add(glm::dvec3(h) / h.w);
+        for (reference::Piece& piece : reference::piecesOf(surface, int(index)))
             m_pieces.push_back(std::move(piece));
-        }
     }
     const core::Bounds bounds = scene.bounds();
     if (!bounds.empty()) {
@@ -89,6 +87,12 @@ ReferenceIntersector::ReferenceIntersector(const core::Scene& scene, double tole
     }
 }
 
+ReferenceIntersector::~ReferenceIntersector() = default;
+size_t ReferenceIntersector::pieceCount() const {
+    return m_pieces.size();
+}
+ReferenceIntersector::ReferenceIntersector(ReferenceIntersector&&) noexcept = default;
+
 std::optional<ReferenceHit> ReferenceIntersector::nearest(const core::Ray& ray, double tMin,
                                                           double tMax,
                                                           ReferenceStats* stats) const {
@@ -103,28 +107,24 @@ std::optional<ReferenceHit> ReferenceIntersector::nearest(const core::Ray& ray, 
                 best = ReferenceHit{*t, -1, tri.mesh, 0, 0, true,
                                     glm::normalize(glm::cross(tri.b - tri.a, tri.c - tri.a))};
             }
-    std::vector<const BezierNet*> nets;
-    std::vector<int> patches;
-    for (const Piece& piece : m_pieces)
-        if (slabHits(piece.bounds, ray, tMin - m_tolerance, tMax + m_tolerance)) {
-            nets.push_back(&piece.net);
-            patches.push_back(piece.patch);
-        }
+    std::vector<const reference::Piece*> nets;
+    for (const reference::Piece& piece : m_pieces)
+        if (slabHits(piece.bounds, ray, tMin - m_tolerance, tMax + m_tolerance))
+            nets.push_back(&piece);
     // Far from the origin double cannot resolve the scene-relative tolerance: grow it with
     // the coordinates' magnitude.
     const glm::dvec3 a = glm::abs(ray.origin);
     const double tolerance = std::max(
         m_tolerance, 64 * std::numeric_limits<double>::epsilon() * std::max({a.x, a.y, a.z, m_magnitude}));
     size_t boxes = 0;
-    const PlaneRay planes(ray);
     // A root in a trimmed-out part is no hit: look again beyond it (a few tolerances on, so
     // the same root is not found twice).
     double from = tMin;
     for (int attempt = 0; attempt < 256; ++attempt) {
-        const auto hit = nearestRoot(nets, planes, from, tMax, tolerance, &boxes);
+        const auto hit = reference::nearestRoot(nets, ray, from, tMax, tolerance, &boxes);
         if (!hit)
             break;
-        const int patch = patches[hit->net];
+        const int patch = nets[hit->piece]->patch;
         if (m_regions[size_t(patch)].contains(hit->u, hit->v)) {
             best = ReferenceHit{hit->t, patch, -1, hit->u, hit->v, hit->certain, {}};
             break;

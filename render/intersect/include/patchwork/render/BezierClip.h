@@ -4,8 +4,9 @@
 // of its net, written in the ray's frame, provably excludes the ray or the distance range;
 // so no root is missed and the first box that shrinks below the tolerance holds the nearest
 // one (a point within the tolerance of the ray; a Newton polish then pins its distance). The
-// reference intersector is built on it, and the direct method falls back on it where Newton
-// cannot tell.
+// direct method's last resort, where Newton and the cones cannot tell; the reference
+// intersector has a search of its own (src/ReferenceSearch.h), so the audit never grades
+// this code against itself.
 #include "patchwork/render/PlaneRay.h"
 
 #include "patchwork/core/BSplineSurface.h"
@@ -37,13 +38,11 @@ struct ClipHit {
     bool certain; // false: the subdivision bound was reached before the tolerance
 };
 
-// How a box's net is tested against the ray: the projected net's bounding octagon (simple:
-// the reference intersector's), or also its exact convex hull (tighter: fewer boxes).
-enum class HullTest { Octagon, ConvexHull };
-
-// The nearest root in (tMin, tMax) over the nets (all of them, without bounding-box culling).
+// The nearest root in (tMin, tMax) over the nets (all of them, without bounding-box culling). A
+// box is tested against the ray by its projected net's bounding octagon, then by the net's
+// exact convex hull.
 std::optional<ClipHit> nearestRoot(const std::vector<const BezierNet*>& nets, const PlaneRay& ray,
                                    double tMin, double tMax, double tolerance,
-                                   size_t* boxes = nullptr, HullTest test = HullTest::Octagon);
+                                   size_t* boxes = nullptr);
 
 } // namespace render
