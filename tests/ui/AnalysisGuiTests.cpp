@@ -279,6 +279,69 @@ private slots:
         rw->shadingBox()->setCurrentIndex(0);
         rw->close();
     }
+
+    void theRenderWindowsCurvatureMapOfATorusIsItsClosedForm() {
+        // rational-torus.s3d: major radius 1.6, tube 0.55, about z through the origin, normals
+        // outward. K = cos(theta) / (a rho) with cos(theta) = (rho - R) / a varies from the
+        // outer equator to the hole, so a map evaluated at the wrong (u, v) shows up here.
+        const double R = 1.6, a = 0.55;
+        openDemo("rational-torus.s3d");
+        Viewport* view = m_window->views()->view(StandardView::Perspective);
+        m_window->views()->setActiveView(view);
+        RenderWindow* rw = m_window->renderWindow();
+        rw->show();
+        rw->shadingBox()->setCurrentIndex(rw->shadingBox()->findText("Gaussian curvature"));
+        QSignalSpy done(rw, &RenderWindow::renderFinished);
+        rw->startRender();
+        QVERIFY(done.wait(60000));
+        const QImage image = rw->image();
+        const int W = image.width(), H = image.height();
+        const render::RenderScene traced(doc()->snapshot(), render::GeometrySettings{});
+        const core::Camera camera = view->camera();
+        render::RayStats stats;
+        std::vector<std::optional<double>> truth(size_t(W) * H);
+        std::vector<float> magnitudes;
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x)
+                if (const auto hit = traced.intersect(camera.ray(x + 0.5, y + 0.5, W, H), 0, INFINITY, stats)) {
+                    const glm::dvec3 p = hit->position;
+                    const double rho = std::hypot(p.x, p.y), k = (rho - R) / a / (a * rho);
+                    truth[size_t(y) * W + x] = k;
+                    magnitudes.push_back(float(std::abs(k)));
+                }
+        QVERIFY(magnitudes.size() > size_t(W * H / 10));
+        // The range: the 98th percentile of |K| over the image, from the closed form.
+        std::sort(magnitudes.begin(), magnitudes.end());
+        const double range = magnitudes[size_t(0.98 * double(magnitudes.size() - 1))];
+        QVERIFY2(std::abs(rw->analysisRange() / range - 1) < 1e-3,
+                 qPrintable(QString("range %1, closed form %2").arg(rw->analysisRange()).arg(range)));
+        size_t compared = 0;
+        double lowest = INFINITY, highest = -INFINITY;
+        for (int y = 1; y + 1 < H; ++y)
+            for (int x = 1; x + 1 < W; ++x) {
+                const auto& k = truth[size_t(y) * W + x];
+                bool edge = false; // the silhouette: the window's pixel may blend both
+                for (const auto& [dx, dy] : {std::pair(1, 0), std::pair(-1, 0), std::pair(0, 1), std::pair(0, -1)})
+                    edge |= truth[size_t(y + dy) * W + x + dx].has_value() != k.has_value();
+                if (!k || edge)
+                    continue;
+                const glm::dvec3 want = render::divergingColour(*k / rw->analysisRange());
+                const QRgb got = image.pixel(x, y);
+                const int channels[3] = {qRed(got), qGreen(got), qBlue(got)};
+                for (int c = 0; c < 3; ++c)
+                    if (std::abs(channels[c] - int(std::lround(core::linearToSrgb(want[c]) * 255))) > 2)
+                        QFAIL(qPrintable(QString("pixel %1, %2: K = %3 should be (%4) not (%5, %6, %7)")
+                                             .arg(x).arg(y).arg(*k).arg(core::linearToSrgb(want[c]) * 255)
+                                             .arg(channels[0]).arg(channels[1]).arg(channels[2])));
+                lowest = std::min(lowest, *k);
+                highest = std::max(highest, *k);
+                ++compared;
+            }
+        QVERIFY(compared > size_t(W * H / 10));
+        QVERIFY(lowest < 0 && highest > 0); // the hole's saddle and the outer rim both seen
+        rw->shadingBox()->setCurrentIndex(0);
+        rw->close();
+    }
 };
 
 QTEST_MAIN(AnalysisGuiTest)
