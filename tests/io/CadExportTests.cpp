@@ -2,6 +2,7 @@
 // against Gauss-Legendre quadrature of |Su x Sv| over the exact surface (written here, not by
 // Open CASCADE), a closed CAD solid through import and export with the area it had, names and
 // colours back through the importer, unwritable paths refused with the old file kept.
+#include "CadTestSupport.h"
 #include "TempDir.h"
 
 #include "patchwork/io/CadExport.h"
@@ -34,17 +35,7 @@ using test_support::TempDir;
 namespace {
 
 TopoDS_Shape readBack(const std::string& path) {
-    const bool step = path.find(".st") != std::string::npos;
-    if (step) {
-        STEPControl_Reader reader;
-        EXPECT_EQ(reader.ReadFile(path.c_str()), IFSelect_RetDone) << path;
-        reader.TransferRoots();
-        return reader.OneShape();
-    }
-    IGESControl_Reader reader;
-    EXPECT_EQ(reader.ReadFile(path.c_str()), IFSelect_RetDone) << path;
-    reader.TransferRoots();
-    return reader.OneShape();
+    return cad_tests::readWithOpenCascade(path);
 }
 
 double occtArea(const TopoDS_Shape& shape) {

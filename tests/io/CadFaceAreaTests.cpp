@@ -7,8 +7,6 @@
 #include "CadTestSupport.h"
 #include "TempDir.h"
 
-#include <IGESControl_Reader.hxx>
-#include <STEPControl_Reader.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 
@@ -23,20 +21,6 @@ namespace {
 constexpr double kFaceTolerance = 1e-6; // relative, per face
 constexpr double kChord = 1e-7;         // the test's own area: chords this close to the curves
 constexpr int kSteps = 48;              // ... and a grid this fine per knot span
-
-TopoDS_Shape readWithOpenCascade(const std::string& path) {
-    const bool step = io::isStepFile(path);
-    if (step) {
-        STEPControl_Reader reader;
-        EXPECT_EQ(reader.ReadFile(path.c_str()), IFSelect_RetDone) << path;
-        reader.TransferRoots();
-        return reader.OneShape();
-    }
-    IGESControl_Reader reader;
-    EXPECT_EQ(reader.ReadFile(path.c_str()), IFSelect_RetDone) << path;
-    reader.TransferRoots();
-    return reader.OneShape();
-}
 
 std::vector<double> openCascadeFaceAreas(const TopoDS_Shape& shape) {
     std::vector<double> areas;

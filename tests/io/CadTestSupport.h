@@ -15,9 +15,11 @@
 #include <BRepPrimAPI_MakeTorus.hxx>
 #include <GProp_GProps.hxx>
 #include <IGESControl_Controller.hxx>
+#include <IGESControl_Reader.hxx>
 #include <IGESControl_Writer.hxx>
 #include <Interface_Static.hxx>
 #include <STEPControl_Controller.hxx>
+#include <STEPControl_Reader.hxx>
 #include <STEPControl_Writer.hxx>
 #include <gp_Ax2.hxx>
 
@@ -106,6 +108,20 @@ inline double importedArea(const core::Scene& scene) {
     for (const core::PatchObject& p : scene.patches)
         sum += patchArea(p);
     return sum;
+}
+
+// The file as Open CASCADE reads it (in millimetres, its session's default unit).
+inline TopoDS_Shape readWithOpenCascade(const std::string& path) {
+    if (io::isStepFile(path)) {
+        STEPControl_Reader reader;
+        EXPECT_EQ(reader.ReadFile(path.c_str()), IFSelect_RetDone) << path;
+        reader.TransferRoots();
+        return reader.OneShape();
+    }
+    IGESControl_Reader reader;
+    EXPECT_EQ(reader.ReadFile(path.c_str()), IFSelect_RetDone) << path;
+    reader.TransferRoots();
+    return reader.OneShape();
 }
 
 // A sphere of radius 8 with its top cut off by the plane z = 13 (its centre at z = 10): a
