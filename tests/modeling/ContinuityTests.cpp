@@ -3,6 +3,8 @@
 // crease angle, a tangent join of an arc and a line (G1, curvature jump 1/r), a sphere's seam.
 #include "patchwork/core/Continuity.h"
 
+#include "EdgeForms.h"
+
 #include "patchwork/modeling/MatchEdge.h"
 #include "patchwork/modeling/PatchOperations.h"
 #include "patchwork/modeling/Primitives.h"
@@ -151,47 +153,6 @@ TEST(MatchEdge, ReachesTheContinuityAskedForAsMeasured) {
     EXPECT_THROW((void)modeling::matchEdge(disturbed, 1, lower, 0, 1), core::Error);
 }
 
-// The fundamental forms of a surface at a point of its u edge, from positions alone (the test's
-// own finite differences: one-sided stencils into the patch across the edge, central along it,
-// each exact for the cubic pieces it stays within, so what is left is rounding), so the match
-// is judged by neither the analyser nor the evaluator's derivatives.
-struct EdgeForms {
-    glm::dvec3 su, sv, n;
-    double E, F, G, L, M, N;
-    // The normal curvature along the tangent t (in the tangent plane), for normal `up`.
-    double normalCurvature(const glm::dvec3& t, const glm::dvec3& up) const {
-        // t = a su + b sv: the 2 x 2 normal equations of the first form.
-        const double p = glm::dot(t, su), q = glm::dot(t, sv), det = E * G - F * F;
-        const double a = (G * p - F * q) / det, b = (E * q - F * p) / det;
-        const double k = (L * a * a + 2 * M * a * b + N * b * b) / (E * a * a + 2 * F * a * b + G * b * b);
-        return glm::dot(n, up) > 0 ? k : -k;
-    }
-};
-
-EdgeForms edgeForms(const BSplineSurface& s, double u, double v, double inward) {
-    const auto [v0, v1] = s.domain(ParamDir::V);
-    const double hu = 1e-3 * inward, hv = 1e-3 * (v1 - v0);
-    auto S = [&](double du, double dv) { return core::evaluateDeBoor(s, u + du, v + dv).position; };
-    auto across = [&](double dv) { // d/du and d2/du2 at (u, v + dv), one-sided into the patch
-        const glm::dvec3 f0 = S(0, dv), f1 = S(hu, dv), f2 = S(2 * hu, dv), f3 = S(3 * hu, dv);
-        return std::pair((-11.0 * f0 + 18.0 * f1 - 9.0 * f2 + 2.0 * f3) / (6 * hu),
-                         (2.0 * f0 - 5.0 * f1 + 4.0 * f2 - f3) / (hu * hu));
-    };
-    auto along = [&](auto f) { // d/dv of f at dv = 0, five points
-        return (f(-2 * hv) - 8.0 * f(-hv) + 8.0 * f(hv) - f(2 * hv)) / (12 * hv);
-    };
-    EdgeForms f;
-    const auto [su, suu] = across(0);
-    f.su = su;
-    f.sv = along([&](double dv) { return S(0, dv); });
-    const glm::dvec3 svv = (S(0, hv) - 2.0 * S(0, 0) + S(0, -hv)) / (hv * hv);
-    const glm::dvec3 suv = along([&](double dv) { return across(dv).first; });
-    f.n = glm::normalize(glm::cross(f.su, f.sv));
-    f.E = glm::dot(f.su, f.su), f.F = glm::dot(f.su, f.sv), f.G = glm::dot(f.sv, f.sv);
-    f.L = glm::dot(suu, f.n), f.M = glm::dot(suv, f.n), f.N = glm::dot(svv, f.n);
-    return f;
-}
-
 TEST(MatchEdge, ContinuityHoldsByFiniteDifferencesOfTheTwoNets) {
     const auto [lower, upper] = modeling::split(smoothPatch(), ParamDir::U, 0.45);
     core::SurfaceData d = upper.data();
@@ -202,24 +163,16 @@ TEST(MatchEdge, ContinuityHoldsByFiniteDifferencesOfTheTwoNets) {
         d.points[size_t(0 + j * nu)].z += 1e-3;
     }
     const BSplineSurface disturbed(d);
-    const double uLower = lower.domain(ParamDir::U).second;
     for (int level : {1, 2}) {
         const BSplineSurface moved = modeling::matchEdge(disturbed, 0, lower, 1, level).surface;
-        const double uMoved = moved.domain(ParamDir::U).first;
         const auto [v0, v1] = moved.domain(ParamDir::V);
         double worstAngle = 0, worstCurvature = 0;
         for (double f : {0.15, 0.35, 0.62, 0.85}) { // off the knot at 0.5
             const double v = v0 + f * (v1 - v0);
-            ASSERT_LT(glm::length(core::evaluateDeBoor(moved, uMoved, v).position -
-                                  core::evaluateDeBoor(lower, uLower, v).position), 1e-12);
-            const EdgeForms a = edgeForms(moved, uMoved, v, +1), b = edgeForms(lower, uLower, v, -1);
-            worstAngle = std::max(worstAngle, std::acos(std::min(1.0, std::abs(glm::dot(a.n, b.n)))));
-            // Normal curvature along the edge, across it and at 45 degrees, on either side.
-            const glm::dvec3 along = glm::normalize(a.sv), across = glm::normalize(glm::cross(a.n, along));
-            for (const glm::dvec3& t : {along, across, glm::normalize(along + across)}) {
-                const double ka = a.normalCurvature(t, a.n), kb = b.normalCurvature(t, a.n);
-                worstCurvature = std::max(worstCurvature, std::abs(ka - kb) / std::max(1.0, std::abs(ka)));
-            }
+            const test_support::JoinMeasure m = test_support::measureJoin(moved, 0, v, lower, 1);
+            ASSERT_LT(m.gap, 1e-12);
+            worstAngle = std::max(worstAngle, m.angle);
+            worstCurvature = std::max(worstCurvature, m.curvature);
         }
         EXPECT_LT(worstAngle, 1e-6) << "G" << level << ": the tangent planes meet at an angle";
         if (level == 2)
@@ -244,6 +197,18 @@ TEST(MatchEdge, WorksAcrossDifferentKnotsDegreesAndDirections) {
     EXPECT_EQ(m.measured.continuity, 2);
     EXPECT_EQ(m.surface.domain(ParamDir::U), other.domain(ParamDir::U)); // trims would stay valid
     EXPECT_EQ(m.surface.domain(ParamDir::V), other.domain(ParamDir::V));
+    // Judged from outside: positions, tangent planes and normal curvatures by the test's own
+    // finite differences, the other patch's edge point found by search (the edges run
+    // differently), away from the knots.
+    const int edge = before[0].edgeA;
+    const auto [w0, w1] = m.surface.domain(edge < 2 ? ParamDir::V : ParamDir::U);
+    for (double f : {0.13, 0.41, 0.77}) {
+        const test_support::JoinMeasure j =
+            test_support::measureJoin(m.surface, edge, w0 + f * (w1 - w0), lower, before[0].edgeB);
+        EXPECT_LT(j.gap, 1e-9);
+        EXPECT_LT(j.angle, 1e-6);
+        EXPECT_LT(j.curvature, 1e-4);
+    }
 }
 
 // The pairs come from a sweep over the edges' boxes: on a shuffled grid of tiles (one saddle

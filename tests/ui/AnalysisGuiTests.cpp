@@ -1,5 +1,6 @@
 // Surface analysis in the editor: the Analysis dock's continuity list and match edge, analysis
 // shading in a view and in the render window against the ray tracer's exact maps.
+#include "EdgeForms.h"
 #include "GuiFixture.h"
 
 #include "patchwork/ui/controllers/ModelingController.h"
@@ -153,6 +154,19 @@ private slots:
             if (after.a == e.a && after.b == e.b && after.edgeA == e.edgeA)
                 matched = after.continuity == 2;
         QVERIFY(matched);
+        // And judged from outside the analyser: the two nets' tangent planes and normal
+        // curvatures across the edge by the test's own finite differences.
+        {
+            const core::BSplineSurface& moved = doc()->scene().patches[e.a].surface;
+            const core::BSplineSurface& other = doc()->scene().patches[e.b].surface;
+            const auto [w0, w1] = moved.domain(e.edgeA < 2 ? core::ParamDir::V : core::ParamDir::U);
+            for (double f : {0.13, 0.41, 0.77}) {
+                const test_support::JoinMeasure j =
+                    test_support::measureJoin(moved, e.edgeA, w0 + f * (w1 - w0), other, e.edgeB);
+                QVERIFY2(j.gap < 1e-9 && j.angle < 1e-6 && j.curvature < 1e-4,
+                         qPrintable(QString("gap %1, angle %2, curvature %3").arg(j.gap).arg(j.angle).arg(j.curvature)));
+            }
+        }
         // A run still going when the dock goes behind another's tab (where isVisible() still
         // holds) is given up: it lists nothing and colours nothing. Shown again, the dock
         // measures and colours the edges.

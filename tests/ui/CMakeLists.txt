@@ -3,6 +3,7 @@
 function(patchwork_gui_test name)
   add_executable(${name} ${name}.cpp GuiFixture.h)
   target_link_libraries(${name} PRIVATE patchwork_ui Qt6::Test patchwork_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support) # EdgeForms.h
   target_compile_definitions(${name} PRIVATE PATCHWORK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 300)
