@@ -1,5 +1,7 @@
 #include "patchwork/ui/views/Overlays.h"
 
+#include "patchwork/editor/CameraControl.h"
+
 #include "patchwork/core/KnotVector.h"
 
 #include "patchwork/ui/views/DisplayMeshCache.h"
@@ -23,6 +25,17 @@ void addSegment(LineList& out, const glm::dvec3& a, const glm::dvec3& b, const g
 
 double gridStep(double radius) {
     return std::pow(10.0, std::floor(std::log10(std::max(radius, 1e-12))));
+}
+
+GridPlane gridPlaneOf(editor::StandardView view) {
+    switch (view) {
+    case editor::StandardView::Front:
+        return {1, +1};
+    case editor::StandardView::Right:
+        return {0, -1};
+    default:
+        return {2, -1};
+    }
 }
 
 double sceneGridStep(core::Bounds bounds) {

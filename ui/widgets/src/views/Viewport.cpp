@@ -21,23 +21,6 @@
 
 namespace ui {
 
-namespace {
-
-
-// Each view's grid lies in the plane it looks at, behind the scene.
-GridPlane gridPlane(editor::StandardView kind) {
-    switch (kind) {
-    case editor::StandardView::Front:
-        return {1, +1};
-    case editor::StandardView::Right:
-        return {0, -1};
-    default:
-        return {2, -1};
-    }
-}
-
-} // namespace
-
 Viewport::Viewport(editor::Editor* editor, QWidget* parent)
     : Viewport(editor, std::make_shared<DisplayMeshCache>(), editor::StandardView::Perspective,
                parent) {}
@@ -212,7 +195,7 @@ void Viewport::paintGL() {
     OverlayGeometry& overlays = m_overlays;
     buildOverlays(*m_document, m_cache,
                   {m_showGrid, m_showNet, m_showIsolines, m_showBoxes, m_showWireframe,
-                   m_showTrimCurves, gridPlane(m_kind), m_continuityEdges},
+                   m_showTrimCurves, gridPlaneOf(m_kind), m_continuityEdges},
                   bounds, radius, overlays);
     drawTools(viewProjection, overlays.lines);
     paintLegendAndTitle(overlays.boxes);

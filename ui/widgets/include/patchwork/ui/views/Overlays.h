@@ -13,6 +13,7 @@
 
 namespace editor {
 class Document;
+enum class StandardView;
 }
 
 namespace ui {
@@ -53,6 +54,8 @@ struct GridPlane {
     int normalAxis = 2;
     int side = -1;
 };
+// Each standard view's grid lies in the plane it looks at, behind the scene.
+GridPlane gridPlaneOf(editor::StandardView view);
 // A grid in that plane around `bounds`, spaced gridStep(radius), and the x, y, z axes in red,
 // green, blue.
 void addGrid(LineList& lines, const core::Bounds& bounds, double radius, GridPlane plane = {});
