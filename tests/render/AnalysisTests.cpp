@@ -3,6 +3,8 @@
 // paraboloid have K, H, k1 and k2 varying over the image; zebra stripes agree
 // with stripes computed from the analytic ray/sphere intersection wherever a pixel is not on a
 // stripe's edge.
+#include "QuadraticGraphs.h"
+
 #include "patchwork/render/Analysis.h"
 #include "patchwork/render/AnalysisComparison.h"
 
@@ -163,9 +165,9 @@ double expectedValue(render::AnalysisMode mode, Principal k) {
 }
 
 // Every pixel the ray tracer hits: the analysis value there against the closed form at the hit.
-template <class Truth>
+template <class TruthAt>
 void expectCurvatureMaps(const std::shared_ptr<const core::Scene>& scene, const core::Camera& camera,
-                         Truth truth, const char* what) {
+                         TruthAt truth, const char* what) {
     const render::RenderScene traced(scene, render::GeometrySettings{});
     const render::RenderJob job{camera, 120, 90, {}};
     for (auto mode : {render::AnalysisMode::Gaussian, render::AnalysisMode::Mean,
@@ -217,19 +219,9 @@ TEST(Analysis, CurvatureMapsOfATorusAreItsClosedFormsAtEveryPixel) {
 
 TEST(Analysis, CurvatureMapsOfAParaboloidAreItsClosedFormsAtEveryPixel) {
     const double c = 0.6;
-    // z = c (x^2 + y^2) on [-1, 1]^2 exactly: x and y linear in (u, v), so x^2 has the Bernstein
-    // coefficients (1, -1, 1); u along x and v along y make Su x Sv point up.
-    std::vector<glm::dvec3> points;
-    const double b[3] = {1, -1, 1};
-    for (int j = 0; j < 3; ++j)
-        for (int i = 0; i < 3; ++i)
-            points.push_back({-1.0 + i, -1.0 + j, c * (b[i] + b[j])});
-    core::SurfaceData d;
-    d.degree[0] = d.degree[1] = 2;
-    d.count[0] = d.count[1] = 3;
-    d.knots[0] = d.knots[1] = {0, 0, 0, 1, 1, 1};
-    d.points = points; // u fastest
-    const core::BSplineSurface bowl(d);
+    // z = c (x^2 + y^2) on [-1, 1]^2 as an exact bicubic patch (QuadraticGraphs.h); u along x
+    // and v along y make Su x Sv point up.
+    const core::BSplineSurface bowl = render_test::quadraticGraph(c, c, -1, -1, 2);
     core::Scene scene;
     scene.patches.push_back({1, "paraboloid", bowl, {}, {}});
     const auto shared = std::make_shared<const core::Scene>(std::move(scene));

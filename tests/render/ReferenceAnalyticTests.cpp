@@ -1,9 +1,11 @@
 // The reference intersector against closed-form ray intersections, every ray of a small image:
-// a paraboloid and a saddle as exact polynomial nets, the paraboloid cut by a slanted plane
+// a paraboloid and a saddle as exact polynomial nets (QuadraticGraphs.h, on [-1, 1]^2), the paraboloid cut by a slanted plane
 // (its trim loop the exact circle where they meet), and a rational cylinder cut by a plane
 // across it (the ray through the open end finds the far wall inside). Hit or miss must agree
 // away from a band round the region's edges and grazing rays, and the distance must be the
 // nearest valid root to the reference's tolerance over the cosine.
+#include "QuadraticGraphs.h"
+
 #include "patchwork/render/ReferenceIntersector.h"
 #include "patchwork/render/RenderSettings.h"
 
@@ -59,18 +61,6 @@ Truth quadraticTruth(double a, double b, double c, const core::Ray& ray,
     return truth;
 }
 
-core::BSplineSurface quadraticGraph(double cx, double cy) { // z = cx x^2 + cy y^2 on [-1, 1]^2
-    core::SurfaceData d;
-    d.degree[0] = d.degree[1] = 2;
-    d.count[0] = d.count[1] = 3;
-    d.knots[0] = d.knots[1] = {0, 0, 0, 1, 1, 1};
-    const double b[3] = {1, -1, 1}; // x^2 in the Bernstein basis, x = 2u - 1
-    for (int j = 0; j < 3; ++j)
-        for (int i = 0; i < 3; ++i)
-            d.points.push_back({-1.0 + i, -1.0 + j, cx * b[i] + cy * b[j]});
-    return core::BSplineSurface(d);
-}
-
 void expectReferenceIsTheTruth(const core::Scene& scene, const core::Camera& camera,
                                const std::function<Truth(const core::Ray&)>& truthOf, const char* what) {
     const render::ReferenceIntersector reference(scene);
@@ -123,7 +113,7 @@ double inSquare(const glm::dvec3& p) { return std::min(1 - std::abs(p.x), 1 - st
 TEST(ReferenceAnalytic, AParaboloidIsHitWhereTheQuadraticSays) {
     const double c = 0.6;
     const core::Camera camera{{0.7, -3.0, 2.6}, {0, 0, 0.3}, {0, 0, 1}, 45};
-    expectReferenceIsTheTruth(oneSurface(quadraticGraph(c, c)), camera, [&](const core::Ray& r) {
+    expectReferenceIsTheTruth(oneSurface(render_test::quadraticGraph(c, c, -1, -1, 2)), camera, [&](const core::Ray& r) {
         const glm::dvec3 o = r.origin, d = r.direction;
         return quadraticTruth(c * (d.x * d.x + d.y * d.y), 2 * c * (o.x * d.x + o.y * d.y) - d.z,
                               c * (o.x * o.x + o.y * o.y) - o.z, r, inSquare);
@@ -133,7 +123,7 @@ TEST(ReferenceAnalytic, AParaboloidIsHitWhereTheQuadraticSays) {
 TEST(ReferenceAnalytic, ASaddleIsHitWhereTheQuadraticSays) {
     const double c = 0.5;
     const core::Camera camera{{2.2, -2.6, 2.4}, {0, 0, 0}, {0, 0, 1}, 45};
-    expectReferenceIsTheTruth(oneSurface(quadraticGraph(c, -c)), camera, [&](const core::Ray& r) {
+    expectReferenceIsTheTruth(oneSurface(render_test::quadraticGraph(c, -c, -1, -1, 2)), camera, [&](const core::Ray& r) {
         const glm::dvec3 o = r.origin, d = r.direction;
         return quadraticTruth(c * (d.x * d.x - d.y * d.y), 2 * c * (o.x * d.x - o.y * d.y) - d.z,
                               c * (o.x * o.x - o.y * o.y) - o.z, r, inSquare);
@@ -148,7 +138,7 @@ TEST(ReferenceAnalytic, AParaboloidCutByASlantedPlaneKeepsOnlyWhatLiesBelowIt) {
     const core::TrimLoop cut{core::TrimLoop::Kind::Outer,
                              {core::trimCircle({(cx + 1) / 2, 0.5}, radius / 2, false)}};
     const core::Camera camera{{0.3, -1.7, 1.5}, {0.25, 0, 0.1}, {0, 0, 1}, 40};
-    expectReferenceIsTheTruth(oneSurface(quadraticGraph(c, c), {cut}), camera, [&](const core::Ray& r) {
+    expectReferenceIsTheTruth(oneSurface(render_test::quadraticGraph(c, c, -1, -1, 2), {cut}), camera, [&](const core::Ray& r) {
         const glm::dvec3 o = r.origin, d = r.direction;
         return quadraticTruth(c * (d.x * d.x + d.y * d.y), 2 * c * (o.x * d.x + o.y * d.y) - d.z,
                               c * (o.x * o.x + o.y * o.y) - o.z, r, [&](const glm::dvec3& p) {
