@@ -67,7 +67,7 @@ void expectReferenceIsTheTruth(const core::Scene& scene, const core::Camera& cam
     const int W = 80, H = 60;
     const double size = render::sceneSize(scene);
     constexpr double kBand = 1e-6; // of the scene size, or relative for grazing discriminants
-    int hits = 0, agreed = 0, band = 0;
+    int hits = 0, band = 0;
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x) {
             const core::Ray ray = camera.ray(x + 0.5, y + 0.5, W, H);
@@ -79,7 +79,6 @@ void expectReferenceIsTheTruth(const core::Scene& scene, const core::Camera& cam
             const auto hit = reference.nearest(ray, 0, INFINITY);
             ASSERT_EQ(hit.has_value(), truth.t.has_value())
                 << what << ": pixel " << x << "," << y << (truth.t ? " should hit" : " should miss");
-            ++agreed;
             if (!hit)
                 continue;
             ++hits;
@@ -96,7 +95,6 @@ void expectReferenceIsTheTruth(const core::Scene& scene, const core::Camera& cam
     EXPECT_GT(hits, W * H / 10) << what;
     EXPECT_LT(band, W * H / 50) << what << ": the band should be thin";
     ::testing::Test::RecordProperty(std::string(what) + "_band", band);
-    (void)agreed;
 }
 
 core::Scene oneSurface(core::BSplineSurface surface, std::vector<core::TrimLoop> trims = {}) {

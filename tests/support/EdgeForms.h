@@ -24,7 +24,15 @@ struct EdgeForms {
     }
 };
 
-// At `along` (the parameter along the edge) of edge 0 (u0), 1 (u1), 2 (v0) or 3 (v1).
+// The point at `along` (the parameter along the edge) of edge 0 (u0), 1 (u1), 2 (v0) or 3 (v1).
+inline glm::dvec3 edgePoint(const core::BSplineSurface& s, int edge, double along) {
+    const bool uEdge = edge < 2;
+    const auto [a0, a1] = s.domain(uEdge ? core::ParamDir::U : core::ParamDir::V);
+    const double at = edge % 2 == 0 ? a0 : a1;
+    return core::evaluateDeBoor(s, uEdge ? at : along, uEdge ? along : at).position;
+}
+
+// The forms there.
 inline EdgeForms edgeForms(const core::BSplineSurface& s, int edge, double along) {
     const bool uEdge = edge < 2;
     const auto [a0, a1] = s.domain(uEdge ? core::ParamDir::U : core::ParamDir::V);
@@ -64,7 +72,7 @@ inline JoinMeasure measureJoin(const core::BSplineSurface& a, int edgeA, double 
                                const core::BSplineSurface& b, int edgeB) {
     const EdgeForms fa = edgeForms(a, edgeA, along);
     const auto [c0, c1] = b.domain(edgeB < 2 ? core::ParamDir::V : core::ParamDir::U);
-    auto distance = [&](double w) { return glm::length(edgeForms(b, edgeB, w).position - fa.position); };
+    auto distance = [&](double w) { return glm::length(edgePoint(b, edgeB, w) - fa.position); };
     double best = c0;
     for (int k = 0; k <= 2000; ++k)
         if (const double w = c0 + (c1 - c0) * k / 2000; distance(w) < distance(best))

@@ -54,7 +54,8 @@ struct Cell {
     size_t piece, offset; // the net at arena[offset]
     int depth;
     double s0, s1, r0, r1; // its part of the piece, in [0, 1]^2
-    double nearest;        // the smallest depth its net allows
+    double nearest, farthest; // the depths its net allows
+    bool small;               // smaller than the tolerance in all three: a root to stop on
     bool operator<(const Cell& o) const { return nearest > o.nearest; } // a min-heap
 };
 
@@ -122,19 +123,23 @@ std::optional<Root> nearestRoot(const std::vector<const Piece*>& pieces, const c
     thread_local std::vector<glm::dvec4> arena;
     arena.clear();
     std::priority_queue<Cell> cells;
-    // A cell stays when its net's box meets the ray's axis within (near, far).
+    // A cell stays when its net's box meets the ray's axis within (near, far); the box is
+    // measured once, here.
     auto consider = [&](Cell cell, int count) {
         const Span s = spanOf(arena.data() + cell.offset, count);
         if (s.lo.x > 0 || s.hi.x < 0 || s.lo.y > 0 || s.hi.y < 0 || s.hi.z <= near || s.lo.z >= far)
             return;
+        const glm::dvec3 size = s.hi - s.lo;
         cell.nearest = s.lo.z;
+        cell.farthest = s.hi.z;
+        cell.small = size.x < tolerance && size.y < tolerance && size.z < tolerance;
         cells.push(cell);
     };
     for (size_t n = 0; n < pieces.size(); ++n) {
         const size_t offset = arena.size();
         for (const glm::dvec4& h : pieces[n]->net)
             arena.push_back(frame.toFrame(h));
-        consider(Cell{n, offset, 0, 0, 1, 0, 1, 0}, int(pieces[n]->net.size()));
+        consider(Cell{n, offset, 0, 0, 1, 0, 1, 0, 0, false}, int(pieces[n]->net.size()));
     }
     std::vector<glm::dvec4> parent;
     while (!cells.empty()) {
@@ -144,15 +149,12 @@ std::optional<Root> nearestRoot(const std::vector<const Piece*>& pieces, const c
             ++*boxes;
         const Piece& piece = *pieces[cell.piece];
         const int count = (piece.du + 1) * (piece.dv + 1);
-        const Span s = spanOf(arena.data() + cell.offset, count);
-        const glm::dvec3 size = s.hi - s.lo;
-        const bool small = size.x < tolerance && size.y < tolerance && size.z < tolerance;
-        if (small || cell.depth >= kMaxDepth) {
+        if (cell.small || cell.depth >= kMaxDepth) {
             // Every cell left starts deeper: this one holds the nearest root.
             const auto u = [&](double x) { return piece.u0 + x * (piece.u1 - piece.u0); };
             const auto v = [&](double x) { return piece.v0 + x * (piece.v1 - piece.v0); };
-            Root root{cell.piece, 0.5 * (s.lo.z + s.hi.z) / frame.speed, u(0.5 * (cell.s0 + cell.s1)),
-                      v(0.5 * (cell.r0 + cell.r1)), small};
+            Root root{cell.piece, 0.5 * (cell.nearest + cell.farthest) / frame.speed,
+                      u(0.5 * (cell.s0 + cell.s1)), v(0.5 * (cell.r0 + cell.r1)), cell.small};
             if (const auto exact = pinned(*piece.surface, frame, root.u, root.v, u(cell.s0), u(cell.s1),
                                           v(cell.r0), v(cell.r1), tolerance);
                 exact && exact->z > near && exact->z < far) {

@@ -98,7 +98,7 @@ bool GizmoTool::key(QKeyEvent* event) {
         return false;
     switch (m_typed.feed(event)) {
     case TypedNumber::Outcome::Edited:
-        host().showStatus(toolText("Distance: %1 (Enter moves exactly that far, Esc cancels)").arg(m_typed.text()));
+        host().showStatus(m_typed.prompt());
         return true;
     case TypedNumber::Outcome::Enter:
         applyTypedValue();

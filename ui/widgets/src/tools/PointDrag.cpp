@@ -112,7 +112,7 @@ bool PointDrag::key(QKeyEvent* event) {
     if (dragging()) {
         switch (m_typed.feed(event)) {
         case TypedNumber::Outcome::Edited:
-            m_host.showStatus(toolText("Distance: %1 (Enter moves exactly that far, Esc cancels)").arg(m_typed.text()));
+            m_host.showStatus(m_typed.prompt());
             return true;
         case TypedNumber::Outcome::Enter:
             applyTypedDistance();

@@ -103,8 +103,4 @@ std::optional<Gizmo> ToolChain::gizmo() const {
     return m_gizmo->gizmo();
 }
 
-bool ToolChain::dragging() const {
-    return m_select->dragging();
-}
-
 } // namespace ui

@@ -1,5 +1,7 @@
 #include "patchwork/ui/tools/TypedNumber.h"
 
+#include "patchwork/ui/tools/ViewportTool.h"
+
 #include <QKeyEvent>
 
 namespace ui {
@@ -17,6 +19,10 @@ TypedNumber::Outcome TypedNumber::feed(const QKeyEvent* event) {
         return Outcome::Edited;
     }
     return Outcome::NotMine;
+}
+
+QString TypedNumber::prompt() const {
+    return toolText("Distance: %1 (Enter moves exactly that far, Esc cancels)").arg(m_text);
 }
 
 } // namespace ui

@@ -64,7 +64,7 @@ const std::vector<float>& AnalysisShading::values(core::ObjectId id) const {
     return curvature() && it != m_values.end() ? it->second.second : kNone;
 }
 
-uint64_t AnalysisShading::uploadVersion(core::ObjectId, uint64_t meshVersion) const {
+uint64_t AnalysisShading::uploadVersion(uint64_t meshVersion) const {
     return curvature() ? (meshVersion << 16) ^ m_epoch : meshVersion;
 }
 

@@ -185,7 +185,7 @@ void Viewport::paintGL() {
     if (m_analysis.mode())
         m_gl->setAnalysis(m_analysis.shaderMode(), m_analysis.range(), m_analysis.stripes());
     for (const auto& [id, mesh] : meshes)
-        m_gl->drawPatch(id, mesh, m_analysis.uploadVersion(id, m_cache.version(id)),
+        m_gl->drawPatch(id, mesh, m_analysis.uploadVersion(m_cache.version(id)),
                         m_document->patch(id)->material,
                         id == m_document->currentPatch() && !m_analysis.mode(), m_analysis.values(id));
     m_gl->drawMeshes(scene, [this](core::ObjectId id) { return m_document->isVisible(id); });

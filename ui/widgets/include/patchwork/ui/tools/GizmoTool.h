@@ -26,7 +26,6 @@ public:
     bool keyRelease(QKeyEvent* event) override;
     void drawOverlay(ToolOverlay& out) const override;
     std::optional<Gizmo> gizmo() const;
-    const QString& typed() const { return m_arrowDrag ? m_arrow.typed() : m_typed.text(); }
 
 private:
     void dragHandle(const QPointF& position);

@@ -14,7 +14,6 @@ class HoleTool : public ViewportTool {
 public:
     enum class Shape { Round, Rectangle };
     HoleTool(ToolHost& host, Shape shape);
-    Shape shape() const { return m_shape; }
     bool press(const ToolInput& input) override;
     void move(const ToolInput& input) override;
     void release(const ToolInput& input) override;

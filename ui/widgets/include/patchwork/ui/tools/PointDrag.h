@@ -20,7 +20,6 @@ public:
 
     // The selected points, grabbed at `grabbed` by a press at `press`.
     void arm(const QPointF& press, const glm::dvec3& grabbed);
-    bool armed() const { return m_state != State::Idle; }
     bool dragging() const { return m_state == State::Dragging; }
     void move(const QPointF& position);
     void release(); // the drag is over: the next one is a new undo step
@@ -29,7 +28,6 @@ public:
     bool keyRelease(QKeyEvent* event);
     void setAxis(char axis) { m_drag.setAxis(axis); }
     char axis() const { return m_drag.axis(); }
-    const QString& typed() const { return m_typed.text(); }
     void drawOverlay(ToolOverlay& out) const; // where the last step snapped
 
 private:

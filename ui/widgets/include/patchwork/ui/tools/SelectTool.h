@@ -18,8 +18,6 @@ public:
     bool key(QKeyEvent* event) override { return m_drag.key(event); }
     bool keyRelease(QKeyEvent* event) override { return m_drag.keyRelease(event); }
     void drawOverlay(ToolOverlay& out) const override { m_drag.drawOverlay(out); }
-    bool dragging() const { return m_drag.dragging(); }
-    const PointDrag& pointDrag() const { return m_drag; }
 
 private:
     std::optional<editor::ControlPointRef> pointUnder(const QPointF& position) const;

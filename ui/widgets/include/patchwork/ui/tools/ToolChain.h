@@ -35,7 +35,6 @@ public:
     void drawOverlay(ToolOverlay& out) const;
 
     std::optional<Gizmo> gizmo() const;
-    bool dragging() const; // points are being dragged (their snap cue, the status bar)
 
 private:
     void dropFinished();

@@ -13,7 +13,8 @@ public:
     // Enter with nothing typed is not the number's: the key goes on to others.
     Outcome feed(const QKeyEvent* event);
     const QString& text() const { return m_text; }
-    bool empty() const { return m_text.isEmpty(); }
+    // What the status bar says while a number is typed.
+    QString prompt() const;
     void clear() { m_text.clear(); }
 
 private:

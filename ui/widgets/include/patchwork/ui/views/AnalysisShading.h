@@ -39,7 +39,7 @@ public:
     // The values of a patch's vertices (empty without curvature), and the version to upload
     // them under (the mesh's, with the mode's epoch when there are values).
     const std::vector<float>& values(core::ObjectId id) const;
-    uint64_t uploadVersion(core::ObjectId id, uint64_t meshVersion) const;
+    uint64_t uploadVersion(uint64_t meshVersion) const;
 
     // The colour map in real units at the bottom left of a view of this height.
     void paintLegend(QPainter& painter, int width, int height) const;
