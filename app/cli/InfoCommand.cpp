@@ -156,12 +156,27 @@ int runInfo(const QStringList& args) {
             root["lengthUnit"] = QString::fromStdString(loaded.lengthUnit);
             root["sourceFaces"] = static_cast<qint64>(loaded.sourceFaces);
         }
+        if (loaded.cad) {
+            const io::CadImportReport& cad = *loaded.cad;
+            QJsonObject faces;
+            faces["read"] = static_cast<qint64>(cad.faces);
+            faces["exactPatches"] = static_cast<qint64>(cad.patches);
+            faces["healed"] = static_cast<qint64>(cad.healed);
+            faces["meshFallbacks"] = static_cast<qint64>(cad.meshFallbacks);
+            faces["lost"] = static_cast<qint64>(cad.lost);
+            QJsonArray healing;
+            for (const std::string& h : cad.healing)
+                healing.append(QString::fromStdString(h));
+            faces["healing"] = healing;
+            root["cadFaces"] = faces;
+        }
         std::fputs(QJsonDocument(root).toJson(QJsonDocument::Indented).constData(), stdout);
     } else {
-        if (!loaded.lengthUnit.empty())
-            std::printf("%s file, length unit %s, %zu face(s): %zu became patches\n",
-                        loaded.format.c_str(), loaded.lengthUnit.c_str(), loaded.sourceFaces,
-                        scene.patches.size());
+        if (loaded.cad) {
+            std::printf("%s\n", loaded.cad->summary().c_str());
+            for (const std::string& h : loaded.cad->healing)
+                std::printf("  healed: %s\n", h.c_str());
+        }
         printText(scene, path);
     }
     return kSuccess;

@@ -91,7 +91,7 @@ if [ "$cad" = step-iges ]; then
     expect_in "IGES summary: one closed solid" "$tmp/out" "28 faces (1 solids, 0 open shells, 0 free edges), unit MM"
     check "convert IGES to STEP in inches" 0 "$cli" convert "$tmp/b.igs" "$tmp/b.stp" --unit inch
     check "info of the round trip" 0 "$cli" info "$tmp/b.stp"
-    expect_in "unit and faces kept" "$tmp/out" "STEP file, length unit INCH, 28 face(s): 28 became patches"
+    expect_in "unit and faces kept" "$tmp/out" "STEP file, length unit INCH, 28 faces: 28 exact patches (0 healed), 0 meshes, 0 lost"
     check "convert to an unknown unit" 1 "$cli" convert "$scenes/two-patches.s3d" "$tmp/x.step" --unit parsec
     expect_in "unit named" "$tmp/err" "'PARSEC' is not a length unit"
     check "convert to an unknown format" 2 "$cli" convert "$scenes/two-patches.s3d" "$tmp/x.dwg"

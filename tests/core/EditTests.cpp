@@ -1,8 +1,13 @@
-// Knot insertion, degree elevation and region extraction leave the surface unchanged.
+// Knot insertion, degree elevation, region extraction and domain extension leave the surface unchanged.
 #include "TestSurfaces.h"
 
 #include "patchwork/core/Bounds.h"
 #include "patchwork/core/SurfaceEdits.h"
+
+#include <glm/vec4.hpp>
+
+#include <algorithm>
+#include <cmath>
 
 #include <gtest/gtest.h>
 
@@ -179,4 +184,87 @@ TEST(KnotRemoval, UndoesInsertionAndKeepsKnotsTheShapeNeeds) {
     EXPECT_EQ(removeKnot(kink, ParamDir::U, 0.5, 1, 1e-9).removed, 0);
     d.points[1].z = d.points[4].z = 0; // straightened: now it can
     EXPECT_EQ(removeKnot(BSplineSurface(d), ParamDir::U, 0.5, 1, 1e-9).removed, 1);
+}
+
+namespace {
+
+// A second evaluator for the continued surface: de Boor's algorithm on the boundary span's
+// polynomial at a parameter outside the domain (extrapolation), in homogeneous coordinates.
+glm::dvec4 deBoorAt(int p, const std::vector<double>& U, const std::vector<glm::dvec4>& P, double t) {
+    const int n = static_cast<int>(P.size());
+    const int k = std::clamp(findSpan(U, p, n, std::clamp(t, U[size_t(p)], U[size_t(n)])), p, n - 1);
+    std::vector<glm::dvec4> d(P.begin() + (k - p), P.begin() + k + 1);
+    for (int r = 1; r <= p; ++r)
+        for (int j = p; j >= r; --j) {
+            const int i = k - p + j;
+            const double a = (t - U[size_t(i)]) / (U[size_t(i + p + 1 - r)] - U[size_t(i)]);
+            d[size_t(j)] = (1 - a) * d[size_t(j - 1)] + a * d[size_t(j)];
+        }
+    return d[size_t(p)];
+}
+
+glm::dvec3 extrapolated(const BSplineSurface& s, double u, double v) {
+    std::vector<glm::dvec4> column;
+    for (int j = 0; j < s.count(ParamDir::V); ++j) {
+        std::vector<glm::dvec4> row;
+        for (int i = 0; i < s.count(ParamDir::U); ++i)
+            row.emplace_back(s.point(i, j) * s.weight(i, j), s.weight(i, j));
+        column.push_back(deBoorAt(s.degree(ParamDir::U), s.knots(ParamDir::U), row, u));
+    }
+    const glm::dvec4 h = deBoorAt(s.degree(ParamDir::V), s.knots(ParamDir::V), column, v);
+    return glm::dvec3(h) / h.w;
+}
+
+} // namespace
+
+TEST(DomainExtension, InsideUnchangedOutsideTheBoundarySpansContinued) {
+    std::mt19937 rng(17);
+    for (int k = 0; k < 48; ++k) {
+        const int du = 1 + k % 7, dv = 1 + (k / 2) % 6;
+        const BSplineSurface s = randomSurface(rng, du, dv, variant(k));
+        const auto [u0, u1] = s.domain(ParamDir::U);
+        const auto [v0, v1] = s.domain(ParamDir::V);
+        // Far out a random rational net's weights reach 0: continue those a little only.
+        const double reach = s.isRational() ? 1e-3 : 1.0;
+        const double eu = (k % 3 == 0 ? 1e-5 : 0.1) * reach * (u1 - u0), ev = 0.07 * reach * (v1 - v0);
+        const BSplineSurface e = extendedDomain(s, u0 - eu, u1 + eu, v0 - ev, v1 + ev);
+        EXPECT_EQ(e.domain(ParamDir::U), std::pair(u0 - eu, u1 + eu));
+        EXPECT_EQ(e.domain(ParamDir::V), std::pair(v0 - ev, v1 + ev));
+        EXPECT_LT(maxDeviation(s, e, rng), 1e-12) << "inside, case " << k;
+        double worst = 0;
+        for (int n = 0; n < 200; ++n) { // on the rim the old domain does not cover
+            std::uniform_real_distribution<double> side(0, 1);
+            const bool low = n % 2 == 0, alongU = n % 4 < 2;
+            const double u = alongU ? (low ? u0 - eu * side(rng) : u1 + eu * side(rng))
+                                    : u0 + (u1 - u0) * side(rng);
+            const double v = alongU ? v0 - ev + (v1 - v0 + 2 * ev) * side(rng)
+                                    : (low ? v0 - ev * side(rng) : v1 + ev * side(rng));
+            worst = std::max(worst, distance(evaluateDeBoor(e, u, v).position, extrapolated(s, u, v)));
+        }
+        EXPECT_LT(worst / netScale(s), 1e-10) << "outside, case " << k;
+    }
+}
+
+TEST(DomainExtension, ACircularCylinderContinuedStaysOnItsCircle) {
+    SurfaceData d; // a quarter of the unit cylinder, rational quadratic in u, linear in v
+    d.degree[0] = 2;
+    d.degree[1] = 1;
+    d.count[0] = 3;
+    d.count[1] = 2;
+    d.knots[0] = {0, 0, 0, 1, 1, 1};
+    d.knots[1] = {0, 0, 1, 1};
+    for (double z : {0.0, 1.0})
+        for (glm::dvec3 p : {glm::dvec3(1, 0, z), glm::dvec3(1, 1, z), glm::dvec3(0, 1, z)})
+            d.points.push_back(p);
+    const double w = std::sqrt(0.5);
+    d.weights = {1, w, 1, 1, w, 1};
+    const BSplineSurface e = extendedDomain(BSplineSurface(d), -0.2, 1.2, -0.5, 1.5);
+    for (int i = 0; i <= 20; ++i)
+        for (int j = 0; j <= 4; ++j) {
+            const double u = -0.2 + 1.4 * i / 20, v = -0.5 + 2.0 * j / 4;
+            const glm::dvec3 p = evaluateDeBoor(e, u, v).position;
+            EXPECT_NEAR(std::hypot(p.x, p.y), 1.0, 1e-13) << u;
+            EXPECT_NEAR(p.z, v, 1e-13);
+        }
+    EXPECT_THROW(extendedDomain(BSplineSurface(d), 0.1, 1.2, 0, 1), core::Error); // inside the domain
 }

@@ -2,87 +2,29 @@
 #include "CadFaces.h"
 
 #include "patchwork/core/Error.h"
+#include "patchwork/core/SurfaceEdits.h"
+#include "patchwork/core/Text.h"
 
-#include <BRep_Tool.hxx>
+#include "CadTrimLoops.h"
+
+#include <BRepBndLib.hxx>
 #include <BRepBuilderAPI_NurbsConvert.hxx>
-#include <BRepTools.hxx>
-#include <BRepTools_WireExplorer.hxx>
-#include <Geom2d_BSplineCurve.hxx>
-#include <Geom2d_TrimmedCurve.hxx>
-#include <Geom2dConvert.hxx>
-#include <Geom_BSplineSurface.hxx>
+#include <BRep_Tool.hxx>
+#include <Bnd_Box.hxx>
 #include <GeomConvert.hxx>
+#include <Geom_BSplineSurface.hxx>
 #include <TColStd_Array1OfReal.hxx>
-#include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
-#include <TopoDS_Edge.hxx>
-#include <TopoDS_Wire.hxx>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace io::detail {
 namespace {
-
-std::vector<double> flatKnots(const TColStd_Array1OfReal& sequence) {
-    std::vector<double> knots;
-    for (int i = sequence.Lower(); i <= sequence.Upper(); ++i)
-        knots.push_back(sequence(i));
-    return knots;
-}
-
-core::TrimCurve toTrimCurve(const Handle(Geom2d_BSplineCurve)& c) {
-    core::TrimCurve t;
-    t.degree = c->Degree();
-    TColStd_Array1OfReal knots(1, c->NbPoles() + c->Degree() + 1);
-    c->KnotSequence(knots);
-    t.knots = flatKnots(knots);
-    for (int i = 1; i <= c->NbPoles(); ++i) {
-        const gp_Pnt2d p = c->Pole(i);
-        t.points.push_back({p.X(), p.Y()});
-        if (c->IsRational())
-            t.weights.push_back(c->Weight(i));
-    }
-    return t;
-}
-
-void reverse(core::TrimCurve& c) {
-    const auto [a, b] = std::pair{c.knots.front(), c.knots.back()};
-    std::reverse(c.points.begin(), c.points.end());
-    std::reverse(c.weights.begin(), c.weights.end());
-    std::reverse(c.knots.begin(), c.knots.end());
-    for (double& k : c.knots)
-        k = a + b - k;
-}
-
-// Chains the loop's curves head to tail (Open CASCADE's edge orientations are honoured where
-// they agree; where not, the curve that fits is taken) and closes the joints exactly: the gaps
-// are within the edges' tolerances, the s3d rule is 1e-9 of the domain.
-void chain(std::vector<core::TrimCurve>& curves) {
-    if (curves.size() < 2)
-        return;
-    auto gap = [](glm::dvec2 a, glm::dvec2 b) { return glm::length(a - b); };
-    {
-        core::TrimCurve& first = curves[0];
-        const core::TrimCurve& second = curves[1];
-        const double keep = std::min(gap(first.points.back(), second.points.front()),
-                                     gap(first.points.back(), second.points.back()));
-        const double flip = std::min(gap(first.points.front(), second.points.front()),
-                                     gap(first.points.front(), second.points.back()));
-        if (flip < keep)
-            reverse(first);
-    }
-    for (size_t k = 1; k < curves.size(); ++k) {
-        const glm::dvec2 end = curves[k - 1].points.back();
-        if (gap(curves[k].points.back(), end) < gap(curves[k].points.front(), end))
-            reverse(curves[k]);
-        curves[k].points.front() = end;
-    }
-    curves.back().points.back() = curves.front().points.front();
-}
 
 struct Domain {
     double u0, u1, v0, v1;
@@ -101,21 +43,7 @@ bool naturalBoundary(const core::TrimLoop& loop, const Domain& d) {
     return true;
 }
 
-} // namespace
-
-FacePatch convertFace(const TopoDS_Face& original) {
-    BRepBuilderAPI_NurbsConvert convert(original, true);
-    const TopoDS_Face face = TopoDS::Face(convert.Shape());
-    Handle(Geom_BSplineSurface) surface =
-        GeomConvert::SurfaceToBSplineSurface(BRep_Tool::Surface(face)); // located
-    surface = Handle(Geom_BSplineSurface)::DownCast(surface->Copy());
-    const double uPeriod = surface->IsUPeriodic() ? surface->UPeriod() : 0;
-    const double vPeriod = surface->IsVPeriodic() ? surface->VPeriod() : 0;
-    if (surface->IsUPeriodic())
-        surface->SetUNotPeriodic();
-    if (surface->IsVPeriodic())
-        surface->SetVNotPeriodic();
-
+core::BSplineSurface toSurface(const Handle(Geom_BSplineSurface)& surface) {
     core::SurfaceData d;
     const int nu = surface->NbUPoles(), nv = surface->NbVPoles();
     d.degree[0] = surface->UDegree();
@@ -135,83 +63,178 @@ FacePatch convertFace(const TopoDS_Face& original) {
             if (rational)
                 d.weights.push_back(surface->Weight(i, j));
         }
-    Domain domain{d.knots[0][size_t(d.degree[0])], d.knots[0][size_t(nu)],
-                  d.knots[1][size_t(d.degree[1])], d.knots[1][size_t(nv)]};
-
-    std::vector<core::TrimLoop> loops;
-    const TopoDS_Wire outer = BRepTools::OuterWire(face);
-    for (TopExp_Explorer w(face, TopAbs_WIRE); w.More(); w.Next()) {
-        const TopoDS_Wire wire = TopoDS::Wire(w.Current());
-        core::TrimLoop loop;
-        loop.kind = wire.IsSame(outer) ? core::TrimLoop::Kind::Outer : core::TrimLoop::Kind::Hole;
-        for (BRepTools_WireExplorer e(wire, face); e.More(); e.Next()) {
-            const TopoDS_Edge& edge = e.Current();
-            double first = 0, last = 0;
-            const Handle(Geom2d_Curve) pcurve = BRep_Tool::CurveOnSurface(edge, face, first, last);
-            if (pcurve.IsNull())
-                throw core::Error::badInput("an edge has no curve on the face's surface");
-            Handle(Geom2d_BSplineCurve) b =
-                Geom2dConvert::CurveToBSplineCurve(new Geom2d_TrimmedCurve(pcurve, first, last));
-            if (b->IsPeriodic())
-                b->SetNotPeriodic();
-            core::TrimCurve curve = toTrimCurve(b);
-            if (edge.Orientation() == TopAbs_REVERSED)
-                reverse(curve);
-            loop.curves.push_back(std::move(curve));
-        }
-        if (loop.curves.empty())
-            continue;
-        chain(loop.curves);
-        // A periodic surface's curves may lie a period away from its domain.
-        glm::dvec2 lo(1e300), hi(-1e300);
-        for (const auto& c : loop.curves)
-            for (const auto& p : c.points) {
-                lo = glm::min(lo, p);
-                hi = glm::max(hi, p);
-            }
-        glm::dvec2 shift(0.0);
-        if (uPeriod > 0)
-            shift.x = -uPeriod * std::floor((0.5 * (lo.x + hi.x) - domain.u0) / uPeriod);
-        if (vPeriod > 0)
-            shift.y = -vPeriod * std::floor((0.5 * (lo.y + hi.y) - domain.v0) / vPeriod);
-        // Within the edges' tolerances outside the domain: onto its edge.
-        const double slack = 1e-6 * std::max(domain.u1 - domain.u0, domain.v1 - domain.v0);
-        for (auto& c : loop.curves)
-            for (auto& p : c.points) {
-                p += shift;
-                if (p.x < domain.u0 && p.x > domain.u0 - slack)
-                    p.x = domain.u0;
-                if (p.x > domain.u1 && p.x < domain.u1 + slack)
-                    p.x = domain.u1;
-                if (p.y < domain.v0 && p.y > domain.v0 - slack)
-                    p.y = domain.v0;
-                if (p.y > domain.v1 && p.y < domain.v1 + slack)
-                    p.y = domain.v1;
-            }
-        loops.push_back(std::move(loop));
-    }
-    if (loops.size() == 1 && naturalBoundary(loops[0], domain))
-        loops.clear();
-
-    // Reversed faces: mirror u, so the normal (Su x Sv) points out of the solid.
-    if (face.Orientation() == TopAbs_REVERSED) {
-        std::vector<double> mirrored(d.knots[0].rbegin(), d.knots[0].rend());
-        for (double& k : mirrored) // u -> first + last - u
-            k = d.knots[0].front() + d.knots[0].back() - k;
-        d.knots[0] = mirrored;
-        for (int j = 0; j < nv; ++j) {
-            std::reverse(d.points.begin() + j * nu, d.points.begin() + (j + 1) * nu);
-            if (rational)
-                std::reverse(d.weights.begin() + j * nu, d.weights.begin() + (j + 1) * nu);
-        }
-        const double sum = d.knots[0].front() + d.knots[0].back();
-        for (auto& loop : loops)
-            for (auto& c : loop.curves)
-                for (auto& p : c.points)
-                    p.x = sum - p.x;
-    }
-    return {core::BSplineSurface(std::move(d)), std::move(loops)};
+    return core::BSplineSurface(std::move(d));
 }
 
+// A reversed face: u mirrored, so the normal (Su x Sv) points out of the solid.
+FacePatch mirroredInU(const core::BSplineSurface& surface, std::vector<core::TrimLoop> loops) {
+    core::SurfaceData d = surface.data();
+    const int nu = d.count[0], nv = d.count[1];
+    std::vector<double> mirrored(d.knots[0].rbegin(), d.knots[0].rend());
+    const double sum = d.knots[0].front() + d.knots[0].back();
+    for (double& k : mirrored) // u -> first + last - u
+        k = sum - k;
+    d.knots[0] = mirrored;
+    for (int j = 0; j < nv; ++j) {
+        std::reverse(d.points.begin() + j * nu, d.points.begin() + (j + 1) * nu);
+        if (!d.weights.empty())
+            std::reverse(d.weights.begin() + j * nu, d.weights.begin() + (j + 1) * nu);
+    }
+    for (auto& loop : loops)
+        for (auto& c : loop.curves)
+            for (auto& p : c.points)
+                p.x = sum - p.x;
+    return {core::BSplineSurface(std::move(d)), std::move(loops), {}};
+}
+
+// Whether the surface's two edges across `inU` are one curve (a closed surface that is not
+// flagged periodic repeats every domain width all the same: files place its trims a width away).
+bool closedAcross(const Geom_BSplineSurface& surface, bool inU) {
+    double u0, u1, v0, v1;
+    surface.Bounds(u0, u1, v0, v1);
+    Bnd_Box extent;
+    for (int i = 1; i <= surface.NbUPoles(); ++i)
+        for (int j = 1; j <= surface.NbVPoles(); ++j)
+            extent.Add(surface.Pole(i, j));
+    const double close = 1e-7 * std::sqrt(extent.SquareExtent());
+    for (int k = 0; k <= 8; ++k) {
+        const double t = k / 8.0;
+        const gp_Pnt a = inU ? surface.Value(u0, v0 + t * (v1 - v0)) : surface.Value(u0 + t * (u1 - u0), v0);
+        const gp_Pnt b = inU ? surface.Value(u1, v0 + t * (v1 - v0)) : surface.Value(u0 + t * (u1 - u0), v1);
+        if (a.Distance(b) > close)
+            return false;
+    }
+    return true;
+}
+
+// A periodic surface is cut out of its periodic form over the loops' range (at most a period):
+// exact, and it keeps the parametrisation the pcurves are in. Open CASCADE's SetUNotPeriodic
+// may not, and Segment moves a range starting a rounding error below the period's start by a
+// whole period: the offset it moved by is returned, for the knots to be moved back.
+struct PeriodicCut {
+    bool acrossSeam = false;
+    glm::dvec2 offset{0.0};
+};
+
+PeriodicCut cutPeriodic(Handle(Geom_BSplineSurface)& surface, const std::vector<core::TrimLoop>& loops) {
+    if (!surface->IsUPeriodic() && !surface->IsVPeriodic())
+        return {};
+    double u0, u1, v0, v1;
+    surface->Bounds(u0, u1, v0, v1);
+    const Box box = boxOf(loops);
+    auto window = [&](bool periodic, double lo, double hi, double a, double b, double period) {
+        if (!periodic || loops.empty() || hi - lo > period * (1 + 1e-12) || !(lo < hi))
+            return std::pair{a, b};
+        return std::pair{lo, hi};
+    };
+    const auto [a, b] = window(surface->IsUPeriodic(), box.lo.x, box.hi.x, u0, u1,
+                               surface->IsUPeriodic() ? surface->UPeriod() : 0);
+    const auto [c, d] = window(surface->IsVPeriodic(), box.lo.y, box.hi.y, v0, v1,
+                               surface->IsVPeriodic() ? surface->VPeriod() : 0);
+    const double slack = 1e-9 * std::hypot(u1 - u0, v1 - v0);
+    PeriodicCut cut;
+    cut.acrossSeam = a < u0 - slack || b > u1 + slack || c < v0 - slack || d > v1 + slack;
+    surface->Segment(a, b, c, d);
+    if (surface->IsUPeriodic())
+        surface->SetUNotPeriodic();
+    if (surface->IsVPeriodic())
+        surface->SetVNotPeriodic();
+    double e0, e1, f0, f1;
+    surface->Bounds(e0, e1, f0, f1);
+    cut.offset = {e0 - a, f0 - c};
+    return cut;
+}
+
+// The same surface with its parameters moved by `by` (knots translated: exact).
+core::BSplineSurface translated(const core::BSplineSurface& surface, glm::dvec2 by) {
+    core::SurfaceData d = surface.data();
+    for (double& k : d.knots[0])
+        k += by.x;
+    for (double& k : d.knots[1])
+        k += by.y;
+    return core::BSplineSurface(std::move(d));
+}
+
+// How far past the domain's edges a file's trims may reach and be met by continuing the surface
+// without more ado (pcurves overshoot by 1e-6 to 1e-4 of it in real files), and how far when the
+// edges in space lie on the continued surface (a plane, or trims a width away on a surface whose
+// pieces continue exactly). Past that a pcurve is broken: the mesh fallback is the honest answer.
+constexpr double kContinuedReach = 0.05;
+constexpr double kCheckedReach = 1.0;
+
+} // namespace
+
+FacePatch convertFace(const TopoDS_Face& original) {
+    BRepBuilderAPI_NurbsConvert convert(original, true);
+    const TopoDS_Face face = TopoDS::Face(convert.Shape());
+    Handle(Geom_BSplineSurface) surface =
+        GeomConvert::SurfaceToBSplineSurface(BRep_Tool::Surface(face)); // located
+    surface = Handle(Geom_BSplineSurface)::DownCast(surface->Copy());
+    double bu0, bu1, bv0, bv1;
+    surface->Bounds(bu0, bu1, bv0, bv1);
+    const double uPeriod = surface->IsUPeriodic() ? surface->UPeriod()
+                           : closedAcross(*surface, true) ? bu1 - bu0 : 0;
+    const double vPeriod = surface->IsVPeriodic() ? surface->VPeriod()
+                           : closedAcross(*surface, false) ? bv1 - bv0 : 0;
+    FacePatch out{core::BSplineSurface(), {}, {}};
+    std::vector<EdgeSample> edges;
+    std::vector<core::TrimLoop> loops =
+        loopsOf(face, *surface, bu0, uPeriod, bv0, vPeriod, out.healed, edges);
+    const Box reach = boxOf(loops);
+    const PeriodicCut cut = cutPeriodic(surface, loops);
+    if (cut.acrossSeam)
+        out.healed.push_back("its periodic surface cut at the trims' range, across the seam");
+
+    core::BSplineSurface patch = toSurface(surface);
+    if (cut.offset != glm::dvec2(0.0))
+        patch = translated(patch, -cut.offset);
+    const auto [u0, u1] = patch.domain(core::ParamDir::U);
+    const auto [v0, v1] = patch.domain(core::ParamDir::V);
+    const double du = u1 - u0, dv = v1 - v0;
+    const double rounding = 1e-9 * std::hypot(du, dv); // what core::trimLoopProblem lets pass
+    if (!loops.empty() && (reach.lo.x < u0 - rounding || reach.hi.x > u1 + rounding ||
+                           reach.lo.y < v0 - rounding || reach.hi.y > v1 + rounding)) {
+        auto within = [&](double r) {
+            return reach.lo.x >= u0 - r * du && reach.hi.x <= u1 + r * du &&
+                   reach.lo.y >= v0 - r * dv && reach.hi.y <= v1 + r * dv;
+        };
+        const double size = std::sqrt(std::max(1e-300, [&] {
+            Bnd_Box b;
+            BRepBndLib::Add(face, b);
+            return b.IsVoid() ? 1.0 : b.SquareExtent();
+        }()));
+        if (!within(kContinuedReach) &&
+            !(within(kCheckedReach) && fitsEdges(*surface, edges, cut.offset, size)))
+            throw core::Error::badInput(core::cat(
+                "its trims reach [", reach.lo.x, ", ", reach.hi.x, "] x [", reach.lo.y, ", ",
+                reach.hi.y, "], far outside the surface's domain [", u0, ", ", u1, "] x [", v0,
+                ", ", v1, "]"));
+        // A hair past the samples, so the curve between them stays on the surface too.
+        const double hair = 1e-7 * std::max(du, dv);
+        const glm::dvec2 lo(std::min(u0, reach.lo.x - hair), std::min(v0, reach.lo.y - hair));
+        const glm::dvec2 hi(std::max(u1, reach.hi.x + hair), std::max(v1, reach.hi.y + hair));
+        patch = core::extendedDomain(
+            patch, reach.lo.x < u0 - rounding ? lo.x : u0, reach.hi.x > u1 + rounding ? hi.x : u1,
+            reach.lo.y < v0 - rounding ? lo.y : v0, reach.hi.y > v1 + rounding ? hi.y : v1);
+        out.healed.push_back(core::cat(
+            "its trims reach past the surface's domain by up to ",
+            std::max({u0 - reach.lo.x, reach.hi.x - u1, 0.0}) / du * 100, "% in u and ",
+            std::max({v0 - reach.lo.y, reach.hi.y - v1, 0.0}) / dv * 100,
+            "% in v: the surface continued exactly to meet them"));
+    }
+    const auto [e0, e1] = patch.domain(core::ParamDir::U);
+    const auto [f0, f1] = patch.domain(core::ParamDir::V);
+    const Domain domain{e0, e1, f0, f1};
+    if (loops.size() == 1 && naturalBoundary(loops[0], domain))
+        loops.clear();
+    if (face.Orientation() == TopAbs_REVERSED) {
+        FacePatch mirrored = mirroredInU(patch, std::move(loops));
+        mirrored.healed = std::move(out.healed);
+        return mirrored;
+    }
+    out.surface = std::move(patch);
+    out.trims = std::move(loops);
+    return out;
+}
 
 } // namespace io::detail

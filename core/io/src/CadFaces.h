@@ -18,10 +18,17 @@ namespace io::detail {
 struct FacePatch {
     core::BSplineSurface surface;
     std::vector<core::TrimLoop> trims;
+    std::vector<std::string> healed; // what was mended on the way, for the import's report
 };
 
-// Throws core::Error (an edge without a curve on the surface) or Standard_Failure.
+// Throws core::Error (an edge without a curve on the surface, trims far outside it) or
+// Standard_Failure.
 FacePatch convertFace(const TopoDS_Face& face);
+
+// Open CASCADE's triangulation of the face (BRepMesh, a thousandth of its size), its normals,
+// triangles wound so they face out of the solid: what a face that cannot become a patch is kept
+// as. Throws core::Error when even that fails.
+core::Mesh faceTriangulation(const TopoDS_Face& face);
 
 // The reverse, for export: one face per region of the patch (an island inside a hole is a face
 // of its own on the same surface), the surface clamped, the trim curves as the edges' curves on

@@ -248,26 +248,46 @@ CadImportResult importCad(const std::string& path, const std::function<void(doub
         const std::string name = !styled.name.empty()      ? styled.name
                                  : styled.product.empty() ? core::cat("Face ", index + 1)
                                                           : core::cat(styled.product, " face ", index + 1);
+        core::Material material;
+        if (styled.colour)
+            material.diffuse = *styled.colour;
+        std::string why;
         try {
             detail::FacePatch patch = detail::convertFace(styled.face);
             const auto [u0, u1] = patch.surface.domain(core::ParamDir::U);
             const auto [v0, v1] = patch.surface.domain(core::ParamDir::V);
             if (const auto problem = core::trimLoopsProblem(patch.trims, u0, u1, v0, v1)) {
-                report.warnings.push_back(core::cat(name, ": trim loop ", problem->loop + 1,
-                                                    problem->curve ? core::cat(", curve ", *problem->curve + 1) : "",
-                                                    ": ", problem->message));
+                why = core::cat("trim loop ", problem->loop + 1,
+                                problem->curve ? core::cat(", curve ", *problem->curve + 1) : "",
+                                ": ", problem->message);
+            } else {
+                const core::ObjectId id =
+                    result.scene.addPatch(std::move(patch.surface), material, name);
+                result.scene.findPatch(id)->trims = std::move(patch.trims);
+                ++report.patches;
+                if (!patch.healed.empty()) {
+                    ++report.healed;
+                    for (const std::string& what : patch.healed)
+                        report.healing.push_back(core::cat(name, ": ", what));
+                }
                 continue;
             }
-            core::Material material;
-            if (styled.colour)
-                material.diffuse = *styled.colour;
-            const core::ObjectId id = result.scene.addPatch(std::move(patch.surface), material, name);
-            result.scene.findPatch(id)->trims = std::move(patch.trims);
-            ++report.patches;
         } catch (const core::Error& e) {
-            report.warnings.push_back(core::cat(name, ": ", e.message()));
+            why = e.message();
         } catch (const Standard_Failure& failure) {
-            report.warnings.push_back(core::cat(name, ": Open CASCADE: ", failure.GetMessageString()));
+            why = core::cat("Open CASCADE: ", failure.GetMessageString());
+        }
+        try { // nothing disappears: the face as Open CASCADE meshes it
+            result.scene.addMesh(detail::faceTriangulation(styled.face), material, name);
+            ++report.meshFallbacks;
+            report.warnings.push_back(core::cat(name, ": kept as a mesh (", why, ")"));
+        } catch (const core::Error& e) {
+            ++report.lost;
+            report.warnings.push_back(core::cat(name, ": lost (", why, "; ", e.message(), ")"));
+        } catch (const Standard_Failure& failure) {
+            ++report.lost;
+            report.warnings.push_back(core::cat(name, ": lost (", why, "; Open CASCADE: ",
+                                                failure.GetMessageString(), ")"));
         }
     }
     if (progress)

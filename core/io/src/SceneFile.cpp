@@ -30,6 +30,12 @@ bool isSceneFile(const std::string& path) {
     return lowercaseExtension(path) == ".s3d" || isImportedFormat(path);
 }
 
+std::string CadImportReport::summary() const {
+    return core::cat(format, " file, length unit ", lengthUnit, ", ", faces, " faces: ", patches,
+                     " exact patches (", healed, " healed), ", meshFallbacks, " meshes, ", lost,
+                     " lost");
+}
+
 LoadedScene readSceneFile(const std::string& path, const std::function<void(double)>& progress,
                           const std::atomic<bool>* cancel) {
     LoadedScene loaded;
@@ -40,6 +46,7 @@ LoadedScene readSceneFile(const std::string& path, const std::function<void(doub
         loaded.format = r.report.format;
         loaded.lengthUnit = r.report.lengthUnit;
         loaded.sourceFaces = r.report.faces;
+        loaded.cad = std::move(r.report);
         return loaded;
     }
     if (lowercaseExtension(path) == ".obj") {

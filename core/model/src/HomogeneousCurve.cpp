@@ -103,7 +103,37 @@ Curve elevateClamped(const Curve& c) {
     return out;
 }
 
-// Applies `op` to every line of the net along `dir` and assembles the new surface.
+// Each new control point is the blossom at its p knots of a piece in its support (they agree
+// there); a knot outside the old domain only moves the first or last piece's arguments, and a
+// blossom is a polynomial, so extrapolating it is exact.
+Curve extendClamped(Curve c, double a, double b) {
+    const int p = c.degree;
+    const double lo = c.knots[static_cast<size_t>(p)];
+    const double hi = c.knots[static_cast<size_t>(c.count())];
+    c = extract(std::move(c), lo, hi);
+    const int n = c.count();
+    const auto& U = c.knots;
+    Curve out;
+    out.degree = p;
+    out.knots.assign(static_cast<size_t>(p) + 1, std::min(a, lo));
+    out.knots.insert(out.knots.end(), U.begin() + p + 1, U.begin() + n);
+    out.knots.insert(out.knots.end(), static_cast<size_t>(p) + 1, std::max(b, hi));
+    out.points.resize(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) {
+        const double* args = &out.knots[static_cast<size_t>(i) + 1];
+        double at = args[0];
+        for (int j = 0; j + 1 < p; ++j)
+            if (args[j] < args[j + 1]) {
+                at = args[j];
+                break;
+            }
+        const int k = findSpan(U, p, n, std::clamp(at, lo, hi));
+        out.points[static_cast<size_t>(i)] = p == 0 ? c.points[static_cast<size_t>(k)]
+                                                    : blossom(c, k, args);
+    }
+    return out;
+}
+
 
 bool removeOnce(Curve& c, double u, double tolerance) {
     const int p = c.degree, n = c.count() - 1;

@@ -29,6 +29,10 @@ Curve extract(Curve c, double a, double b);
 // unchanged otherwise.
 bool removeOnce(Curve& c, double t, double tolerance);
 
+// The curve over [a, b] around its domain: its first and last spans' polynomials continued to a
+// and b (clamped knots there), the interior unchanged; the same curve inside the old domain.
+Curve extendClamped(Curve c, double a, double b);
+
 // Exact elevation by one of a clamped curve (Piegl & Tiller A5.9 through blossoms).
 Curve elevateClamped(const Curve& c);
 

@@ -9,6 +9,7 @@
 #include <glm/vec4.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <tuple>
 
 namespace core {
@@ -17,6 +18,7 @@ namespace {
 
 using detail::Curve;
 using detail::elevateClamped;
+using detail::extendClamped;
 using detail::extract;
 using detail::insertOnce;
 using detail::removeOnce;
@@ -129,6 +131,24 @@ BSplineSurface extractRegion(const BSplineSurface& s, double u0, double u1, doub
     const BSplineSurface alongU =
         mapLines(s, ParamDir::U, [&](Curve c) { return extract(std::move(c), u0, u1); });
     return mapLines(alongU, ParamDir::V, [&](Curve c) { return extract(std::move(c), v0, v1); });
+}
+
+BSplineSurface extendedDomain(const BSplineSurface& s, double u0, double u1, double v0, double v1) {
+    for (auto [dir, a, b] : {std::tuple{ParamDir::U, u0, u1}, std::tuple{ParamDir::V, v0, v1}}) {
+        const auto [lo, hi] = s.domain(dir);
+        if (!(a <= lo && b >= hi) || !std::isfinite(a) || !std::isfinite(b))
+            throw Error::refused(cat("the ", name(dir), " range [", a, ", ", b,
+                                     "] does not contain the domain [", lo, ", ", hi, "]"));
+    }
+    try {
+        const BSplineSurface alongU =
+            mapLines(s, ParamDir::U, [&](Curve c) { return extendClamped(std::move(c), u0, u1); });
+        return mapLines(alongU, ParamDir::V,
+                        [&](Curve c) { return extendClamped(std::move(c), v0, v1); });
+    } catch (const Error& e) { // a rational surface continued far enough for a weight to reach 0
+        throw Error::refused(cat("the surface cannot be continued to [", u0, ", ", u1, "] x [", v0,
+                                 ", ", v1, "]: ", e.message()));
+    }
 }
 
 BSplineSurface clamped(const BSplineSurface& s) {

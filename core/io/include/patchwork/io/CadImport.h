@@ -12,12 +12,19 @@
 
 namespace io {
 
+// What became of every face: faces = patches + meshFallbacks + lost, and lost is meant to be 0.
 struct CadImportReport {
-    std::string format;     // "STEP" or "IGES"
-    std::string lengthUnit; // the file's, in which the scene's coordinates are given
-    size_t faces = 0;       // faces in the file
-    size_t patches = 0;     // faces that became patches
-    std::vector<std::string> warnings; // faces left out or changed, each saying which and why
+    std::string format;       // "STEP" or "IGES"
+    std::string lengthUnit;   // the file's, in which the scene's coordinates are given
+    size_t faces = 0;         // faces in the file
+    size_t patches = 0;       // faces that became exact trimmed patches
+    size_t healed = 0;        // of those, faces mended on the way (each said in `healing`)
+    size_t meshFallbacks = 0; // faces kept as Open CASCADE's triangulation, a mesh named after it
+    size_t lost = 0;          // faces neither: each named in `warnings`
+    std::vector<std::string> healing;  // "NAME: what was mended"
+    std::vector<std::string> warnings; // faces kept as meshes or lost, each saying which and why
+    // "STEP file, length unit MM, 36 faces: 32 exact patches (4 healed), 4 meshes, 0 lost"
+    std::string summary() const;
 };
 
 struct CadImportResult {

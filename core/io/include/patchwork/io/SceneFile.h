@@ -2,10 +2,13 @@
 // Every scene file Patchwork opens, by extension: s3d (its own), STEP and IGES (imported
 // through Open CASCADE), OBJ with free-form surfaces. The CLI and the editor read and write
 // files through this one door.
+#include "patchwork/io/CadImport.h"
+
 #include "patchwork/core/Scene.h"
 
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +20,7 @@ struct LoadedScene {
     std::string format;                // "s3d", "STEP", "IGES", "OBJ"
     std::string lengthUnit;            // CAD files: the file's unit (the scene's coordinates)
     size_t sourceFaces = 0;            // CAD files: faces in the file
+    std::optional<CadImportReport> cad; // CAD files: what became of every face
 };
 
 // .s3d, .step, .stp, .iges, .igs, .obj (any case).

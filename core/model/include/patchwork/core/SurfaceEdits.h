@@ -34,6 +34,14 @@ BSplineSurface elevateDegree(const BSplineSurface& surface, ParamDir dir);
 BSplineSurface extractRegion(const BSplineSurface& surface, double u0, double u1, double v0,
                              double v1);
 
+// The surface over a larger rectangle [u0,u1] x [v0,v1] (it must contain the domain): the
+// first and last spans' polynomials continued outwards (exact: the same surface inside the old
+// domain), clamped knots. For trims a file gives slightly outside the domain (real CAD files
+// overshoot by 1e-6 to 1e-4 of it): the trim stays as written and the surface is the one the
+// file's own would be if it went on. A conic's arc continued stays on the conic.
+BSplineSurface extendedDomain(const BSplineSurface& surface, double u0, double u1, double v0,
+                              double v1);
+
 // The same surface with clamped knot vectors in both directions (extractRegion of the domain).
 BSplineSurface clamped(const BSplineSurface& surface);
 
