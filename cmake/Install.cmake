@@ -1,7 +1,7 @@
 # cmake --install puts the programs, the desktop entry, the icon, the docs and the demo scenes
 # in the standard places; cpack -G DEB makes a package depending on the Debian packages used.
 include(GNUInstallDirs)
-install(TARGETS patchwork-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS patchwork-cli patchwork-import RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(PATCHWORK_BUILD_GUI)
   install(TARGETS patchwork RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(FILES resources/patchwork.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)

@@ -23,6 +23,7 @@ endif()
 patchwork_add_library(io
   SOURCES
     src/AtomicFile.cpp
+    src/CadImportProcess.cpp
     ${cad_sources}
     src/SceneFile.cpp
     src/ImageFile.cpp
@@ -38,5 +39,7 @@ endif()
 set_target_properties(patchwork_io PROPERTIES AUTOMOC OFF)
 target_compile_definitions(patchwork_io PRIVATE
   PATCHWORK_MODULE_DIR_FROM_BINDIR="${module_dir_from_bindir}"
-  PATCHWORK_IMAGE_CODEC_BUILD_PATH="$<TARGET_FILE:patchwork-image-codec>")
+  PATCHWORK_IMAGE_CODEC_BUILD_PATH="$<TARGET_FILE:patchwork-image-codec>"
+  # Known at generate time; the helper links this library, so it is not a dependency of it.
+  PATCHWORK_IMPORT_BUILD_PATH="${PROJECT_BINARY_DIR}/app/patchwork-import")
 add_dependencies(patchwork_io patchwork-image-codec)

@@ -96,6 +96,17 @@ if [ "$cad" = step-iges ]; then
     expect_in "unit named" "$tmp/err" "'PARSEC' is not a length unit"
     check "convert to an unknown format" 2 "$cli" convert "$scenes/two-patches.s3d" "$tmp/x.dwg"
     check "convert meshes only to STEP" 1 "$cli" convert "$data/pooh-13k-triangles.s3d" "$tmp/x.step"
+    # Files from strangers: the CLI survives every one (the reader runs in patchwork-import) and
+    # either reads it or says, naming it, why not; exit 1, never a signal.
+    for f in "$data"/cad/hostile/*.stp "$data"/cad/hostile/*.igs; do
+        PATCHWORK_IMPORT_TIMEOUT_S=10 "$cli" info "$f" >"$tmp/out" 2>"$tmp/err"
+        got=$?
+        if [ "$got" -eq 0 ]; then passes=$((passes + 1));
+        elif [ "$got" -eq 1 ] && grep -q -- "$(basename "$f")" "$tmp/err"; then passes=$((passes + 1));
+        else echo "FAIL: hostile $(basename "$f"): exit $got"; cat "$tmp/err"; failures=$((failures + 1)); fi
+    done
+    check "a crash of the reader" 1 "$cli" info "$data/cad/hostile/zero-pole-bspline-surface.stp"
+    expect_in "told as a crash, nothing changed" "$tmp/err" "zero-pole-bspline-surface.stp: Open CASCADE crashed reading it (signal 11"
 else
     check "STEP without Open CASCADE" 1 "$cli" info "$scenes/bracket.step"
     expect_in "says why" "$tmp/err" "built without Open CASCADE"

@@ -2,7 +2,9 @@ add_executable(io_tests MeshExportTests.cpp AtomicFileTests.cpp ObjFileTests.cpp
 target_link_libraries(io_tests PRIVATE patchwork_io patchwork_testsupport OpenMeshCore
                       GTest::gtest_main patchwork_warnings)
 if(PATCHWORK_WITH_OPENCASCADE)
-  target_sources(io_tests PRIVATE CadImportTests.cpp CadExportTests.cpp CadFaceAreaTests.cpp)
+  target_sources(io_tests PRIVATE CadImportTests.cpp CadExportTests.cpp CadFaceAreaTests.cpp
+                 CadCorpusTests.cpp CadHostileTests.cpp)
+  add_dependencies(io_tests patchwork-import) # CadHostileTests run it
   # Open CASCADE as the peer: it builds, writes and measures the solids.
   target_link_libraries(io_tests PRIVATE TKBO TKPrim TKXDESTEP TKXCAF TKVCAF TKLCAF TKCAF TKSTEP
                         TKIGES TKXSBase TKBRep TKTopAlgo TKGeomAlgo TKGeomBase TKG3d TKG2d TKMath TKernel)

@@ -61,7 +61,10 @@ TEST(CadFaceAreas, EveryFaceOfEverySolidIsOpenCascadesInStepAndIges) {
     const TempDir dir;
     const std::pair<const char*, TopoDS_Shape> solids[] = {
         {"block", drilledBlock()}, {"sphere", sphere()},          {"torus", torus()},
-        {"cut-sphere", cutSphere()}, {"slotted-tube", slottedTube()}};
+        {"cut-sphere", cutSphere()}, {"slotted-tube", slottedTube()},
+        // Discs: a circle filling its plane's domain, whose control points all lie on the
+        // domain's edges (once taken for the untrimmed square).
+        {"rod", BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, -40, 0), gp_Dir(1, 0, 0)), 4, 25).Shape()}};
     for (const auto& [name, shape] : solids) {
         expectEveryFaceArea(writeStep(shape, dir.file(std::string(name) + ".step")), std::string(name) + " STEP");
         expectEveryFaceArea(writeIges(shape, dir.file(std::string(name) + ".igs")), std::string(name) + " IGES");

@@ -30,16 +30,24 @@ struct Domain {
     double u0, u1, v0, v1;
 };
 
-// A face whose one loop runs along the domain's edges is the untrimmed surface.
+// A face whose one loop runs along the domain's edges is the untrimmed surface: each curve on
+// one edge line all along (sampled: a circle's control points lie on its bounding square's edges
+// too, and a disc is not its square).
 bool naturalBoundary(const core::TrimLoop& loop, const Domain& d) {
     const double eps = 1e-9 * std::max(d.u1 - d.u0, d.v1 - d.v0);
-    for (const core::TrimCurve& c : loop.curves)
-        for (const glm::dvec2& p : c.points) {
-            const bool onU = std::abs(p.x - d.u0) < eps || std::abs(p.x - d.u1) < eps;
-            const bool onV = std::abs(p.y - d.v0) < eps || std::abs(p.y - d.v1) < eps;
-            if (!onU && !onV)
-                return false;
+    for (const core::TrimCurve& c : loop.curves) {
+        bool onU0 = true, onU1 = true, onV0 = true, onV1 = true;
+        const auto [lo, hi] = c.domain();
+        for (int s = 0; s <= 64; ++s) {
+            const glm::dvec2 p = c.evaluate(lo + (hi - lo) * s / 64.0);
+            onU0 = onU0 && std::abs(p.x - d.u0) < eps;
+            onU1 = onU1 && std::abs(p.x - d.u1) < eps;
+            onV0 = onV0 && std::abs(p.y - d.v0) < eps;
+            onV1 = onV1 && std::abs(p.y - d.v1) < eps;
         }
+        if (!onU0 && !onU1 && !onV0 && !onV1)
+            return false;
+    }
     return true;
 }
 

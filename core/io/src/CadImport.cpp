@@ -171,9 +171,9 @@ public:
 };
 
 std::vector<StyledFace> readStep(const std::string& path, CadImportReport& report,
-                                 TransferProgress& progress) {
+                                 TransferProgress& progress, bool faceNames) {
     STEPCAFControl_Controller::Init();
-    Interface_Static::SetIVal("read.stepcaf.subshapes.name", 1); // face names
+    Interface_Static::SetIVal("read.stepcaf.subshapes.name", faceNames ? 1 : 0);
     STEPCAFControl_Reader reader;
     reader.SetColorMode(true);
     reader.SetNameMode(true);
@@ -217,7 +217,7 @@ bool hasOpenCascade() {
 }
 
 CadImportResult importCad(const std::string& path, const std::function<void(double)>& progress,
-                          const std::atomic<bool>* cancel) {
+                          const std::atomic<bool>* cancel, const CadReadOptions& options) {
     silenceOpenCascade();
     if (!std::filesystem::exists(path))
         throw core::Error::io("no such file", path);
@@ -229,7 +229,8 @@ CadImportResult importCad(const std::string& path, const std::function<void(doub
     std::vector<StyledFace> faces;
     try {
         const Handle(TransferProgress) transfer = new TransferProgress(progress, cancel);
-        faces = step ? readStep(path, report, *transfer) : readIges(path, report, *transfer);
+        faces = step ? readStep(path, report, *transfer, options.faceNames)
+                     : readIges(path, report, *transfer);
     } catch (const Standard_Failure& failure) {
         throw core::Error::badInput(core::cat("Open CASCADE failed to read it: ",
                                               failure.GetMessageString()),

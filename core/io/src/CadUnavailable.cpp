@@ -20,7 +20,7 @@ bool hasOpenCascade() {
 }
 
 CadImportResult importCad(const std::string& path, const std::function<void(double)>&,
-                          const std::atomic<bool>*) {
+                          const std::atomic<bool>*, const CadReadOptions&) {
     unavailable(path);
 }
 

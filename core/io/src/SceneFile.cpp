@@ -3,6 +3,7 @@
 #include "patchwork/io/AtomicFile.h"
 #include "patchwork/io/CadExport.h"
 #include "patchwork/io/CadImport.h"
+#include "patchwork/io/CadImportProcess.h"
 #include "patchwork/io/ObjFile.h"
 
 #include "patchwork/core/S3dReader.h"
@@ -40,7 +41,7 @@ LoadedScene readSceneFile(const std::string& path, const std::function<void(doub
                           const std::atomic<bool>* cancel) {
     LoadedScene loaded;
     if (isCadFile(path)) {
-        CadImportResult r = importCad(path, progress, cancel);
+        CadImportResult r = importCadIsolated(path, progress, cancel); // a stranger's file
         loaded.scene = std::move(r.scene);
         loaded.warnings = std::move(r.report.warnings);
         loaded.format = r.report.format;

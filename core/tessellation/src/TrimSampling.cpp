@@ -44,7 +44,10 @@ struct Sampler {
     void refine(const core::TrimCurve& c, double t0, glm::dvec2 a, glm::dvec3 pa, double t1,
                 glm::dvec2 b, glm::dvec3 pb, int depth, std::vector<glm::dvec2>& out) {
         const glm::dvec2 middle = 0.5 * (a + b);
-        const double cell = std::min(cellWidth(us, middle.x), cellWidth(vs, middle.y));
+        // Short against the grid cell in each direction on its own: measured against the
+        // narrower one, an edge along a sliver face (1.8 by 1.5e-6, in a real IGES file) halved
+        // 2^24 times.
+        const glm::dvec2 cell(cellWidth(us, middle.x), cellWidth(vs, middle.y));
         double worst = 0;
         glm::dvec2 mid{};
         glm::dvec3 pmid{};
@@ -62,7 +65,8 @@ struct Sampler {
                 pmid = pq;
             }
         }
-        const bool fine = worst <= tolerance && glm::length(b - a) <= cellFraction * cell;
+        const bool fine = worst <= tolerance && std::abs(b.x - a.x) <= cellFraction * cell.x &&
+                          std::abs(b.y - a.y) <= cellFraction * cell.y;
         if (fine || depth >= 24) {
             deviation = std::max(deviation, worst);
             out.push_back(b);

@@ -45,8 +45,15 @@ bool isStepFile(const std::string& path); // .step .stp
 // between faces (the result is then a core::Error of kind Cancelled). A file Open CASCADE cannot
 // read is a BadInput error naming it; a face that cannot be converted is left out with a warning
 // naming the face.
+// faceNames: STEP faces' own names (Open CASCADE's read.stepcaf.subshapes.name). Its subshape
+// walk crashes on some malformed files that read without it; the isolated import reads such a
+// file again without them.
+struct CadReadOptions {
+    bool faceNames = true;
+};
 CadImportResult importCad(const std::string& path,
                           const std::function<void(double)>& progress = {},
-                          const std::atomic<bool>* cancel = nullptr);
+                          const std::atomic<bool>* cancel = nullptr,
+                          const CadReadOptions& options = {});
 
 } // namespace io

@@ -1,0 +1,125 @@
+// Files from strangers: every malformed STEP and IGES file of tests/data/cad/hostile (one per
+// way a file can be broken, scripts/make-hostile-cad.py) read through the helper process ends in
+// a scene or in a BadInput error naming the file, never in a crash or a hang of this process;
+// crashes and hangs of the helper are told as what they were.
+#include "patchwork/io/CadImportProcess.h"
+#include "patchwork/io/SceneFile.h"
+
+#include "patchwork/core/Error.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <chrono>
+#include <fstream>
+#include <thread>
+
+namespace {
+
+const std::filesystem::path kHostile =
+    std::filesystem::path(PATCHWORK_SOURCE_DIR) / "tests/data/cad/hostile";
+
+std::vector<std::string> hostileFiles() {
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(kHostile))
+        if (entry.path().extension() == ".stp" || entry.path().extension() == ".igs")
+            names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+// Short limits: a hang is told in seconds, not in the default ten minutes.
+io::CadIsolation testLimits() {
+    io::CadIsolation limits;
+    limits.memoryMegabytes = 4096;
+    limits.timeoutSeconds = 10;
+    return limits;
+}
+
+class CadHostile : public ::testing::TestWithParam<std::string> {};
+
+} // namespace
+
+TEST_P(CadHostile, RefusedNamingTheFileOrReadCleanly) {
+    const std::string path = (kHostile / GetParam()).string();
+    try {
+        const io::CadImportResult r = io::importCadIsolated(path, {}, nullptr, testLimits());
+        EXPECT_EQ(r.report.patches + r.report.meshFallbacks + r.report.lost, r.report.faces);
+        EXPECT_EQ(r.scene.patches.size() + r.scene.meshes.size(), r.report.patches + r.report.meshFallbacks);
+        std::printf("HOSTILE %s: read, %zu faces: %zu patches, %zu meshes, %zu lost\n",
+                    GetParam().c_str(), r.report.faces, r.report.patches, r.report.meshFallbacks,
+                    r.report.lost);
+    } catch (const core::Error& e) {
+        EXPECT_EQ(e.kind(), core::ErrorKind::BadInput) << e.what();
+        EXPECT_NE(std::string(e.what()).find(GetParam()), std::string::npos)
+            << "the message names the file: " << e.what();
+        std::printf("HOSTILE %s: refused: %s\n", GetParam().c_str(), e.what());
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(MalformedFiles, CadHostile, ::testing::ValuesIn(hostileFiles()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                             std::string name = info.param;
+                             for (char& c : name)
+                                 if (!std::isalnum(static_cast<unsigned char>(c)))
+                                     c = '_';
+                             return name;
+                         });
+
+TEST(CadIsolation, ACrashOfTheReaderIsToldAsOneAndThisProcessGoesOn) {
+    const std::string path = (kHostile / "zero-pole-bspline-surface.stp").string();
+    try {
+        io::importCadIsolated(path, {}, nullptr, testLimits());
+        FAIL() << "Open CASCADE 7.6 crashes on a B-spline surface without poles";
+    } catch (const core::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("crashed reading it"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("nothing was changed"), std::string::npos) << e.what();
+    }
+}
+
+TEST(CadIsolation, FaceNamesTheReaderCrashesOnAreLeftOutAndTheFileReadAgain) {
+    // Open CASCADE crashes collecting face names when a shape representation lists no items.
+    const io::CadImportResult r = io::importCadIsolated(
+        (kHostile / "empty-shape-representation-plain.stp").string(), {}, nullptr, testLimits());
+    ASSERT_FALSE(r.report.warnings.empty());
+    EXPECT_NE(r.report.warnings.front().find("faces are unnamed"), std::string::npos);
+    EXPECT_GT(r.scene.patches.size(), 0u);
+}
+
+TEST(CadIsolation, AHangIsStoppedAtTheTimeLimit) {
+    io::CadIsolation limits = testLimits();
+    limits.timeoutSeconds = 3;
+    try {
+        io::importCadIsolated((kHostile / "coordinates-huge.stp").string(), {}, nullptr, limits);
+        FAIL() << "coordinates of 1e300 keep Open CASCADE busy for minutes";
+    } catch (const core::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("took longer than 3 s"), std::string::npos) << e.what();
+    }
+}
+
+TEST(CadIsolation, CancelStopsTheHelper) {
+    std::atomic<bool> cancel{false};
+    std::thread user([&] { // the user presses Cancel while the reader is busy
+        std::this_thread::sleep_for(std::chrono::milliseconds(500));
+        cancel = true;
+    });
+    io::CadIsolation limits;
+    limits.timeoutSeconds = 120; // far longer than the test takes: Cancel, not the limit, stops it
+    try {
+        io::importCadIsolated((kHostile / "coordinates-huge.stp").string(), {}, &cancel, limits);
+        ADD_FAILURE() << "the import went on past Cancel";
+    } catch (const core::Error& e) {
+        EXPECT_EQ(e.kind(), core::ErrorKind::Cancelled) << e.what();
+    }
+    user.join();
+}
+
+TEST(CadIsolation, TheSceneComesBackAsTheInProcessImportReadsIt) {
+    const std::string path =
+        std::string(PATCHWORK_SOURCE_DIR) + "/tests/data/cad/xr2-ct-214_l-bracket.stp";
+    const io::CadImportResult here = io::importCad(path);
+    const io::CadImportResult there = io::importCadIsolated(path);
+    EXPECT_TRUE(here.scene == there.scene) << "s3d carries every bit of the patches";
+    EXPECT_EQ(here.report.summary(), there.report.summary());
+    EXPECT_EQ(here.report.warnings, there.report.warnings);
+}
