@@ -155,8 +155,9 @@ TEST_P(CadCorpus, EveryFaceKeptWithOpenCascadesAreaAndExtent) {
                 << "a face of area " << theirs[k] << " (Open CASCADE) is " << ours[k] << " here";
         }
     }
-    if (known != kKnownAreaDefects.end())
+    if (known != kKnownAreaDefects.end()) {
         EXPECT_LE(worst, known->second) << "a known area defect got worse";
+    }
     Bnd_Box box;
     BRepBndLib::AddOptimal(shape, box, false, false);
     double x0, y0, z0, x1, y1, z1;
