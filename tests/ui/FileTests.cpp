@@ -181,6 +181,28 @@ private slots:
                             [](const core::PatchObject& p) { return !p.trims.empty(); }));
     }
 
+    void aFileThatCrashesOpenCascadeIsRefusedAndTheDocumentAndItsHistoryStay() {
+        if (!io::hasOpenCascade())
+            QSKIP("built without Open CASCADE");
+        openDemo();
+        const auto added = m_window->editor()->duplicatePatch(doc()->scene().patches[0].id);
+        QVERIFY(added.ok());
+        const core::Scene edited = doc()->scene();
+        const QString undo = doc()->undoText();
+        const QString path = doc()->filePath();
+        // Open CASCADE 7.6 dies of a segmentation fault on it; the helper process dies, not we.
+        const QString hostile = kScenes + "/../tests/data/cad/hostile/zero-pole-bspline-surface.stp";
+        QVERIFY(!m_window->openFile(hostile, true));
+        QVERIFY(m_window->lastError().contains("zero-pole-bspline-surface.stp"));
+        QVERIFY(m_window->lastError().contains("crashed"));
+        QVERIFY(!m_window->files()->importFile(hostile, true));
+        QVERIFY(doc()->scene() == edited);
+        QCOMPARE(doc()->undoText(), undo);
+        QCOMPARE(doc()->filePath(), path);
+        doc()->undo(); // the history is the one it was
+        QCOMPARE(doc()->scene().patches.size(), edited.patches.size() - 1);
+    }
+
     void exportSceneWritesStepAndIgesInTheImportedUnitAndLeavesTheDocument() {
         if (!io::hasOpenCascade())
             QSKIP("built without Open CASCADE");
