@@ -240,9 +240,15 @@ bool FileController::openFile(const QString& path, bool quiet) {
         QSettings().setValue("files/lastDir", QFileInfo(path).absolutePath());
         addRecentFile(path);
         const QString what =
-            unit.isEmpty() // OBJ: no faces to count, no unit
+            !loaded->cad // OBJ: no faces to count, no unit
                 ? tr("%1 patches, %2 meshes").arg(patches).arg(meshes)
-                : tr("%1 of %2 faces as patches, lengths in %3").arg(patches).arg(faces).arg(unit);
+                : tr("%1 faces: %2 exact patches (%3 healed), %4 meshes, %5 lost; lengths in %6")
+                      .arg(faces)
+                      .arg(loaded->cad->patches)
+                      .arg(loaded->cad->healed)
+                      .arg(loaded->cad->meshFallbacks)
+                      .arg(loaded->cad->lost)
+                      .arg(unit);
         emit message(tr("Opened %1: %2%3")
                          .arg(path, what)
                          .arg(warnings.isEmpty() ? QString() : "; " + warnings.join("; ")),
