@@ -2,8 +2,8 @@
 # Builds Patchwork and runs every test: the Release suite (GUI tests under Xvfb), the render
 # farm on a single-node Slurm cluster, the suite again under AddressSanitizer +
 # UndefinedBehaviorSanitizer, the renderer's and io's tests under ThreadSanitizer in a build
-# without Open CASCADE (the optional build, built once), and the s3d reader fuzzer for 30
-# seconds. PATCHWORK_QUICK=1 runs only the Release suite (quick local iterations; CI runs all).
+# without Open CASCADE (the optional build, built once), and the s3d and OBJ reader fuzzers for
+# 60 seconds each. PATCHWORK_QUICK=1 runs only the Release suite (quick local iterations; CI runs all).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 stage() { echo "== $* (at $((SECONDS / 60)) min $((SECONDS % 60)) s)"; }
@@ -53,19 +53,25 @@ else
   echo "FAIL: a build without Open CASCADE does not say why STEP does not open"; exit 1
 fi
 
-stage "Fuzzing the s3d reader (libFuzzer, 30 s)"
+stage "Fuzzing the s3d and OBJ readers (libFuzzer, 60 s each)"
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1" -DPATCHWORK_FUZZ=ON \
   -DCMAKE_CXX_COMPILER=clang++ >/dev/null
 cmake --build build-fuzz
-corpus=$(mktemp -d)
-cp tests/fuzz/corpus/* scenes/*.s3d tests/data/malformed/* "$corpus"/
-build-fuzz/tests/fuzz/s3d_reader_fuzz -max_total_time=30 -timeout=10 -rss_limit_mb=2048 \
-  -max_len=65536 -dict=tests/fuzz/s3d.dict -artifact_prefix="$corpus/" -print_final_stats=1 \
-  "$corpus" 2>&1 | grep -E "DONE|ERROR|SUMMARY|stat::number_of_executed_units" || true
-if ls "$corpus"/crash-* "$corpus"/leak-* "$corpus"/timeout-* "$corpus"/oom-* >/dev/null 2>&1; then
-  echo "fuzzer found a failing input:"; ls "$corpus"/crash-* "$corpus"/leak-* "$corpus"/timeout-* "$corpus"/oom-* 2>/dev/null
-  exit 1
-fi
-rm -rf "$corpus"
-echo "sanitizers and fuzzer: 3 passed, 0 failed"
+fuzz() { # fuzzer, dictionary, seed files...
+  local fuzzer=$1 dict=$2 corpus
+  shift 2
+  corpus=$(mktemp -d)
+  cp "$@" "$corpus"/
+  "build-fuzz/tests/fuzz/$fuzzer" -max_total_time=60 -timeout=10 -rss_limit_mb=2048 \
+    -max_len=65536 -dict="$dict" -artifact_prefix="$corpus/" -print_final_stats=1 \
+    "$corpus" 2>&1 | grep -E "DONE|ERROR|SUMMARY|stat::number_of_executed_units" || true
+  if ls "$corpus"/crash-* "$corpus"/leak-* "$corpus"/timeout-* "$corpus"/oom-* >/dev/null 2>&1; then
+    echo "$fuzzer found a failing input:"; ls "$corpus"/crash-* "$corpus"/leak-* "$corpus"/timeout-* "$corpus"/oom-* 2>/dev/null
+    exit 1
+  fi
+  rm -rf "$corpus"
+}
+fuzz s3d_reader_fuzz tests/fuzz/s3d.dict tests/fuzz/corpus/* scenes/*.s3d tests/data/malformed/*
+fuzz obj_reader_fuzz tests/fuzz/obj.dict tests/fuzz/obj-corpus/*
+echo "sanitizers and fuzzers: 4 passed, 0 failed"
 stage "done"
