@@ -106,7 +106,7 @@ if [ "$cad" = step-iges ]; then
         else echo "FAIL: hostile $(basename "$f"): exit $got"; cat "$tmp/err"; failures=$((failures + 1)); fi
     done
     check "a crash of the reader" 1 "$cli" info "$data/cad/hostile/zero-pole-bspline-surface.stp"
-    expect_in "told as a crash, nothing changed" "$tmp/err" "zero-pole-bspline-surface.stp: Open CASCADE crashed reading it (signal 11"
+    expect_in "told as a crash, nothing changed" "$tmp/err" "zero-pole-bspline-surface.stp: Open CASCADE crashed reading it (.*); nothing was changed"
 else
     check "STEP without Open CASCADE" 1 "$cli" info "$scenes/bracket.step"
     expect_in "says why" "$tmp/err" "built without Open CASCADE"
