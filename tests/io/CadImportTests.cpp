@@ -6,6 +6,7 @@
 #include "TempDir.h"
 
 #include "patchwork/io/CadImport.h"
+#include "patchwork/io/CadImportProcess.h"
 #include "patchwork/tessellation/PatchTessellation.h"
 
 #include <BRepAlgoAPI_Cut.hxx>
@@ -162,6 +163,28 @@ TEST(CadImport, NamesAndColoursComeFromTheDocument) {
     EXPECT_NEAR(d.x, 0.8, 1e-3);
     EXPECT_NEAR(d.y, 0.1, 1e-3);
     EXPECT_NEAR(d.z, 0.1, 1e-3);
+}
+
+TEST(CadImport, NamesWithAnyCharactersComeThroughTheHelperUnchanged) {
+    // Names as assemblies carry them (an instance path with '|', brackets, quotes, non-ASCII),
+    // through STEP's encoding, Open CASCADE's document, and the helper's s3d hand-over.
+    const std::string named = "component1_1|dipole1 (rev. \"B\") #2; 50% \xc3\xbc\xc3\xa9";
+    const TempDir dir;
+    Handle(TDocStd_Document) doc;
+    XCAFApp_Application::GetApplication()->NewDocument("MDTV-XCAF", doc);
+    const Handle(XCAFDoc_ShapeTool) shapes = XCAFDoc_DocumentTool::ShapeTool(doc->Main());
+    const TDF_Label ball = shapes->AddShape(sphere(), false);
+    TDataStd_Name::Set(ball, TCollection_ExtendedString(named.c_str(), true)); // UTF-8
+    STEPCAFControl_Writer writer;
+    writer.SetNameMode(true);
+    ASSERT_TRUE(writer.Transfer(doc, STEPControl_AsIs));
+    const std::string path = dir.file("named.step");
+    ASSERT_EQ(writer.Write(path.c_str()), IFSelect_RetDone);
+    const io::CadImportResult here = io::importCad(path);
+    const io::CadImportResult there = io::importCadIsolated(path);
+    ASSERT_EQ(there.scene.patches.size(), 1u);
+    EXPECT_EQ(there.scene.patches[0].name, here.scene.patches[0].name);
+    EXPECT_EQ(there.scene.patches[0].name.rfind(named, 0), 0u) << there.scene.patches[0].name;
 }
 
 TEST(CadImport, AssemblyInstancesArePlacedByTheirLocations) {
