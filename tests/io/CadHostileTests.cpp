@@ -7,7 +7,11 @@
 
 #include "patchwork/core/Error.h"
 
+#include <glm/geometric.hpp>
+
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include <filesystem>
 #include <chrono>
@@ -122,4 +126,25 @@ TEST(CadIsolation, TheSceneComesBackAsTheInProcessImportReadsIt) {
     EXPECT_TRUE(here.scene == there.scene) << "s3d carries every bit of the patches";
     EXPECT_EQ(here.report.summary(), there.report.summary());
     EXPECT_EQ(here.report.warnings, there.report.warnings);
+}
+
+TEST(CadIsolation, AFaceThatCannotBeAPatchIsKeptAsOpenCascadesMeshNamedAfterIt) {
+    // Directions of (0, 0, 0) leave some faces with pcurves that do not close: no exact patch,
+    // but Open CASCADE still triangulates them.
+    const io::CadImportResult r =
+        io::importCadIsolated((kHostile / "direction-zero.stp").string(), {}, nullptr, testLimits());
+    ASSERT_GT(r.report.meshFallbacks, 0u);
+    ASSERT_EQ(r.scene.meshes.size(), r.report.meshFallbacks);
+    for (const core::MeshObject& m : r.scene.meshes) {
+        EXPECT_NE(m.name.find("face"), std::string::npos) << m.name;
+        EXPECT_FALSE(m.mesh.faceIndices.empty());
+        ASSERT_EQ(m.mesh.normals.size(), m.mesh.positions.size());
+        for (const glm::dvec3& n : m.mesh.normals)
+            EXPECT_NEAR(glm::length(n), 1.0, 1e-9);
+        const bool said = std::any_of(r.report.warnings.begin(), r.report.warnings.end(),
+                                      [&](const std::string& w) {
+                                          return w.rfind(m.name + ": kept as a mesh", 0) == 0;
+                                      });
+        EXPECT_TRUE(said) << m.name << " is named in a warning saying why";
+    }
 }
