@@ -98,7 +98,32 @@ const std::map<std::string, double> kKnownAreaDefects = {
     {"CAP_50SGV_8_10.stp", 2e-4},  {"SOD_323.igs", 600},
     {"SampleCrankshaft4A.stp", 0.01}, {"Solid_56.step", 0.4},
     {"bearing.iges", 0.03},        {"component4.step", 0.01},
-    {"wing_fuselage.step", 0.006}, {"wrenchnut.stp", 0.006}};
+    {"wing_fuselage.step", 0.006}};
+
+// The area to the measurement's own convergence: the grid doubled until two in a row agree to
+// 1e-7 (or 64 steps a span). Some rational faces (revolutions with fast parameters) need 64 a
+// span where 2 do for the rest, so this runs only when the quick measure disagrees.
+double convergedArea(const core::PatchObject& p) {
+    int steps = stepsFor(p);
+    double area = patchArea(p, chordFor(p), steps);
+    while (steps < 64) {
+        steps = std::min(64, 2 * steps);
+        const double finer = patchArea(p, chordFor(p), steps);
+        const bool converged = std::abs(finer - area) <= 1e-7 * std::abs(finer);
+        area = finer;
+        if (converged)
+            break;
+    }
+    return area;
+}
+
+bool agree(std::vector<double> ours, const std::vector<double>& theirs, double relative, double total) {
+    std::sort(ours.begin(), ours.end());
+    for (size_t k = 0; k < ours.size(); ++k)
+        if (std::abs(ours[k] - theirs[k]) > relative * theirs[k] + 1e-9 * total)
+            return false;
+    return true;
+}
 
 class CadCorpus : public ::testing::TestWithParam<std::string> {};
 
@@ -137,7 +162,6 @@ TEST_P(CadCorpus, EveryFaceKeptWithOpenCascadesAreaAndExtent) {
             extent.add(q);
     }
     ASSERT_EQ(ours.size(), theirs.size()) << "faces kept against Open CASCADE's faces";
-    std::sort(ours.begin(), ours.end());
     std::sort(theirs.begin(), theirs.end());
     double total = 0;
     for (double a : theirs)
@@ -145,6 +169,10 @@ TEST_P(CadCorpus, EveryFaceKeptWithOpenCascadesAreaAndExtent) {
     // Exact patches integrate the exact surface; a mesh fallback is Open CASCADE's triangulation
     // at a thousandth of the face's size, its area a little short of the surface's.
     const double relative = r.scene.meshes.empty() ? 1e-4 : 5e-3;
+    if (!agree(ours, theirs, relative, total))
+        for (size_t i = 0; i < r.scene.patches.size(); ++i)
+            ours[i] = convergedArea(r.scene.patches[i]);
+    std::sort(ours.begin(), ours.end());
     const auto known = kKnownAreaDefects.find(GetParam());
     double worst = 0;
     for (size_t k = 0; k < ours.size(); ++k) {
