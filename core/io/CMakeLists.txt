@@ -37,6 +37,8 @@ if(PATCHWORK_WITH_OPENCASCADE)
   target_include_directories(patchwork_io SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 endif()
 set_target_properties(patchwork_io PROPERTIES AUTOMOC OFF)
+# OpenMesh and Open CASCADE both name something Handle: never one unity batch.
+set_source_files_properties(src/MeshExport.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_compile_definitions(patchwork_io PRIVATE
   PATCHWORK_MODULE_DIR_FROM_BINDIR="${module_dir_from_bindir}"
   PATCHWORK_IMAGE_CODEC_BUILD_PATH="$<TARGET_FILE:patchwork-image-codec>"
