@@ -4,6 +4,7 @@
 // Open CASCADE's (BRepGProp; sorted lists, the orders may differ), and the model's extent is
 // Open CASCADE's. One test per file, named after it.
 #include "CadTestSupport.h"
+#include "FileTestNames.h"
 #include "TempDir.h"
 
 #include <BRepBndLib.hxx>
@@ -202,10 +203,4 @@ TEST_P(CadCorpus, EveryFaceKeptWithOpenCascadesAreaAndExtent) {
 }
 
 INSTANTIATE_TEST_SUITE_P(RealFiles, CadCorpus, ::testing::ValuesIn(corpusFiles()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                             std::string name = info.param;
-                             for (char& c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c)))
-                                     c = '_';
-                             return name;
-                         });
+                         test_support::fileTestName);

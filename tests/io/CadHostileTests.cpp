@@ -2,6 +2,8 @@
 // way a file can be broken, scripts/make-hostile-cad.py) read through the helper process ends in
 // a scene or in a BadInput error naming the file, never in a crash or a hang of this process;
 // crashes and hangs of the helper are told as what they were.
+#include "FileTestNames.h"
+
 #include "patchwork/io/CadImportProcess.h"
 #include "patchwork/io/SceneFile.h"
 
@@ -62,13 +64,7 @@ TEST_P(CadHostile, RefusedNamingTheFileOrReadCleanly) {
 }
 
 INSTANTIATE_TEST_SUITE_P(MalformedFiles, CadHostile, ::testing::ValuesIn(hostileFiles()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                             std::string name = info.param;
-                             for (char& c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c)))
-                                     c = '_';
-                             return name;
-                         });
+                         test_support::fileTestName);
 
 TEST(CadIsolation, ACrashOfTheReaderIsToldAsOneAndThisProcessGoesOn) {
     const std::string path = (kHostile / "zero-pole-bspline-surface.stp").string();
