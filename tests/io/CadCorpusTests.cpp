@@ -126,6 +126,15 @@ bool agree(std::vector<double> ours, const std::vector<double>& theirs, double r
     return true;
 }
 
+// Under the sanitizers the import itself is what is checked (every file converted with ASan and
+// UBSan watching, faces counted); the areas and extents are numbers the Release suite checks,
+// at a tenth of the time: measured to convergence under ASan they cost 25 minutes of CPU.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kMeasure = false;
+#else
+constexpr bool kMeasure = true;
+#endif
+
 class CadCorpus : public ::testing::TestWithParam<std::string> {};
 
 } // namespace
@@ -138,6 +147,10 @@ TEST_P(CadCorpus, EveryFaceKeptWithOpenCascadesAreaAndExtent) {
     EXPECT_EQ(r.report.patches + r.report.meshFallbacks, r.report.faces);
     EXPECT_EQ(r.scene.patches.size(), r.report.patches);
     EXPECT_EQ(r.scene.meshes.size(), r.report.meshFallbacks);
+    if (!kMeasure) {
+        std::printf("CORPUS %s: %s\n", GetParam().c_str(), r.report.summary().c_str());
+        return;
+    }
 
     // Open CASCADE's own reader, in the unit the import kept.
     STEPControl_Controller::Init();
