@@ -62,10 +62,16 @@ fuzz() { # fuzzer, dictionary, seed files...
   shift 2
   corpus=$(mktemp -d)
   cp "$@" "$corpus"/
+  local status=0 log
+  log=$(mktemp)
   "build-fuzz/tests/fuzz/$fuzzer" -max_total_time=60 -timeout=10 -rss_limit_mb=2048 \
     -max_len=65536 -dict="$dict" -artifact_prefix="$corpus/" -print_final_stats=1 \
-    "$corpus" 2>&1 | grep -E "DONE|ERROR|SUMMARY|stat::number_of_executed_units" || true
-  if ls "$corpus"/crash-* "$corpus"/leak-* "$corpus"/timeout-* "$corpus"/oom-* >/dev/null 2>&1; then
+    "$corpus" >"$log" 2>&1 || status=$?
+  grep -E "DONE|ERROR|SUMMARY|Test unit written|stat::number_of_executed_units" "$log" || true
+  rm -f "$log"
+  # A finding is an artifact or a failing exit, whichever shows.
+  if [ "$status" -ne 0 ] || ls "$corpus"/crash-* "$corpus"/leak-* "$corpus"/timeout-* "$corpus"/oom-* >/dev/null 2>&1; then
+    echo "$fuzzer failed (exit $status)"
     echo "$fuzzer found a failing input:"; ls "$corpus"/crash-* "$corpus"/leak-* "$corpus"/timeout-* "$corpus"/oom-* 2>/dev/null
     exit 1
   fi

@@ -253,3 +253,16 @@ TEST(ObjFile, MalformedFilesNameTheLineAndTheReason) {
     ASSERT_EQ(r.warnings.size(), 1u);
     EXPECT_EQ(r.warnings[0], "odd.obj:1: 'frobnicate' statements are not read (left out)");
 }
+
+TEST(ObjFile, ADegreePastTheIntegersIsRefusedNamingTheLine) {
+    // Found by the OBJ fuzzer: the number was cast to int before it was checked (undefined).
+    for (const char* deg : {"deg 1e300", "deg 3 -1e19", "deg 2.5", "deg nan"}) {
+        const std::string text = std::string("cstype bspline\n") + deg + "\n";
+        try {
+            io::readObj(text, "deg.obj");
+            ADD_FAILURE() << deg << " was read";
+        } catch (const core::Error& e) {
+            EXPECT_NE(std::string(e.what()).find("deg.obj:2"), std::string::npos) << e.what();
+        }
+    }
+}

@@ -82,11 +82,16 @@ private:
         } else if (kw == "cstype") {
             cstype(s);
         } else if (kw == "deg") {
-            m_type.degree[0] = int(number(s, 1));
-            m_type.degree[1] = s.words.size() > 2 ? int(number(s, 2)) : 0;
-            if (m_type.degree[0] < 1 || m_type.degree[0] > core::kMaxDegree ||
-                (s.words.size() > 2 && (m_type.degree[1] < 1 || m_type.degree[1] > core::kMaxDegree)))
-                fail(s.line, core::cat("degree must be 1..", core::kMaxDegree));
+            // Checked as a number first: a double past int's range cast to int is undefined
+            // (the OBJ fuzzer's first find, "deg 1e300").
+            auto degree = [&](size_t word) {
+                const double d = number(s, word);
+                if (!(d >= 1 && d <= core::kMaxDegree) || d != std::floor(d))
+                    fail(s.line, core::cat("degree must be 1..", core::kMaxDegree));
+                return int(d);
+            };
+            m_type.degree[0] = degree(1);
+            m_type.degree[1] = s.words.size() > 2 ? degree(2) : 0;
         } else if (kw == "curv2" || kw == "surf" || kw == "curv") {
             open(s);
         } else if (kw == "f" || kw == "l") {
