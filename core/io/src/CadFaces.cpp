@@ -7,7 +7,6 @@
 
 #include "CadTrimLoops.h"
 
-#include <BRepBndLib.hxx>
 #include <BRepBuilderAPI_NurbsConvert.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
@@ -185,9 +184,10 @@ FacePatch convertFace(const TopoDS_Face& original) {
     const double vPeriod = surface->IsVPeriodic() ? surface->VPeriod()
                            : closedAcross(*surface, false) ? bv1 - bv0 : 0;
     FacePatch out{core::BSplineSurface(), {}, {}};
+    const double size = faceSize(face);
     std::vector<EdgeSample> edges;
     std::vector<core::TrimLoop> loops =
-        loopsOf(face, *surface, bu0, uPeriod, bv0, vPeriod, out.healed, edges);
+        loopsOf(face, size, *surface, bu0, uPeriod, bv0, vPeriod, out.healed, edges);
     const Box reach = boxOf(loops);
     const PeriodicCut cut = cutPeriodic(surface, loops);
     if (cut.acrossSeam)
@@ -206,11 +206,6 @@ FacePatch convertFace(const TopoDS_Face& original) {
             return reach.lo.x >= u0 - r * du && reach.hi.x <= u1 + r * du &&
                    reach.lo.y >= v0 - r * dv && reach.hi.y <= v1 + r * dv;
         };
-        const double size = std::sqrt(std::max(1e-300, [&] {
-            Bnd_Box b;
-            BRepBndLib::Add(face, b);
-            return b.IsVoid() ? 1.0 : b.SquareExtent();
-        }()));
         if (!within(kContinuedReach) &&
             !(within(kCheckedReach) && fitsEdges(*surface, edges, cut.offset, size)))
             throw core::Error::badInput(core::cat(

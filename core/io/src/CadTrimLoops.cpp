@@ -152,13 +152,17 @@ std::optional<glm::dvec2> realigned(const Geom_BSplineSurface& surface,
 
 } // namespace
 
-std::vector<core::TrimLoop> loopsOf(const TopoDS_Face& face, const Geom_BSplineSurface& surface,
+double faceSize(const TopoDS_Face& face) {
+    Bnd_Box extent;
+    BRepBndLib::Add(face, extent);
+    return extent.IsVoid() ? 1.0 : std::sqrt(extent.SquareExtent());
+}
+
+std::vector<core::TrimLoop> loopsOf(const TopoDS_Face& face, double size,
+                                    const Geom_BSplineSurface& surface,
                                     double uStart, double uPeriod, double vStart, double vPeriod,
                                     std::vector<std::string>& healed,
                                     std::vector<EdgeSample>& placed) {
-    Bnd_Box extent;
-    BRepBndLib::Add(face, extent);
-    const double size = extent.IsVoid() ? 1.0 : std::sqrt(extent.SquareExtent());
     std::vector<core::TrimLoop> loops;
     const TopoDS_Wire outer = BRepTools::OuterWire(face);
     for (TopExp_Explorer w(face, TopAbs_WIRE); w.More(); w.Next()) {

@@ -45,7 +45,11 @@ bool fitsEdges(const Geom_BSplineSurface& surface, const std::vector<EdgeSample>
 // its middle lies in the first, or to where its edges are; what was moved is said in `healed`,
 // the edges' samples (moved with their loops) appended to `placed`. Throws core::Error for an
 // edge without a curve on the surface.
-std::vector<core::TrimLoop> loopsOf(const TopoDS_Face& face, const Geom_BSplineSurface& surface,
+// The diagonal of the face's bounding box (1 for an empty one): the scale of 3D checks.
+double faceSize(const TopoDS_Face& face);
+
+std::vector<core::TrimLoop> loopsOf(const TopoDS_Face& face, double size,
+                                    const Geom_BSplineSurface& surface,
                                     double uStart, double uPeriod, double vStart, double vPeriod,
                                     std::vector<std::string>& healed,
                                     std::vector<EdgeSample>& placed);
