@@ -12,7 +12,7 @@ file(RELATIVE_PATH module_dir_from_bindir ${CMAKE_INSTALL_FULL_BINDIR}
      ${CMAKE_INSTALL_FULL_LIBDIR}/patchwork)
 
 if(PATCHWORK_WITH_OPENCASCADE)
-  set(cad_sources src/CadFaces.cpp src/CadExport.cpp src/CadFaceBuilding.cpp src/CadImport.cpp
+  set(cad_sources src/CadFaces.cpp src/CadFaceConversion.cpp src/FileReadWatch.cpp src/CadExport.cpp src/CadFaceBuilding.cpp src/CadImport.cpp
       src/CadMeshFallback.cpp src/CadSession.cpp src/CadTrimLoops.cpp)
   set(cad_libraries TKXDESTEP TKXDEIGES TKXCAF TKVCAF TKLCAF TKCAF TKSTEP TKIGES TKXSBase TKBRep
       TKTopAlgo TKGeomAlgo TKGeomBase TKG3d TKG2d TKMath TKernel TKShHealing TKMesh)

@@ -29,3 +29,14 @@ if(PATCHWORK_BUILD_GUI)
   target_link_libraries(edit_bench PRIVATE patchwork_ui benchmark::benchmark patchwork_warnings)
   target_compile_definitions(edit_bench PRIVATE PATCHWORK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 endif()
+
+# Assembly import against Open CASCADE's own reader (issue "Real CAD files open whole and safely").
+if(OpenCASCADE_FOUND)
+  add_executable(make_cad_assembly cad/MakeAssembly.cpp)
+  add_executable(occt_read cad/OcctRead.cpp)
+  foreach(tool make_cad_assembly occt_read)
+    target_include_directories(${tool} SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+    target_link_libraries(${tool} PRIVATE TKSTEP TKIGES TKXSBase TKTopAlgo TKBRep TKG3d
+                          TKGeomBase TKMath TKernel)
+  endforeach()
+endif()

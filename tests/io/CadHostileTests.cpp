@@ -90,8 +90,8 @@ TEST(CadIsolation, AHangIsStoppedAtTheTimeLimit) {
     io::CadIsolation limits = testLimits();
     limits.timeoutSeconds = 3;
     try {
-        io::importCadIsolated((kHostile / "coordinates-huge.stp").string(), {}, nullptr, limits);
-        FAIL() << "coordinates of 1e300 keep Open CASCADE busy for minutes";
+        io::importCadIsolated((kHostile / "coordinates-overflow.stp").string(), {}, nullptr, limits);
+        FAIL() << "infinite coordinates keep Open CASCADE's healing busy for minutes";
     } catch (const core::Error& e) {
         EXPECT_NE(std::string(e.what()).find("took longer than 3 s"), std::string::npos) << e.what();
     }
@@ -106,7 +106,7 @@ TEST(CadIsolation, CancelStopsTheHelper) {
     io::CadIsolation limits;
     limits.timeoutSeconds = 120; // far longer than the test takes: Cancel, not the limit, stops it
     try {
-        io::importCadIsolated((kHostile / "coordinates-huge.stp").string(), {}, &cancel, limits);
+        io::importCadIsolated((kHostile / "coordinates-overflow.stp").string(), {}, &cancel, limits);
         ADD_FAILURE() << "the import went on past Cancel";
     } catch (const core::Error& e) {
         EXPECT_EQ(e.kind(), core::ErrorKind::Cancelled) << e.what();

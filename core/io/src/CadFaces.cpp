@@ -12,6 +12,8 @@
 #include <Bnd_Box.hxx>
 #include <GeomConvert.hxx>
 #include <Geom_BSplineSurface.hxx>
+#include <Geom_BezierSurface.hxx>
+#include <Geom_RectangularTrimmedSurface.hxx>
 #include <TColStd_Array1OfReal.hxx>
 #include <TopoDS.hxx>
 
@@ -162,6 +164,21 @@ core::BSplineSurface translated(const core::BSplineSurface& surface, glm::dvec2 
     return core::BSplineSurface(std::move(d));
 }
 
+// The face on a B-spline surface. One already on a B-spline or Bezier surface is taken as it is:
+// its pcurves are in that surface's parameters, and BRepBuilderAPI_NurbsConvert would spend
+// milliseconds a face re-approximating them (95% of an assembly's conversion). Analytic and swept
+// surfaces are converted, their pcurves mapped into the new parametrisation.
+TopoDS_Face nurbsFace(const TopoDS_Face& face) {
+    Handle(Geom_Surface) surface = BRep_Tool::Surface(face);
+    while (const auto trimmed = Handle(Geom_RectangularTrimmedSurface)::DownCast(surface))
+        surface = trimmed->BasisSurface();
+    if (surface->IsKind(STANDARD_TYPE(Geom_BSplineSurface)) ||
+        surface->IsKind(STANDARD_TYPE(Geom_BezierSurface)))
+        return face;
+    BRepBuilderAPI_NurbsConvert convert(face, true);
+    return TopoDS::Face(convert.Shape());
+}
+
 // How far past the domain's edges a file's trims may reach and be met by continuing the surface
 // without more ado (pcurves overshoot by 1e-6 to 1e-4 of it in real files), and how far when the
 // edges in space lie on the continued surface (a plane, or trims a width away on a surface whose
@@ -172,8 +189,7 @@ constexpr double kCheckedReach = 1.0;
 } // namespace
 
 FacePatch convertFace(const TopoDS_Face& original) {
-    BRepBuilderAPI_NurbsConvert convert(original, true);
-    const TopoDS_Face face = TopoDS::Face(convert.Shape());
+    const TopoDS_Face face = nurbsFace(original);
     Handle(Geom_BSplineSurface) surface =
         GeomConvert::SurfaceToBSplineSurface(BRep_Tool::Surface(face)); // located
     surface = Handle(Geom_BSplineSurface)::DownCast(surface->Copy());

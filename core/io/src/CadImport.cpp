@@ -7,7 +7,9 @@
 #include "patchwork/core/Text.h"
 #include "patchwork/core/Trim.h"
 
+#include "CadFaceConversion.h"
 #include "CadFaces.h"
+#include "FileReadWatch.h"
 
 #include <IGESCAFControl_Reader.hxx>
 #include <IGESControl_Reader.hxx>
@@ -147,27 +149,46 @@ Handle(TDocStd_Document) newDocument() {
     return document;
 }
 
-// Open CASCADE's transfer reports its position here and asks whether to stop: the first 70% of
-// the import's progress bar, and Cancel honoured inside the transfer of a big file.
+// The import's progress bar: parsing by the bytes Open CASCADE has read (it reports nothing
+// while it parses), then its transfer, which reports its position here and asks whether to stop
+// (Cancel honoured inside a big file's transfer), then the conversion of the faces. The shares
+// are those of a 100 MB assembly's times (12, 13 and 6 s).
 class TransferProgress final : public Message_ProgressIndicator {
 public:
+    static constexpr double kParsed = 0.4, kTransferred = 0.8;
+
     TransferProgress(const std::function<void(double)>& report, const std::atomic<bool>* cancel)
         : m_report(report), m_cancel(cancel) {}
     bool stopped() const { return m_cancel && m_cancel->load(); }
+
+    // Reads `path` with `read` while the bytes read move the bar.
+    template <class Read>
+    auto parse(const std::string& path, Read read) {
+        const detail::FileReadWatch watch(path, [this](double fraction) {
+            if (m_report)
+                m_report(kParsed * fraction);
+        });
+        return read();
+    }
 
 protected:
     Standard_Boolean UserBreak() override { return stopped(); }
     void Show(const Message_ProgressScope&, const Standard_Boolean) override {
         if (m_report)
-            m_report(kTransferShare * GetPosition());
+            m_report(kParsed + (kTransferred - kParsed) * transferred(GetPosition()));
+    }
+
+    // Open CASCADE 7.6's XDE transfer spends nearly all its time in the first quarter of its
+    // range (the shapes; names, colours and layers after them are quick): spread evenly.
+    static double transferred(double position) {
+        constexpr double kShapes = 0.25, kShapesShare = 0.95;
+        return position < kShapes ? kShapesShare * position / kShapes
+                                  : kShapesShare + (1 - kShapesShare) * (position - kShapes) / (1 - kShapes);
     }
 
 private:
     const std::function<void(double)>& m_report;
     const std::atomic<bool>* m_cancel;
-
-public:
-    static constexpr double kTransferShare = 0.7;
 };
 
 std::vector<StyledFace> readStep(const std::string& path, CadImportReport& report,
@@ -177,7 +198,7 @@ std::vector<StyledFace> readStep(const std::string& path, CadImportReport& repor
     STEPCAFControl_Reader reader;
     reader.SetColorMode(true);
     reader.SetNameMode(true);
-    if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
+    if (progress.parse(path, [&] { return reader.ReadFile(path.c_str()); }) != IFSelect_RetDone)
         throw core::Error::badInput("Open CASCADE cannot read this STEP file", path);
     TColStd_SequenceOfAsciiString lengths, angles, solidAngles;
     reader.ChangeReader().FileUnits(lengths, angles, solidAngles);
@@ -196,7 +217,7 @@ std::vector<StyledFace> readIges(const std::string& path, CadImportReport& repor
     IGESCAFControl_Reader reader;
     reader.SetColorMode(true);
     reader.SetNameMode(true);
-    if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
+    if (progress.parse(path, [&] { return reader.ReadFile(path.c_str()); }) != IFSelect_RetDone)
         throw core::Error::badInput("Open CASCADE cannot read this IGES file", path);
     const Handle(IGESData_IGESModel) model = reader.IGESModel();
     const Handle(TCollection_HAsciiString) unit = model->GlobalSection().UnitName();
@@ -239,12 +260,15 @@ CadImportResult importCad(const std::string& path, const std::function<void(doub
     if (faces.empty())
         throw core::Error::badInput("the file holds no face Open CASCADE can transfer", path);
     report.faces = faces.size();
-    for (size_t index = 0; index < faces.size(); ++index) {
-        if (cancel && cancel->load())
-            throw core::Error::cancelled();
+    std::vector<TopoDS_Face> shapes;
+    for (const StyledFace& styled : faces)
+        shapes.push_back(styled.face);
+    const auto toBar = [&](double share) {
         if (progress)
-            progress(TransferProgress::kTransferShare +
-                     (1 - TransferProgress::kTransferShare) * double(index) / double(faces.size()));
+            progress(TransferProgress::kTransferred + (1 - TransferProgress::kTransferred) * share);
+    };
+    std::vector<detail::FaceOutcome> outcomes = detail::convertFaces(shapes, toBar, cancel);
+    for (size_t index = 0; index < faces.size(); ++index) {
         const StyledFace& styled = faces[index];
         const std::string name = !styled.name.empty()      ? styled.name
                                  : styled.product.empty() ? core::cat("Face ", index + 1)
@@ -252,32 +276,18 @@ CadImportResult importCad(const std::string& path, const std::function<void(doub
         core::Material material;
         if (styled.colour)
             material.diffuse = *styled.colour;
-        std::string why;
-        try {
-            detail::FacePatch patch = detail::convertFace(styled.face);
-            const auto [u0, u1] = patch.surface.domain(core::ParamDir::U);
-            const auto [v0, v1] = patch.surface.domain(core::ParamDir::V);
-            if (const auto problem = core::trimLoopsProblem(patch.trims, u0, u1, v0, v1)) {
-                why = core::cat("trim loop ", problem->loop + 1,
-                                problem->curve ? core::cat(", curve ", *problem->curve + 1) : "",
-                                ": ", problem->message);
-            } else {
-                const core::ObjectId id =
-                    result.scene.addPatch(std::move(patch.surface), material, name);
-                result.scene.findPatch(id)->trims = std::move(patch.trims);
-                ++report.patches;
-                if (!patch.healed.empty()) {
-                    ++report.healed;
-                    for (const std::string& what : patch.healed)
-                        report.healing.push_back(core::cat(name, ": ", what));
-                }
-                continue;
+        if (auto& patch = outcomes[index].patch) {
+            const core::ObjectId id = result.scene.addPatch(std::move(patch->surface), material, name);
+            result.scene.findPatch(id)->trims = std::move(patch->trims);
+            ++report.patches;
+            if (!patch->healed.empty()) {
+                ++report.healed;
+                for (const std::string& what : patch->healed)
+                    report.healing.push_back(core::cat(name, ": ", what));
             }
-        } catch (const core::Error& e) {
-            why = e.message();
-        } catch (const Standard_Failure& failure) {
-            why = core::cat("Open CASCADE: ", failure.GetMessageString());
+            continue;
         }
+        const std::string& why = outcomes[index].why;
         try { // nothing disappears: the face as Open CASCADE meshes it
             result.scene.addMesh(detail::faceTriangulation(styled.face), material, name);
             ++report.meshFallbacks;

@@ -8,19 +8,29 @@
 
 namespace core::detail {
 
-// The knot span [knots[k], knots[k + 1]) holding t, k in [degree, n - 1] (n control points).
+// The knot span [knots[k], knots[k + 1]) holding t, k in [degree, n - 1] (n control points):
+// the last k there with knots[k] <= t (a binary search: curves from files have hundreds of
+// spans).
 inline size_t knotSpan(const std::vector<double>& knots, int degree, size_t n, double t) {
-    size_t k = size_t(degree);
-    while (k + 1 < n && knots[k + 1] <= t)
-        ++k;
-    return k;
+    const size_t p = size_t(degree);
+    if (p + 1 >= n)
+        return p;
+    const auto first = knots.begin() + std::ptrdiff_t(p + 1), last = knots.begin() + std::ptrdiff_t(n);
+    return size_t(std::upper_bound(first, last, t) - knots.begin()) - 1;
 }
 
-// de Boor's algorithm: the homogeneous point at t.
-template <class V>
-V deBoorPoint(const std::vector<double>& knots, int degree, const std::vector<V>& points, double t) {
-    const size_t p = size_t(degree), k = knotSpan(knots, degree, points.size(), t);
-    std::vector<V> d(points.begin() + std::ptrdiff_t(k - p), points.begin() + std::ptrdiff_t(k + 1));
+// de Boor's algorithm: the homogeneous point at t, of the control points pointAt(i), i < n.
+// Only the degree + 1 points of t's span are read, on the stack for the degrees files use.
+template <class V, class PointAt>
+V deBoorPointAt(const std::vector<double>& knots, int degree, size_t n, const PointAt& pointAt,
+                double t) {
+    const size_t p = size_t(degree), k = knotSpan(knots, degree, n, t);
+    constexpr size_t kOnStack = 32;
+    V stack[kOnStack];
+    std::vector<V> heap(p + 1 > kOnStack ? p + 1 : 0);
+    V* d = p + 1 > kOnStack ? heap.data() : stack;
+    for (size_t j = 0; j <= p; ++j)
+        d[j] = pointAt(k - p + j);
     for (size_t r = 1; r <= p; ++r)
         for (size_t j = p; j >= r; --j) {
             const size_t i = k - p + j;
@@ -29,6 +39,11 @@ V deBoorPoint(const std::vector<double>& knots, int degree, const std::vector<V>
             d[j] = (1 - alpha) * d[j - 1] + alpha * d[j];
         }
     return d[p];
+}
+
+template <class V>
+V deBoorPoint(const std::vector<double>& knots, int degree, const std::vector<V>& points, double t) {
+    return deBoorPointAt<V>(knots, degree, points.size(), [&](size_t i) { return points[i]; }, t);
 }
 
 // Boehm's insertion of t once (t inside the domain, its multiplicity staying <= degree). k is

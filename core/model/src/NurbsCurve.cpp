@@ -80,7 +80,9 @@ std::pair<double, double> NurbsCurve::domain() const {
 }
 
 glm::dvec3 NurbsCurve::evaluate(double t) const {
-    const glm::dvec4 h = detail::deBoorPoint(m_data.knots, m_data.degree, homogeneousOf(*this).points, t);
+    const glm::dvec4 h = detail::deBoorPointAt<glm::dvec4>(
+        m_data.knots, m_data.degree, m_data.points.size(),
+        [&](size_t i) { return glm::dvec4(m_data.points[i] * weight(i), weight(i)); }, t);
     return glm::dvec3(h) / h.w;
 }
 

@@ -89,10 +89,8 @@ std::pair<double, double> TrimCurve::domain() const {
 }
 
 glm::dvec2 TrimCurve::evaluate(double t) const {
-    std::vector<glm::dvec3> h;
-    for (size_t i = 0; i < points.size(); ++i)
-        h.push_back(homogeneous(*this, i));
-    return project(detail::deBoorPoint(knots, degree, h, t));
+    return project(detail::deBoorPointAt<glm::dvec3>(
+        knots, degree, points.size(), [&](size_t i) { return homogeneous(*this, i); }, t));
 }
 
 std::vector<double> clampedUniformTrimKnots(int degree, int count) {

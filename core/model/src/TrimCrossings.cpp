@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/common.hpp>
+
 namespace core {
 namespace {
 
-constexpr int kChordsPerSpan = 32;
+constexpr int kChordsPerCurve = 32, kMinChordsPerSpan = 4;
 
 struct Chord {
     glm::dvec2 a, b;
@@ -43,10 +45,16 @@ std::vector<Sample> sampleLoop(const TrimLoop& loop) {
     std::vector<Sample> samples;
     for (const TrimCurve& c : loop.curves) {
         const std::vector<double> breaks = c.spanBreaks();
+        // A straight span is its own chord; a curve of many spans (a pcurve approximated by a
+        // CAD system has hundreds) needs fewer per span for the same fidelity.
+        const int spans = int(breaks.size()) - 1;
+        const int chords = c.degree == 1 && c.weights.empty()
+                               ? 1
+                               : std::max(kMinChordsPerSpan, (kChordsPerCurve + spans - 1) / std::max(spans, 1));
         for (size_t i = 0; i + 1 < breaks.size(); ++i) {
-            const double t0 = breaks[i], step = (breaks[i + 1] - t0) / kChordsPerSpan;
+            const double t0 = breaks[i], step = (breaks[i + 1] - t0) / chords;
             samples.push_back({c.evaluate(t0), &c, t0});
-            for (int k = 0; k + 1 < kChordsPerSpan; ++k)
+            for (int k = 0; k + 1 < chords; ++k)
                 samples.push_back({c.evaluate(t0 + (k + kShift) * step), &c, t0 + (k + kShift) * step});
         }
     }
@@ -98,7 +106,19 @@ std::optional<TrimCrossing> findTrimCrossing(const std::vector<TrimLoop>& loops)
                               a.curve, a.t, t1});
         }
     }
-    // Sweep along u: only chords whose u ranges overlap are compared.
+    // Sweep along the loops' longer side: only chords whose ranges there overlap are compared
+    // (along the short side of a long thin face, every chord overlaps every other).
+    glm::dvec2 lo(INFINITY), hi(-INFINITY);
+    for (const Chord& c : chords) {
+        lo = glm::min(lo, glm::min(c.a, c.b));
+        hi = glm::max(hi, glm::max(c.a, c.b));
+    }
+    if (hi.y - lo.y > hi.x - lo.x)
+        for (Chord& c : chords) {
+            c.uLo = std::min(c.a.y, c.b.y);
+            c.uHi = std::max(c.a.y, c.b.y);
+        }
+    const bool alongV = hi.y - lo.y > hi.x - lo.x;
     std::sort(chords.begin(), chords.end(), [](const Chord& x, const Chord& y) { return x.uLo < y.uLo; });
     for (size_t i = 0; i < chords.size(); ++i)
         for (size_t j = i + 1; j < chords.size() && chords[j].uLo <= chords[i].uHi; ++j) {
@@ -109,8 +129,9 @@ std::optional<TrimCrossing> findTrimCrossing(const std::vector<TrimLoop>& loops)
                 if (gap <= 1 || gap == n - 1)
                     continue; // neighbours along the chain share a point
             }
-            if (std::max(c.a.y, c.b.y) < std::min(d.a.y, d.b.y) ||
-                std::max(d.a.y, d.b.y) < std::min(c.a.y, c.b.y))
+            const auto across = [alongV](glm::dvec2 p) { return alongV ? p.x : p.y; };
+            if (std::max(across(c.a), across(c.b)) < std::min(across(d.a), across(d.b)) ||
+                std::max(across(d.a), across(d.b)) < std::min(across(c.a), across(c.b)))
                 continue;
             if (properlyCross(c, d))
                 return TrimCrossing{std::min(c.loop, d.loop), std::max(c.loop, d.loop),
