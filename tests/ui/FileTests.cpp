@@ -141,6 +141,9 @@ private slots:
             QTest::qWait(50);
             const QImage frame = view()->grabFramebuffer();
             QVERIFY(!isBackground(frame.pixel(frame.width() / 2, frame.height() / 2)));
+            // A CAD model's nets are noise until a face is picked: the views draw the current
+            // patch's only, until View > Nets and Trims of All Patches asks for all.
+            QVERIFY(!view()->allPatchOverlays());
         }
         // An unreadable STEP file: refused, naming it; the bracket stays.
         QTemporaryDir dir;

@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 using namespace ui;
@@ -96,6 +97,61 @@ TEST(Overlays, BoxesAreTwelveEdgesOnEachPiecesBounds) {
             }
             EXPECT_EQ(changed, 1) << "an edge runs along one axis";
         }
+    }
+}
+
+// An imported assembly's thousands of faces: with the option off, only the current patch's net
+// and trims are drawn, and choosing another patch moves them there.
+TEST(Overlays, NetsOfOnlyTheCurrentPatchWhenNotAllAreAsked) {
+    editor::Document document;
+    editor::Editor edits(&document);
+    const auto a = edits.addPatch(net(4, 4), "A");
+    const auto b = edits.addPatch(net(5, 4), "B");
+    ASSERT_TRUE(a.ok() && b.ok());
+    DisplayMeshCache cache;
+    core::Bounds bounds;
+    bounds.add({0, 0, 0}), bounds.add({4, 3, 1});
+    OverlayOptions options;
+    options.grid = false;
+    OverlayGeometry all, current;
+    buildOverlays(document, cache, options, bounds, 3, all);
+    EXPECT_EQ(all.points.size(), 16u + 20u);
+    options.allPatches = false;
+    document.setCurrentPatch(*a);
+    buildOverlays(document, cache, options, bounds, 3, current);
+    EXPECT_EQ(current.points.size(), 16u);
+    document.setCurrentPatch(*b);
+    buildOverlays(document, cache, options, bounds, 3, current);
+    EXPECT_EQ(current.points.size(), 20u);
+    for (const ColoredVertex& v : current.points)
+        EXPECT_EQ(glm::vec3(v.r, v.g, v.b), colours::kCurrentNet);
+}
+
+// A pcurve of many spans (as CAD systems write them) is drawn with fewer samples a span, every
+// one on the surface at the curve's point.
+TEST(Overlays, TrimCurvesOfManySpansStayOnTheSurfaceWithinABudget) {
+    core::PatchObject patch;
+    patch.surface = net(5, 5);
+    core::TrimCurve circle; // a polygon of 200 straight spans round the domain's middle
+    circle.degree = 1;
+    for (int k = 0; k <= 200; ++k) {
+        const double a = 2 * 3.14159265358979 * k / 200;
+        circle.points.push_back({0.5 + 0.3 * std::cos(a), 0.5 + 0.3 * std::sin(a)});
+    }
+    circle.points.back() = circle.points.front();
+    circle.knots = core::clampedUniformTrimKnots(1, int(circle.points.size()));
+    patch.trims.push_back({core::TrimLoop::Kind::Outer, {circle}});
+    LineList lines;
+    addTrimCurves(lines, patch, colours::kTrimCurve);
+    EXPECT_EQ(lines.size(), 2u * 200 * 4); // four a span, not kIsolineSamples
+    for (size_t k = 0; k < lines.size(); k += 97) {
+        const glm::dvec3 p = at(lines[k]);
+        double nearest = 1e300;
+        for (int s = 0; s <= 16000; ++s) {
+            const glm::dvec2 uv = circle.evaluate(double(s) / 16000);
+            nearest = std::min(nearest, glm::length(core::evaluateDeBoor(patch.surface, uv.x, uv.y).position - p));
+        }
+        EXPECT_LT(nearest, 1e-3);
     }
 }
 

@@ -210,6 +210,8 @@ bool FileController::importFile(const QString& path, bool quiet) {
     if (!m_editor->importPatches(std::move(loaded->scene.patches), QFileInfo(path).fileName()))
         return false;
     QSettings().setValue("files/lastDir", QFileInfo(path).absolutePath());
+    if (loaded->cad)
+        emit cadModelRead();
     emit message(tr("Imported %1 patch(es) from %2%3")
                      .arg(count)
                      .arg(path)
@@ -237,6 +239,8 @@ bool FileController::openFile(const QString& path, bool quiet) {
         const QString unit = QString::fromStdString(loaded->lengthUnit);
         m_document->adoptImported(std::move(loaded->scene), warnings);
         m_lengthUnit = unit; // exports write in the unit the model came in
+        if (loaded->cad)
+            emit cadModelRead();
         QSettings().setValue("files/lastDir", QFileInfo(path).absolutePath());
         addRecentFile(path);
         const QString what =

@@ -199,11 +199,14 @@ void addTrimCurves(LineList& lines, const core::PatchObject& patch, const glm::v
                 const glm::dvec2 uv = c.evaluate(t);
                 return core::evaluateDeBoor(patch.surface, uv.x, uv.y).position;
             };
+            // A pcurve a CAD system approximated has hundreds of spans, each nearly straight.
+            const int spans = int(breaks.size()) - 1;
+            const int samples = std::max(4, kIsolineSamples / std::max(spans, 1));
             glm::dvec3 previous = onSurface(breaks.front());
             for (size_t i = 0; i + 1 < breaks.size(); ++i)
-                for (int s = 1; s <= kIsolineSamples; ++s) {
+                for (int s = 1; s <= samples; ++s) {
                     const glm::dvec3 next =
-                        onSurface(breaks[i] + (breaks[i + 1] - breaks[i]) * s / kIsolineSamples);
+                        onSurface(breaks[i] + (breaks[i + 1] - breaks[i]) * s / samples);
                     addSegment(lines, previous, next, colour);
                     previous = next;
                 }
@@ -230,9 +233,10 @@ void buildOverlays(const editor::Document& document, DisplayMeshCache& cache,
             continue;
         if (options.isolines)
             addKnotIsolines(out.lines, p.surface);
-        if (options.trimCurves)
+        const bool picked = options.allPatches || p.id == document.currentPatch();
+        if (options.trimCurves && picked)
             addTrimCurves(out.lines, p, colours::kTrimCurve);
-        if (options.controlNet)
+        if (options.controlNet && picked)
             addControlNet(out.lines, out.points, p.surface,
                           p.id == document.currentPatch() ? colours::kCurrentNet : colours::kNet);
         if (options.boxes) {

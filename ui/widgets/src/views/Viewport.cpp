@@ -195,7 +195,7 @@ void Viewport::paintGL() {
     OverlayGeometry& overlays = m_overlays;
     buildOverlays(*m_document, m_cache,
                   {m_showGrid, m_showNet, m_showIsolines, m_showBoxes, m_showWireframe,
-                   m_showTrimCurves, gridPlaneOf(m_kind), m_continuityEdges},
+                   m_showTrimCurves, m_allPatchOverlays, gridPlaneOf(m_kind), m_continuityEdges},
                   bounds, radius, overlays);
     drawTools(viewProjection, overlays.lines);
     paintLegendAndTitle(overlays.boxes);

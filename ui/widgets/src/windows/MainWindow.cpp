@@ -243,6 +243,10 @@ void MainWindow::createActions() {
     });
     toggle(tr("Control &Net"), true, tr("Show control points and net lines"),
            [this](bool on) { m_views->forEachView([on](Viewport& v) { v.setShowControlNet(on); }); });
+    QAction* allNets = toggle(tr("Nets and Trims of &All Patches"), true,
+                              tr("Off: only the current patch's (as after opening a STEP or IGES file)"),
+                              [this](bool on) { m_views->forEachView([on](Viewport& v) { v.setAllPatchOverlays(on); }); });
+    connect(m_files, &FileController::cadModelRead, allNets, [allNets] { allNets->setChecked(false); });
     toggle(tr("&Grid and Axes"), true, tr("Show the ground grid and the axes"),
            [this](bool on) { m_views->forEachView([on](Viewport& v) { v.setShowGrid(on); }); });
     toggle(tr("View T&itles"), true, tr("Each view's name, and the active view's outline"),

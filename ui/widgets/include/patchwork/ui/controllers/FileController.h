@@ -63,6 +63,7 @@ public:
 
 signals:
     void message(const QString& text, int timeoutMs);
+    void cadModelRead(); // a STEP or IGES file opened or imported: faces by the thousand
 
 private:
     // Reads in a worker with progress and Cancel; nullopt when it failed or was cancelled.

@@ -75,7 +75,8 @@ glm::vec3 continuityColour(int continuity);
 // A curve in space, kIsolineSamples segments per knot span, and its control polygon and points.
 void addCurve(LineList& lines, std::vector<ColoredVertex>& points, const core::NurbsCurve& curve,
               bool controlPolygon, bool selected);
-// The patch's trim curves on the surface, kIsolineSamples segments per knot span.
+// The patch's trim curves on the surface, kIsolineSamples segments per knot span (at least 4 a
+// span, kIsolineSamples a curve, for curves of many spans).
 void addTrimCurves(LineList& lines, const core::PatchObject& patch, const glm::vec3& colour);
 // The twelve edges of each piece's box, coloured by depth (green shallow, red deep).
 void addBoxes(LineList& lines, const render::PatchPieces& pieces);
@@ -92,6 +93,9 @@ struct ContinuityEdgeMark {
 struct OverlayOptions {
     bool grid = true, controlNet = true, isolines = false, boxes = false, wireframe = false;
     bool trimCurves = true;
+    // Nets and trim curves of every patch, or of the current one only (an imported assembly's
+    // thousands of faces: their nets are noise until one is picked).
+    bool allPatches = true;
     GridPlane gridPlane;
     std::vector<ContinuityEdgeMark> continuityEdges;
 };

@@ -58,6 +58,7 @@ public:
     void setShowBoxes(bool show) { m_showBoxes = show, update(); }
     void setShowWireframe(bool show) { m_showWireframe = show, update(); }
     void setShowTrimCurves(bool show) { m_showTrimCurves = show, update(); }
+    void setAllPatchOverlays(bool all) { m_allPatchOverlays = all, update(); }
     // Analysis shading (View > Analysis), the ray tracer's colour maps: curvature per vertex of
     // the display tessellation from the exact surface at the vertex, zebra and isophotes per
     // fragment from the interpolated normal. nullopt: lighting.
@@ -79,6 +80,7 @@ public:
     bool showIsolines() const { return m_showIsolines; }
     bool showBoxes() const { return m_showBoxes; }
     bool showTrimCurves() const { return m_showTrimCurves; }
+    bool allPatchOverlays() const { return m_allPatchOverlays; }
 
     // Snapping of dragged points: to the grid (its spacing as drawn), to other control points
     // and patch corners under the cursor. A cue marks where a drag snapped.
@@ -152,6 +154,7 @@ private:
     bool m_active = false;
     bool m_showNet = true, m_showGrid = true, m_showIsolines = false;
     bool m_showBoxes = false, m_showWireframe = false, m_showTrimCurves = true;
+    bool m_allPatchOverlays = true; // OverlayOptions::allPatches
     bool m_showTitle = true;
     std::vector<ContinuityEdgeMark> m_continuityEdges;
     OverlayGeometry m_overlays; // the last frame's lines and points: their buffers are reused
