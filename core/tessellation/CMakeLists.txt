@@ -7,6 +7,7 @@ patchwork_add_library(tessellation
   SOURCES
     src/ConstrainedTriangulation.cpp
     src/PatchTessellation.cpp
+    src/TriangleDeviation.cpp
     src/TrimSampling.cpp
   PUBLIC patchwork_core
   PRIVATE CGAL::CGAL)

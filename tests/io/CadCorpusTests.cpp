@@ -86,7 +86,9 @@ void addPatchExtent(const core::PatchObject& p, Extent& extent) {
     const auto us = core::uniformParameters(p.surface, core::ParamDir::U, 2 * stepsFor(p));
     const auto vs = core::uniformParameters(p.surface, core::ParamDir::V, 2 * stepsFor(p));
     for (const glm::dvec3& q :
-         tessellation::tessellateGridTrimmed(p.surface, p.trims, us, vs, chordFor(p)).positions)
+         tessellation::tessellateGridTrimmed(p.surface, p.trims, us, vs, chordFor(p),
+                                             core::EvaluatorKind::DeBoor, tessellation::Refinement::None)
+             .positions)
         extent.add(q);
 }
 
@@ -213,6 +215,58 @@ TEST_P(CadCorpus, EveryFaceKeptWithOpenCascadesAreaAndExtent) {
                                     << ", " << extent.hi.z << ") against Open CASCADE's";
     std::printf("CORPUS %s: %s; worst face area %.1e relative; extent off %.1e of the diagonal\n",
                 GetParam().c_str(), r.report.summary().c_str(), worst, off / diagonal);
+}
+
+// The tessellation every view, the tessellated method and mesh export use, at a hundredth of
+// each face's size on the grid refined for it: every trim chord and every triangle measured
+// within the tolerance (the grid's cells are within it by proof), and the face's area within
+// perimeter x tolerance of the exact surface's (which the test above holds to Open CASCADE's).
+TEST_P(CadCorpus, EveryTriangleWithinTheToleranceAndTheAreaWithinPerimeterTimesIt) {
+    if (!kMeasure)
+        GTEST_SKIP() << "measured in the Release suite";
+    const TempDir dir;
+    const io::CadImportResult r = io::importCad(unpacked(GetParam(), dir));
+    size_t unconverged = 0;
+    double worstShare = 0; // of the area bound
+    for (const core::PatchObject& p : r.scene.patches) {
+        Extent box;
+        addPatchExtent(p, box);
+        const double tolerance = 1e-2 * glm::length(box.hi - box.lo);
+        const core::AdaptiveResult grid = core::tessellateAdaptive(p.surface, tolerance);
+        if (!grid.converged) { // a degenerate face the grid cannot bring within it
+            ++unconverged;
+            continue;
+        }
+        const tessellation::TrimmedTessellation t =
+            tessellation::tessellateTrimmed(p.surface, p.trims, grid.us, grid.vs, tolerance);
+        EXPECT_LE(t.interiorDeviation, tolerance) << p.name;
+        EXPECT_LE(t.boundaryDeviation, tolerance) << p.name;
+        double perimeter = 0, flat = 0;
+        std::map<std::pair<uint32_t, uint32_t>, int> uses;
+        const core::TriangleMesh& m = t.mesh;
+        for (size_t k = 0; k + 2 < m.indices.size(); k += 3) {
+            const glm::dvec3 a = m.positions[m.indices[k]], b = m.positions[m.indices[k + 1]],
+                             c = m.positions[m.indices[k + 2]];
+            flat += 0.5 * glm::length(glm::cross(b - a, c - a));
+            for (int e = 0; e < 3; ++e) {
+                const uint32_t i = m.indices[k + e], j = m.indices[k + (e + 1) % 3];
+                ++uses[{std::min(i, j), std::max(i, j)}];
+            }
+        }
+        for (const auto& [edge, count] : uses)
+            if (count == 1)
+                perimeter += glm::length(m.positions[edge.first] - m.positions[edge.second]);
+        const double bound = perimeter * tolerance + 1e-9 * tolerance * tolerance; // slivers' 0
+        double exact = patchArea(p, chordFor(p), stepsFor(p));
+        if (std::abs(flat - exact) > bound)
+            exact = convergedArea(p); // the quick measure is not always converged (above)
+        EXPECT_LE(std::abs(flat - exact), bound) << p.name << ": area " << flat << ", exactly " << exact;
+        worstShare = std::max(worstShare, std::abs(flat - exact) / std::max(bound, 1e-300));
+    }
+    EXPECT_LE(unconverged, r.scene.patches.size() / 100) << "faces the adaptive grid gave up on";
+    std::printf("TESSELLATION %s: %zu faces, area error at most %.2f of perimeter x tolerance, "
+                "%zu grids unconverged\n", GetParam().c_str(), r.scene.patches.size(), worstShare,
+                unconverged);
 }
 
 INSTANTIATE_TEST_SUITE_P(RealFiles, CadCorpus, ::testing::ValuesIn(corpusFiles()),

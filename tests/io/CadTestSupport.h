@@ -79,7 +79,8 @@ inline std::string writeIges(const TopoDS_Shape& shape, const std::string& path)
 inline double patchArea(const core::PatchObject& p, double chord = 1e-5, int steps = 24) {
     const auto us = core::uniformParameters(p.surface, core::ParamDir::U, steps);
     const auto vs = core::uniformParameters(p.surface, core::ParamDir::V, steps);
-    const core::TriangleMesh m = tessellation::tessellateGridTrimmed(p.surface, p.trims, us, vs, chord);
+    const core::TriangleMesh m = tessellation::tessellateGridTrimmed(
+        p.surface, p.trims, us, vs, chord, core::EvaluatorKind::DeBoor, tessellation::Refinement::None);
     // Barycentric points (a, b, b) in every order, and their weights.
     constexpr double kA[3] = {1.0 / 3, 0.059715871789770, 0.797426985353087};
     constexpr double kB[3] = {1.0 / 3, 0.470142064105115, 0.101286507323456};

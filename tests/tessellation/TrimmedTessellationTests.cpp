@@ -230,3 +230,73 @@ TEST(TrimmedTessellation, AnUntrimmedPatchIsTheGridMesh) {
 }
 
 } // namespace
+
+namespace {
+
+// The largest distance of a triangle's flat face from the surface at the same parameters, over
+// 66 points of a barycentric grid on it (corners aside): more than the tessellation measures.
+double worstTriangleDeviation(const core::BSplineSurface& s, const core::TriangleMesh& m) {
+    double worst = 0;
+    constexpr int n = 12;
+    for (size_t t = 0; t < m.indices.size(); t += 3) {
+        const uint32_t a = m.indices[t], b = m.indices[t + 1], c = m.indices[t + 2];
+        for (int i = 0; i <= n; ++i)
+            for (int j = 0; i + j <= n; ++j) {
+                const double wa = double(i) / n, wb = double(j) / n, wc = 1 - wa - wb;
+                const glm::dvec2 uv = wa * m.uvs[a] + wb * m.uvs[b] + wc * m.uvs[c];
+                const glm::dvec3 flat = wa * m.positions[a] + wb * m.positions[b] + wc * m.positions[c];
+                const glm::dvec3 exact = core::evaluate(core::EvaluatorKind::DeBoor, s, uv.x, uv.y).position;
+                worst = std::max(worst, glm::length(exact - flat));
+            }
+    }
+    return worst;
+}
+
+} // namespace
+
+// A round window's outline cut into a half cylinder whose adaptive grid is fine across the curve
+// and has no line inside the window along the straight rulings: the
+// triangulation alone fans the window with triangles straight across the curve, far off the
+// surface. Each is measured and refined until every one lies within the tolerance, and the
+// area is then within perimeter x tolerance of the surface's.
+TEST(TrimmedTessellation, TrianglesAcrossACurvedSurfaceAreRefinedToTheTolerance) {
+    const core::BSplineSurface s = halfCylinder();
+    const double tolerance = 1e-3;
+    const core::AdaptiveResult grid = core::tessellateAdaptive(s, tolerance);
+    ASSERT_LE(grid.deviation, tolerance);
+    ASSERT_EQ(grid.vs.size(), 2u); // the rulings are straight: no line between the ends
+    const std::vector<core::TrimLoop> window = {{core::TrimLoop::Kind::Outer, {circle({0.5, 0.5}, 0.4, false)}}};
+    const auto t = tessellation::tessellateTrimmed(s, window, grid.us, grid.vs, tolerance);
+    EXPECT_LE(t.interiorDeviation, tolerance);
+    EXPECT_LE(worstTriangleDeviation(s, t.mesh), 1.05 * tolerance);
+    // The surface's area of the window, from a tessellation a thousand times finer.
+    const auto fine = tessellation::tessellateTrimmed(s, window, core::uniformParameters(s, core::ParamDir::U, 256),
+                                                      core::uniformParameters(s, core::ParamDir::V, 256), 1e-6);
+    double perimeter = 0;
+    for (auto [a, b] : boundaryEdges(fine.mesh))
+        perimeter += glm::length(fine.mesh.positions[a] - fine.mesh.positions[b]);
+    EXPECT_NEAR(area(t.mesh), area(fine.mesh), perimeter * tolerance);
+}
+
+// A wide, low wall (a half cylinder of radius 100 and height 0.3: u an angle, v a length, a
+// thousand times slower), as CAD files give a ring's side. Delaunay in (u, v) as they are made
+// slivers standing across the wall, within the tolerance at every point measured and with many
+// times its area (a real file's ring wall: 8.7 times); triangulated at the surface's own scale,
+// the area is the surface's within perimeter x tolerance.
+TEST(TrimmedTessellation, AWideLowWallIsTriangulatedAtItsOwnScaleNotInSlivers) {
+    core::SurfaceData d = halfCylinder().data();
+    for (glm::dvec3& p : d.points)
+        p = {50 * p.x, 50 * p.y, 0.1 * p.z};
+    const core::BSplineSurface s(std::move(d));
+    const double tolerance = 0.05;
+    const core::AdaptiveResult grid = core::tessellateAdaptive(s, tolerance);
+    const std::vector<core::TrimLoop> window = {{core::TrimLoop::Kind::Outer, {circle({0.5, 0.5}, 0.4, false)}}};
+    const auto t = tessellation::tessellateTrimmed(s, window, grid.us, grid.vs, tolerance);
+    const auto fine = tessellation::tessellateTrimmed(s, window, core::uniformParameters(s, core::ParamDir::U, 256),
+                                                      core::uniformParameters(s, core::ParamDir::V, 256), 1e-6);
+    double perimeter = 0;
+    for (auto [a, b] : boundaryEdges(fine.mesh))
+        perimeter += glm::length(fine.mesh.positions[a] - fine.mesh.positions[b]);
+    EXPECT_NEAR(area(t.mesh), area(fine.mesh), perimeter * tolerance);
+    EXPECT_LE(t.interiorDeviation, tolerance);
+}

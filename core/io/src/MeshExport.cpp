@@ -158,10 +158,16 @@ ExportReport exportMesh(const core::Scene& scene, const ExportOptions& options,
     Welder welder(mesh, kWeldFraction * size);
     for (size_t i = 0; i < grids.size(); ++i) {
         const core::PatchGrid& g = grids[i];
-        const double bound = core::deviationBound(*g.surface, g.us, g.vs);
+        double bound = core::deviationBound(*g.surface, g.us, g.vs);
+        if (trims[i]->empty()) {
+            welder.append(core::tessellateGrid(*g.surface, g.us, g.vs, options.evaluator));
+        } else { // the trims' chords and the triangles the triangulation adds, as measured
+            tessellation::TrimmedTessellation t = tessellation::tessellateTrimmed(
+                *g.surface, *trims[i], g.us, g.vs, options.tolerance, options.evaluator);
+            bound = std::max({bound, t.boundaryDeviation, t.interiorDeviation});
+            welder.append(t.mesh);
+        }
         report.maxDeviation = std::max(report.maxDeviation, bound);
-        welder.append(tessellation::tessellateGridTrimmed(*g.surface, *trims[i], g.us, g.vs,
-                                                          options.tolerance, options.evaluator));
     }
     if (whole)
         for (const auto& m : scene.meshes)

@@ -8,6 +8,8 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <optional>
+#include <cmath>
 
 namespace tessellation {
 
@@ -24,6 +26,34 @@ double patchSize(const core::BSplineSurface& surface) {
 }
 
 namespace {
+
+// Rounds of measuring the triangles and adding vertices where they stray (each round halves
+// what strays, or better: a triangle across a half cylinder needs four or five).
+constexpr size_t kMaxRefinements = 24;
+// Seven points measure a triangle, not all of it: between them it has been seen to stray 11%
+// further (a 91-point grid, tests/tessellation). Refined to this share of the tolerance, what
+// lies between the points stays within it.
+constexpr double kMeasuredShare = 0.8;
+
+// How much longer the surface is per unit of u than per unit of v (the mean speeds |Su|, |Sv|
+// over a grid of points), as a scale for u against v rounded to a power of two.
+glm::dvec2 isotropicScale(const core::BSplineSurface& surface, core::EvaluatorKind evaluator) {
+    const auto [u0, u1] = surface.domain(core::ParamDir::U);
+    const auto [v0, v1] = surface.domain(core::ParamDir::V);
+    double su = 0, sv = 0;
+    constexpr int n = 5;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            const core::SurfacePoint p =
+                core::evaluate(evaluator, surface, u0 + (u1 - u0) * (i + 0.5) / n, v0 + (v1 - v0) * (j + 0.5) / n);
+            su += glm::length(p.du);
+            sv += glm::length(p.dv);
+        }
+    if (!(su > 0) || !(sv > 0) || !std::isfinite(su / sv))
+        return glm::dvec2(1.0);
+    const int exponent = std::clamp(int(std::lround(std::log2(su / sv))), -60, 60);
+    return {std::ldexp(1.0, exponent), 1.0};
+}
 
 // The width of the narrower grid cell beside line i.
 double spacingAt(const std::vector<double>& lines, size_t i) {
@@ -74,14 +104,18 @@ std::vector<char> nearTheCurves(const std::vector<double>& us, const std::vector
 TrimmedTessellation tessellateTrimmed(const core::BSplineSurface& surface,
                                       const std::vector<core::TrimLoop>& loops,
                                       const std::vector<double>& us, const std::vector<double>& vs,
-                                      double tolerance, core::EvaluatorKind evaluator) {
+                                      double tolerance, core::EvaluatorKind evaluator,
+                                      Refinement refinement) {
     TrimmedTessellation result;
     if (loops.empty() || us.size() < 2 || vs.size() < 2) {
         result.mesh = core::tessellateGrid(surface, us, vs, evaluator);
         return result;
     }
-    if (!(tolerance > 0))
-        tolerance = std::max(core::deviationBound(surface, us, vs), 1e-4 * patchSize(surface));
+    std::optional<double> gridBound; // measured once, and only when needed: it costs
+    if (!(tolerance > 0)) {
+        gridBound = core::deviationBound(surface, us, vs);
+        tolerance = std::max(*gridBound, 1e-4 * patchSize(surface));
+    }
     SampledLoops sampled = sampleTrimLoops(surface, loops, us, vs, tolerance, 0.5, evaluator);
     result.boundaryDeviation = sampled.deviation;
 
@@ -111,20 +145,63 @@ TrimmedTessellation tessellateTrimmed(const core::BSplineSurface& surface,
             if (!near[i + j * us.size()] && region.contains(us[i], vs[j]))
                 inside.push_back({us[i], vs[j]});
 
-    const PlaneTriangulation plane = triangulateRegion(inside, constraints);
-    core::TriangleMesh& mesh = result.mesh;
-    mesh.indices = plane.indices;
-    mesh.positions.reserve(plane.vertices.size());
-    mesh.normals.reserve(plane.vertices.size());
-    mesh.uvs.reserve(plane.vertices.size());
-    for (glm::dvec2 uv : plane.vertices) {
-        // A crossing CGAL constructed may round a hair outside the domain.
-        uv = {std::clamp(uv.x, u0, u1), std::clamp(uv.y, v0, v1)};
-        const core::SurfacePoint sp = core::evaluate(evaluator, surface, uv.x, uv.y);
-        mesh.positions.push_back(sp.position);
-        mesh.normals.push_back(core::unitNormal(evaluator, surface, uv.x, uv.y, sp));
-        mesh.uvs.push_back(uv);
+    // Triangles the triangulation lays across several cells (between trim points, over a
+    // curved surface the grid is coarse on) are measured inside; where one strays past the
+    // tolerance a vertex goes where it strays most, until none does. A tolerance finer than the
+    // grid's own bound is not refined to (its triangles with grid corners cannot get closer
+    // than the cells: the caller chose the grid, as an area integration does).
+    const double target = kMeasuredShare * tolerance;
+    // Delaunay in (u, v) makes triangles that are well shaped there: on a surface whose u is an
+    // angle (radians) and v a length (mm) they are slivers in space, standing across the
+    // surface (a cylinder's wall of radius 655 triangulated to 8.7 times its area). Triangulated
+    // in (u, v) scaled by the surface's speeds instead, by a power of two (exact both ways).
+    const glm::dvec2 metric = isotropicScale(surface, evaluator);
+    for (glm::dvec2& p : inside)
+        p *= metric;
+    for (auto& loop : constraints)
+        for (glm::dvec2& p : loop)
+            p *= metric;
+    PlaneTriangulation plane;
+    std::vector<glm::dvec3> positions;
+    size_t budget = 0; // vertices added at most: a few times the first triangulation's
+    for (size_t added = 0, round = 0;; ++round) {
+        plane = triangulateRegion(inside, constraints);
+        positions.clear();
+        for (glm::dvec2& uv : plane.vertices) {
+            uv /= metric;
+            // A crossing CGAL constructed may round a hair outside the domain.
+            uv = {std::clamp(uv.x, u0, u1), std::clamp(uv.y, v0, v1)};
+            positions.push_back(core::evaluate(evaluator, surface, uv.x, uv.y).position);
+        }
+        if (refinement == Refinement::None)
+            break;
+        const Straying straying = strayingPoints(surface, plane, positions, us, vs, target, evaluator);
+        result.interiorDeviation = straying.deviation;
+        if (straying.points.empty())
+            break;
+        if (round == 0) {
+            if (!gridBound)
+                gridBound = core::deviationBound(surface, us, vs);
+            if (tolerance < *gridBound) // not to be had on this grid: left, as measured
+                break;
+            budget = 8 * plane.vertices.size() + 4096;
+        }
+        if (round == kMaxRefinements || added >= budget)
+            break;
+        for (const glm::dvec2& p : straying.points)
+            inside.push_back(p * metric);
+        added += straying.points.size();
     }
+    core::TriangleMesh& mesh = result.mesh;
+    mesh.indices = std::move(plane.indices);
+    mesh.positions = std::move(positions);
+    mesh.normals.reserve(plane.vertices.size());
+    for (size_t k = 0; k < plane.vertices.size(); ++k) {
+        const glm::dvec2 uv = plane.vertices[k];
+        const core::SurfacePoint sp = core::evaluate(evaluator, surface, uv.x, uv.y);
+        mesh.normals.push_back(core::unitNormal(evaluator, surface, uv.x, uv.y, sp));
+    }
+    mesh.uvs = std::move(plane.vertices);
     return result;
 }
 
@@ -132,10 +209,10 @@ core::TriangleMesh tessellateGridTrimmed(const core::BSplineSurface& surface,
                                          const std::vector<core::TrimLoop>& loops,
                                          const std::vector<double>& us,
                                          const std::vector<double>& vs, double tolerance,
-                                         core::EvaluatorKind evaluator) {
+                                         core::EvaluatorKind evaluator, Refinement refinement) {
     if (loops.empty())
         return core::tessellateGrid(surface, us, vs, evaluator);
-    return tessellateTrimmed(surface, loops, us, vs, tolerance, evaluator).mesh;
+    return tessellateTrimmed(surface, loops, us, vs, tolerance, evaluator, refinement).mesh;
 }
 
 core::TriangleMesh tessellatePatch(const core::PatchObject& patch, int stepsPerSpan,

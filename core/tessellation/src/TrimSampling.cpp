@@ -65,6 +65,9 @@ struct Sampler {
                 pmid = pq;
             }
         }
+        // And the edge itself on the surface: the mesh's edge is the straight line between the
+        // ends in space, the surface's points at the same parameters bulge from it.
+        worst = std::max(worst, glm::length(onSurface(middle) - 0.5 * (pa + pb)));
         const bool fine = worst <= tolerance && std::abs(b.x - a.x) <= cellFraction * cell.x &&
                           std::abs(b.y - a.y) <= cellFraction * cell.y;
         if (fine || depth >= 24) {

@@ -21,7 +21,8 @@ struct ExportOptions {
 struct ExportReport {
     size_t vertices = 0;
     size_t triangles = 0;
-    double maxDeviation = 0; // proven upper bound on the distance between surfaces and mesh
+    double maxDeviation = 0; // the grids' proven bound on the distance between surfaces and
+                             // mesh, and what trimmed faces' edges and triangles measured
 };
 
 // Writes the mesh; the format follows the extension. The file appears whole or not at all;
