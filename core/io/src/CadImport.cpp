@@ -35,7 +35,10 @@
 #include <TColStd_SequenceOfAsciiString.hxx>
 #include <TCollection_HAsciiString.hxx>
 #include <TopExp_Explorer.hxx>
+#include <NCollection_DataMap.hxx>
+#include <TopLoc_Location.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
+#include <TopTools_ShapeMapHasher.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Face.hxx>
 
@@ -96,12 +99,53 @@ struct StyledFace {
     std::optional<glm::dvec3> colour;
 };
 
-std::optional<glm::dvec3> colourOf(const Handle(XCAFDoc_ColorTool)& colours, const TopoDS_Shape& s) {
+// The document's labels (parts, assembly components, named or coloured sub-shapes) by their
+// shape without its location, gathered in one walk: XCAFDoc_ShapeTool::Search walks the tree
+// for every face asked about (1.7 s of an 11,000-face assembly's import). Instances of one part
+// find the same label: per-instance styles are not told apart.
+class LabelIndex {
+public:
+    explicit LabelIndex(const Handle(XCAFDoc_ShapeTool)& shapes) {
+        TDF_LabelSequence all;
+        shapes->GetShapes(all);
+        for (int i = 1; i <= all.Length(); ++i)
+            add(shapes, all.Value(i));
+    }
+    const TDF_Label* find(const TopoDS_Shape& shape) const {
+        return m_labels.Seek(shape.Located(TopLoc_Location()));
+    }
+
+private:
+    void add(const Handle(XCAFDoc_ShapeTool)& shapes, const TDF_Label& label) {
+        const TopoDS_Shape key = shapes->GetShape(label).Located(TopLoc_Location());
+        if (key.IsNull() || m_labels.IsBound(key))
+            return;
+        m_labels.Bind(key, label);
+        TDF_LabelSequence below;
+        shapes->GetSubShapes(label, below);
+        if (XCAFDoc_ShapeTool::IsAssembly(label))
+            XCAFDoc_ShapeTool::GetComponents(label, below);
+        for (int i = 1; i <= below.Length(); ++i)
+            add(shapes, below.Value(i));
+    }
+
+    NCollection_DataMap<TopoDS_Shape, TDF_Label, TopTools_ShapeMapHasher> m_labels;
+};
+
+std::optional<glm::dvec3> colourOf(const Handle(XCAFDoc_ColorTool)& colours, const TDF_Label* label) {
     Quantity_Color c;
-    for (XCAFDoc_ColorType type : {XCAFDoc_ColorSurf, XCAFDoc_ColorGen})
-        if (colours->GetColor(s, type, c))
-            return glm::dvec3(c.Red(), c.Green(), c.Blue());
+    if (label)
+        for (XCAFDoc_ColorType type : {XCAFDoc_ColorSurf, XCAFDoc_ColorGen})
+            if (colours->GetColor(*label, type, c))
+                return glm::dvec3(c.Red(), c.Green(), c.Blue());
     return std::nullopt;
+}
+
+std::string nameOf(const TDF_Label& label) {
+    Handle(TDataStd_Name) name;
+    return label.FindAttribute(TDataStd_Name::GetID(), name)
+               ? std::string(TCollection_AsciiString(name->Get()).ToCString())
+               : std::string();
 }
 
 // Every face of the document's free shapes, with the colour of the face, else of its solid,
@@ -109,28 +153,22 @@ std::optional<glm::dvec3> colourOf(const Handle(XCAFDoc_ColorTool)& colours, con
 std::vector<StyledFace> facesOf(const Handle(TDocStd_Document)& document) {
     const Handle(XCAFDoc_ShapeTool) shapes = XCAFDoc_DocumentTool::ShapeTool(document->Main());
     const Handle(XCAFDoc_ColorTool) colours = XCAFDoc_DocumentTool::ColorTool(document->Main());
+    const LabelIndex labels(shapes);
     TDF_LabelSequence free;
     shapes->GetFreeShapes(free);
     std::vector<StyledFace> faces;
     for (int i = 1; i <= free.Length(); ++i) {
         const TopoDS_Shape shape = shapes->GetShape(free.Value(i));
-        std::string product;
-        Handle(TDataStd_Name) name;
-        if (free.Value(i).FindAttribute(TDataStd_Name::GetID(), name))
-            product = TCollection_AsciiString(name->Get()).ToCString();
-        const std::optional<glm::dvec3> shapeColour = colourOf(colours, shape);
+        const std::string product = nameOf(free.Value(i));
+        const std::optional<glm::dvec3> shapeColour = colourOf(colours, &free.Value(i));
         auto add = [&](const TopoDS_Face& face, const std::optional<glm::dvec3>& inherited) {
-            std::optional<glm::dvec3> c = colourOf(colours, face);
-            std::string faceName;
-            TDF_Label label;
-            Handle(TDataStd_Name) named;
-            if (shapes->Search(face, label) && label.FindAttribute(TDataStd_Name::GetID(), named))
-                faceName = TCollection_AsciiString(named->Get()).ToCString();
-            faces.push_back({face, product, faceName, c ? c : inherited});
+            const TDF_Label* label = labels.find(face);
+            const std::optional<glm::dvec3> c = colourOf(colours, label);
+            faces.push_back({face, product, label ? nameOf(*label) : std::string(), c ? c : inherited});
         };
         TopTools_IndexedMapOfShape seen;
         for (TopExp_Explorer solid(shape, TopAbs_SOLID); solid.More(); solid.Next()) {
-            const std::optional<glm::dvec3> solidColour = colourOf(colours, solid.Current());
+            const std::optional<glm::dvec3> solidColour = colourOf(colours, labels.find(solid.Current()));
             for (TopExp_Explorer f(solid.Current(), TopAbs_FACE); f.More(); f.Next()) {
                 seen.Add(f.Current());
                 add(TopoDS::Face(f.Current()), solidColour ? solidColour : shapeColour);
