@@ -5,6 +5,7 @@
 // Open CASCADE's. One test per file, named after it.
 #include "CadTestSupport.h"
 #include "FileTestNames.h"
+#include "MeshMeasures.h"
 #include "TempDir.h"
 
 #include <BRepBndLib.hxx>
@@ -241,21 +242,8 @@ TEST_P(CadCorpus, EveryTriangleWithinTheToleranceAndTheAreaWithinPerimeterTimesI
             tessellation::tessellateTrimmed(p.surface, p.trims, grid.us, grid.vs, tolerance);
         EXPECT_LE(t.interiorDeviation, tolerance) << p.name;
         EXPECT_LE(t.boundaryDeviation, tolerance) << p.name;
-        double perimeter = 0, flat = 0;
-        std::map<std::pair<uint32_t, uint32_t>, int> uses;
-        const core::TriangleMesh& m = t.mesh;
-        for (size_t k = 0; k + 2 < m.indices.size(); k += 3) {
-            const glm::dvec3 a = m.positions[m.indices[k]], b = m.positions[m.indices[k + 1]],
-                             c = m.positions[m.indices[k + 2]];
-            flat += 0.5 * glm::length(glm::cross(b - a, c - a));
-            for (int e = 0; e < 3; ++e) {
-                const uint32_t i = m.indices[k + e], j = m.indices[k + (e + 1) % 3];
-                ++uses[{std::min(i, j), std::max(i, j)}];
-            }
-        }
-        for (const auto& [edge, count] : uses)
-            if (count == 1)
-                perimeter += glm::length(m.positions[edge.first] - m.positions[edge.second]);
+        const double perimeter = test_support::boundaryLength(t.mesh);
+        const double flat = test_support::meshArea(t.mesh);
         const double bound = perimeter * tolerance + 1e-9 * tolerance * tolerance; // slivers' 0
         double exact = patchArea(p, chordFor(p), stepsFor(p));
         if (std::abs(flat - exact) > bound)

@@ -5,6 +5,8 @@
 
 #include "patchwork/core/Trim.h"
 
+#include "MeshMeasures.h"
+
 #include <glm/geometric.hpp>
 
 #include <gtest/gtest.h>
@@ -39,33 +41,8 @@ core::BSplineSurface plate() {
     return core::BSplineSurface(std::move(d));
 }
 
-double area(const core::TriangleMesh& m) {
-    double a = 0;
-    for (size_t t = 0; t < m.indices.size(); t += 3) {
-        const glm::dvec3 p = m.positions[m.indices[t]], q = m.positions[m.indices[t + 1]],
-                         r = m.positions[m.indices[t + 2]];
-        a += 0.5 * glm::length(glm::cross(q - p, r - p));
-    }
-    return a;
-}
-
-// Edges used by one triangle only, as (from, to) in the triangles' winding.
-std::vector<std::pair<uint32_t, uint32_t>> boundaryEdges(const core::TriangleMesh& m) {
-    std::map<std::pair<uint32_t, uint32_t>, int> uses;
-    for (size_t t = 0; t < m.indices.size(); t += 3)
-        for (int k = 0; k < 3; ++k) {
-            uint32_t a = m.indices[t + k], b = m.indices[t + (k + 1) % 3];
-            uses[{std::min(a, b), std::max(a, b)}]++;
-        }
-    std::vector<std::pair<uint32_t, uint32_t>> once;
-    for (size_t t = 0; t < m.indices.size(); t += 3)
-        for (int k = 0; k < 3; ++k) {
-            uint32_t a = m.indices[t + k], b = m.indices[t + (k + 1) % 3];
-            if (uses[{std::min(a, b), std::max(a, b)}] == 1)
-                once.push_back({a, b});
-        }
-    return once;
-}
+using test_support::boundaryEdges;
+using test_support::meshArea;
 
 int eulerCharacteristic(const core::TriangleMesh& m) {
     std::set<std::pair<uint32_t, uint32_t>> edges;
@@ -106,8 +83,8 @@ TEST(TrimmedTessellation, PlateAreaMatchesTheAnalyticAreaWithinTheBoundaryTolera
         const auto t = tessellation::tessellateTrimmed(s, holesAndIsland(), us, vs, 0);
         EXPECT_GT(t.boundaryDeviation, 0);
         // Chords inside convex curves lose at most the sagitta along the curve's length.
-        EXPECT_NEAR(area(t.mesh), exact, perimeter * t.boundaryDeviation) << steps;
-        EXPECT_LT(std::abs(area(t.mesh) - exact), 1e-2) << steps;
+        EXPECT_NEAR(meshArea(t.mesh), exact, perimeter * t.boundaryDeviation) << steps;
+        EXPECT_LT(std::abs(meshArea(t.mesh) - exact), 1e-2) << steps;
     }
 }
 
@@ -120,7 +97,7 @@ TEST(TrimmedTessellation, AdaptiveToleranceBoundsTheAreaError) {
         const auto us = core::uniformParameters(s, core::ParamDir::U, 1);
         const auto t = tessellation::tessellateTrimmed(s, holesAndIsland(), us, us, tolerance);
         EXPECT_LE(t.boundaryDeviation, tolerance);
-        const double error = std::abs(area(t.mesh) - exact);
+        const double error = std::abs(meshArea(t.mesh) - exact);
         EXPECT_LE(error, perimeter * tolerance) << tolerance;
         EXPECT_LT(error, previous);
         previous = error;
@@ -173,7 +150,7 @@ TEST(TrimmedTessellation, AnOuterLoopReplacesTheDomainRectangle) {
         {core::TrimLoop::Kind::Outer, {circle({0.5, 0.5}, 0.4, false)}},
         {core::TrimLoop::Kind::Hole, {circle({0.5, 0.5}, 0.2, true)}}};
     const auto t = tessellation::tessellateTrimmed(s, loops, us, us, 1e-5);
-    EXPECT_NEAR(area(t.mesh), kPi * (1.6 * 1.6 - 0.8 * 0.8), 2 * kPi * 2.4 * 1e-5);
+    EXPECT_NEAR(meshArea(t.mesh), kPi * (1.6 * 1.6 - 0.8 * 0.8), 2 * kPi * 2.4 * 1e-5);
     EXPECT_EQ(eulerCharacteristic(t.mesh), 0); // an annulus
 }
 
@@ -212,10 +189,10 @@ TEST(TrimmedTessellation, AWindowInARationalCylinderHasTheAreaOfItsAngle) {
     const auto vs = core::uniformParameters(s, core::ParamDir::V, 16);
     const auto t = tessellation::tessellateTrimmed(
         s, {{core::TrimLoop::Kind::Hole, {rectangle(ua, va, ub, vb)}}}, us, vs, 1e-4);
-    const double untrimmed = area(core::tessellateGrid(s, us, vs));
+    const double untrimmed = meshArea(core::tessellateGrid(s, us, vs));
     // The flat triangles lose the same fraction of the cylinder wherever they are: compare
     // against the untrimmed mesh's own loss.
-    EXPECT_NEAR(area(t.mesh) / untrimmed, exact / (2 * kPi * 3), 2e-4);
+    EXPECT_NEAR(meshArea(t.mesh) / untrimmed, exact / (2 * kPi * 3), 2e-4);
     EXPECT_EQ(eulerCharacteristic(t.mesh), 0); // a strip with a hole
 }
 
@@ -252,6 +229,17 @@ double worstTriangleDeviation(const core::BSplineSurface& s, const core::Triangl
     return worst;
 }
 
+// The region's area on the surface and its outline's length, from a tessellation a thousand
+// times finer than the ones tested.
+struct Reference {
+    double area, perimeter;
+};
+Reference fineReference(const core::BSplineSurface& s, const std::vector<core::TrimLoop>& loops) {
+    const auto fine = tessellation::tessellateTrimmed(s, loops, core::uniformParameters(s, core::ParamDir::U, 256),
+                                                      core::uniformParameters(s, core::ParamDir::V, 256), 1e-6);
+    return {meshArea(fine.mesh), test_support::boundaryLength(fine.mesh)};
+}
+
 } // namespace
 
 // A round window's outline cut into a half cylinder whose adaptive grid is fine across the curve
@@ -269,13 +257,8 @@ TEST(TrimmedTessellation, TrianglesAcrossACurvedSurfaceAreRefinedToTheTolerance)
     const auto t = tessellation::tessellateTrimmed(s, window, grid.us, grid.vs, tolerance);
     EXPECT_LE(t.interiorDeviation, tolerance);
     EXPECT_LE(worstTriangleDeviation(s, t.mesh), 1.05 * tolerance);
-    // The surface's area of the window, from a tessellation a thousand times finer.
-    const auto fine = tessellation::tessellateTrimmed(s, window, core::uniformParameters(s, core::ParamDir::U, 256),
-                                                      core::uniformParameters(s, core::ParamDir::V, 256), 1e-6);
-    double perimeter = 0;
-    for (auto [a, b] : boundaryEdges(fine.mesh))
-        perimeter += glm::length(fine.mesh.positions[a] - fine.mesh.positions[b]);
-    EXPECT_NEAR(area(t.mesh), area(fine.mesh), perimeter * tolerance);
+    const Reference fine = fineReference(s, window);
+    EXPECT_NEAR(meshArea(t.mesh), fine.area, fine.perimeter * tolerance);
 }
 
 // A wide, low wall (a half cylinder of radius 100 and height 0.3: u an angle, v a length, a
@@ -292,11 +275,7 @@ TEST(TrimmedTessellation, AWideLowWallIsTriangulatedAtItsOwnScaleNotInSlivers) {
     const core::AdaptiveResult grid = core::tessellateAdaptive(s, tolerance);
     const std::vector<core::TrimLoop> window = {{core::TrimLoop::Kind::Outer, {circle({0.5, 0.5}, 0.4, false)}}};
     const auto t = tessellation::tessellateTrimmed(s, window, grid.us, grid.vs, tolerance);
-    const auto fine = tessellation::tessellateTrimmed(s, window, core::uniformParameters(s, core::ParamDir::U, 256),
-                                                      core::uniformParameters(s, core::ParamDir::V, 256), 1e-6);
-    double perimeter = 0;
-    for (auto [a, b] : boundaryEdges(fine.mesh))
-        perimeter += glm::length(fine.mesh.positions[a] - fine.mesh.positions[b]);
-    EXPECT_NEAR(area(t.mesh), area(fine.mesh), perimeter * tolerance);
+    const Reference fine = fineReference(s, window);
+    EXPECT_NEAR(meshArea(t.mesh), fine.area, fine.perimeter * tolerance);
     EXPECT_LE(t.interiorDeviation, tolerance);
 }

@@ -13,7 +13,7 @@ constexpr int kChordsPerCurve = 32, kMinChordsPerSpan = 4;
 struct Chord {
     glm::dvec2 a, b;
     size_t loop, index; // index along the loop's closed chain
-    double uLo, uHi;
+    double uLo, uHi; // its range along the sweep (in u, or in v for loops taller than wide)
     const TrimCurve* curve; // the part of the curve it stands for: [t0, t1]
     double t0, t1;
 };
@@ -113,12 +113,12 @@ std::optional<TrimCrossing> findTrimCrossing(const std::vector<TrimLoop>& loops)
         lo = glm::min(lo, glm::min(c.a, c.b));
         hi = glm::max(hi, glm::max(c.a, c.b));
     }
-    if (hi.y - lo.y > hi.x - lo.x)
+    const bool alongV = hi.y - lo.y > hi.x - lo.x;
+    if (alongV)
         for (Chord& c : chords) {
             c.uLo = std::min(c.a.y, c.b.y);
             c.uHi = std::max(c.a.y, c.b.y);
         }
-    const bool alongV = hi.y - lo.y > hi.x - lo.x;
     std::sort(chords.begin(), chords.end(), [](const Chord& x, const Chord& y) { return x.uLo < y.uLo; });
     for (size_t i = 0; i < chords.size(); ++i)
         for (size_t j = i + 1; j < chords.size() && chords[j].uLo <= chords[i].uHi; ++j) {

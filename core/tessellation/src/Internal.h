@@ -26,7 +26,7 @@ PlaneTriangulation triangulateRegion(const std::vector<glm::dvec2>& points,
                                      const std::vector<std::vector<glm::dvec2>>& loops);
 
 // The triangles of a trimmed tessellation that stray from the surface by more than `tolerance`,
-// measured inside each (positions: the surface at the vertices): for each, the sample point
+// measured inside each (`at`: the surface at the vertices): for each, the sample point
 // that strays most, where a vertex added brings the triangles to the surface. Triangles of
 // three corners of one cell of the grid `us` x `vs` are the grid's own and skipped.
 struct Straying {
@@ -34,7 +34,7 @@ struct Straying {
     double deviation = 0; // the largest measured, skipped triangles aside
 };
 Straying strayingPoints(const core::BSplineSurface& surface, const PlaneTriangulation& plane,
-                        const std::vector<glm::dvec3>& positions, const std::vector<double>& us,
+                        const std::vector<core::SurfacePoint>& at, const std::vector<double>& us,
                         const std::vector<double>& vs, double tolerance, core::EvaluatorKind evaluator);
 
 } // namespace tessellation

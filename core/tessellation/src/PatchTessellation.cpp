@@ -162,20 +162,20 @@ TrimmedTessellation tessellateTrimmed(const core::BSplineSurface& surface,
         for (glm::dvec2& p : loop)
             p *= metric;
     PlaneTriangulation plane;
-    std::vector<glm::dvec3> positions;
+    std::vector<core::SurfacePoint> points; // at plane.vertices: positions, then normals from them
     size_t budget = 0; // vertices added at most: a few times the first triangulation's
     for (size_t added = 0, round = 0;; ++round) {
         plane = triangulateRegion(inside, constraints);
-        positions.clear();
+        points.clear();
         for (glm::dvec2& uv : plane.vertices) {
             uv /= metric;
             // A crossing CGAL constructed may round a hair outside the domain.
             uv = {std::clamp(uv.x, u0, u1), std::clamp(uv.y, v0, v1)};
-            positions.push_back(core::evaluate(evaluator, surface, uv.x, uv.y).position);
+            points.push_back(core::evaluate(evaluator, surface, uv.x, uv.y));
         }
         if (refinement == Refinement::None)
             break;
-        const Straying straying = strayingPoints(surface, plane, positions, us, vs, target, evaluator);
+        const Straying straying = strayingPoints(surface, plane, points, us, vs, target, evaluator);
         result.interiorDeviation = straying.deviation;
         if (straying.points.empty())
             break;
@@ -194,12 +194,12 @@ TrimmedTessellation tessellateTrimmed(const core::BSplineSurface& surface,
     }
     core::TriangleMesh& mesh = result.mesh;
     mesh.indices = std::move(plane.indices);
-    mesh.positions = std::move(positions);
-    mesh.normals.reserve(plane.vertices.size());
-    for (size_t k = 0; k < plane.vertices.size(); ++k) {
+    mesh.positions.reserve(points.size());
+    mesh.normals.reserve(points.size());
+    for (size_t k = 0; k < points.size(); ++k) {
         const glm::dvec2 uv = plane.vertices[k];
-        const core::SurfacePoint sp = core::evaluate(evaluator, surface, uv.x, uv.y);
-        mesh.normals.push_back(core::unitNormal(evaluator, surface, uv.x, uv.y, sp));
+        mesh.positions.push_back(points[k].position);
+        mesh.normals.push_back(core::unitNormal(evaluator, surface, uv.x, uv.y, points[k]));
     }
     mesh.uvs = std::move(plane.vertices);
     return result;

@@ -36,7 +36,7 @@ bool cellTriangle(const glm::dvec2 (&uv)[3], const std::vector<double>& us, cons
 } // namespace
 
 Straying strayingPoints(const core::BSplineSurface& surface, const PlaneTriangulation& plane,
-                        const std::vector<glm::dvec3>& positions, const std::vector<double>& us,
+                        const std::vector<core::SurfacePoint>& at, const std::vector<double>& us,
                         const std::vector<double>& vs, double tolerance, core::EvaluatorKind evaluator) {
     // The centroid, the points halfway from it to each corner and points just inside the
     // edges' midpoints: a triangle laid straight across a curved surface strays most inside and
@@ -54,17 +54,18 @@ Straying strayingPoints(const core::BSplineSurface& surface, const PlaneTriangul
         if (cellTriangle(uv, us, vs))
             continue;
         double worst = 0;
-        glm::dvec2 at{};
+        glm::dvec2 worstAt{};
         for (const auto& w : kSamples) {
             const glm::dvec2 p = w[0] * uv[0] + w[1] * uv[1] + w[2] * uv[2];
-            const glm::dvec3 flat = w[0] * positions[k[0]] + w[1] * positions[k[1]] + w[2] * positions[k[2]];
+            const glm::dvec3 flat =
+                w[0] * at[k[0]].position + w[1] * at[k[1]].position + w[2] * at[k[2]].position;
             const double d = glm::length(core::evaluate(evaluator, surface, p.x, p.y).position - flat);
             if (d > worst)
-                worst = d, at = p;
+                worst = d, worstAt = p;
         }
         out.deviation = std::max(out.deviation, worst);
         if (worst > tolerance)
-            out.points.push_back(at);
+            out.points.push_back(worstAt);
     }
     return out;
 }
