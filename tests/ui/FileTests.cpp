@@ -184,6 +184,30 @@ private slots:
                             [](const core::PatchObject& p) { return !p.trims.empty(); }));
     }
 
+    void importKeepsTheMeshesOfAFileNotOnlyItsPatches() {
+        // A CAD face that cannot be an exact patch comes as a mesh: File > Import must not drop it.
+        QTemporaryDir dir;
+        const QString path = dir.filePath("patch-and-mesh.s3d");
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write("#@name fallback face\nM 3 1 0\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\nE 0 0 0\n"
+                   "#@name plane\nT 1 1 0\nk 0 0 0 1 1\nk 1 0 0 1 1\n"
+                   "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nE 0 0 0\n");
+        file.close();
+        openDemo();
+        const core::Scene before = doc()->scene();
+        QVERIFY(m_window->files()->importFile(path, true));
+        QCOMPARE(doc()->scene().patches.size(), before.patches.size() + 1);
+        QCOMPARE(doc()->scene().meshes.size(), before.meshes.size() + 1);
+        QCOMPARE(QString::fromStdString(doc()->scene().meshes.back().name), QString("fallback face"));
+        QCOMPARE(doc()->scene().meshes.back().mesh.triangleIndices().size(), size_t(3));
+        doc()->undo(); // one step takes both away
+        QVERIFY(doc()->scene() == before);
+        doc()->redo();
+        QCOMPARE(doc()->scene().meshes.size(), before.meshes.size() + 1);
+        QCOMPARE(doc()->scene().patches.back().name, std::string("plane"));
+    }
+
     void aFileThatCrashesOpenCascadeIsRefusedAndTheDocumentAndItsHistoryStay() {
         if (!io::hasOpenCascade())
             QSKIP("built without Open CASCADE");

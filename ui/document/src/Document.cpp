@@ -11,6 +11,7 @@
 #include <QFileInfo>
 
 #include <algorithm>
+#include <unordered_set>
 
 namespace editor {
 
@@ -312,6 +313,52 @@ core::CurveObject Document::removeCurve(core::ObjectId id) {
     emit structureChanged();
     emit selectionChanged();
     return removed;
+}
+
+std::vector<core::ObjectId> Document::appendObjects(std::vector<core::PatchObject> patches,
+                                                    std::vector<core::MeshObject> meshes) {
+    std::vector<core::ObjectId> ids;
+    ids.reserve(patches.size() + meshes.size());
+    auto append = [&](auto& from, auto& to) {
+        for (auto& object : from) {
+            if (object.id == 0)
+                object.id = m_nextId++;
+            ids.push_back(object.id);
+            to.push_back(std::move(object));
+        }
+    };
+    append(patches, m_scene.patches);
+    append(meshes, m_scene.meshes);
+    m_patchIndex.clear();
+    touched();
+    emit structureChanged();
+    return ids;
+}
+
+std::pair<std::vector<core::PatchObject>, std::vector<core::MeshObject>>
+Document::takeObjects(const std::vector<core::ObjectId>& ids) {
+    const std::unordered_set<core::ObjectId> taken(ids.begin(), ids.end());
+    std::pair<std::vector<core::PatchObject>, std::vector<core::MeshObject>> out;
+    auto take = [&](auto& from, auto& to) {
+        auto kept = from.begin();
+        for (auto it = from.begin(); it != from.end(); ++it) {
+            if (taken.contains(it->id))
+                to.push_back(std::move(*it));
+            else if (kept++ != it) // never moved onto itself
+                *std::prev(kept) = std::move(*it);
+        }
+        from.erase(kept, from.end());
+    };
+    take(m_scene.patches, out.first);
+    take(m_scene.meshes, out.second);
+    m_patchIndex.clear();
+    std::erase_if(m_selectedPoints, [&](const ControlPointRef& r) { return taken.contains(r.patch); });
+    if (taken.contains(m_currentPatch))
+        m_currentPatch = 0;
+    touched();
+    emit structureChanged();
+    emit selectionChanged();
+    return out;
 }
 
 void Document::setCurrentCurve(core::ObjectId id) {

@@ -217,14 +217,17 @@ core::Result<core::ObjectId> Editor::duplicatePatch(core::ObjectId patch) {
     return command->patchId();
 }
 
-core::Status Editor::importPatches(std::vector<core::PatchObject> patches, const QString& source) {
-    if (patches.empty())
-        return refuse(tr("Nothing to import: %1 has no patches").arg(source), "file");
+core::Status Editor::importObjects(std::vector<core::PatchObject> patches,
+                                   std::vector<core::MeshObject> meshes, const QString& source) {
+    if (patches.empty() && meshes.empty())
+        return refuse(tr("Nothing to import: %1 has no patches or meshes").arg(source), "file");
     for (core::PatchObject& p : patches)
         p.id = 0; // new ids in this scene
-    const int count = int(patches.size());
-    m_document->push(new AddPatchesCommand(m_document, std::move(patches),
-                                           tr("Import %n patch(es) from %1", nullptr, count).arg(source)));
+    for (core::MeshObject& m : meshes)
+        m.id = 0;
+    const int count = int(patches.size() + meshes.size());
+    m_document->push(new AddObjectsCommand(m_document, std::move(patches), std::move(meshes),
+                                           tr("Import %n object(s) from %1", nullptr, count).arg(source)));
     return {};
 }
 

@@ -47,20 +47,20 @@ void AddPatchCommand::undo() {
     m_document->removePatch(m_patch.id);
 }
 
-AddPatchesCommand::AddPatchesCommand(Document* document, std::vector<core::PatchObject> patches,
-                                     const QString& text)
-    : m_document(document), m_patches(std::move(patches)) {
+AddObjectsCommand::AddObjectsCommand(Document* document, std::vector<core::PatchObject> patches,
+                                     std::vector<core::MeshObject> meshes, const QString& text)
+    : m_document(document), m_patches(std::move(patches)), m_meshes(std::move(meshes)) {
     setText(text);
 }
 
-void AddPatchesCommand::redo() {
-    for (core::PatchObject& p : m_patches) // ids assigned once, kept on redo
-        p.id = m_document->insertPatch(int(m_document->scene().patches.size()), p);
+void AddObjectsCommand::redo() { // ids assigned on the first redo, kept on later ones
+    m_ids = m_document->appendObjects(std::move(m_patches), std::move(m_meshes));
+    m_patches.clear();
+    m_meshes.clear();
 }
 
-void AddPatchesCommand::undo() {
-    for (auto it = m_patches.rbegin(); it != m_patches.rend(); ++it)
-        m_document->removePatch(it->id);
+void AddObjectsCommand::undo() {
+    std::tie(m_patches, m_meshes) = m_document->takeObjects(m_ids);
 }
 
 RemovePatchCommand::RemovePatchCommand(Document* document, core::ObjectId patch)

@@ -206,14 +206,16 @@ bool FileController::importFile(const QString& path, bool quiet) {
     if (!loaded)
         return false;
     const QStringList warnings = qWarnings(loaded->warnings);
-    const size_t count = loaded->scene.patches.size();
-    if (!m_editor->importPatches(std::move(loaded->scene.patches), QFileInfo(path).fileName()))
+    const size_t patches = loaded->scene.patches.size(), meshes = loaded->scene.meshes.size();
+    if (!m_editor->importObjects(std::move(loaded->scene.patches), std::move(loaded->scene.meshes),
+                                 QFileInfo(path).fileName()))
         return false;
     QSettings().setValue("files/lastDir", QFileInfo(path).absolutePath());
     if (loaded->cad)
         emit cadModelRead();
-    emit message(tr("Imported %1 patch(es) from %2%3")
-                     .arg(count)
+    emit message(tr("Imported %1 patch(es) and %2 mesh(es) from %3%4")
+                     .arg(patches)
+                     .arg(meshes)
                      .arg(path)
                      .arg(warnings.isEmpty() ? QString() : "; " + warnings.join("; ")),
                  kLongMessageMs);

@@ -122,7 +122,7 @@ private:
     friend class SetMaterialCommand;
     friend class AddPatchCommand;
     friend class RemovePatchCommand;
-    friend class AddPatchesCommand;
+    friend class AddObjectsCommand;
     friend class RenamePatchCommand;
     friend class SetTrimsCommand;
     friend class PatchEditCommand;
@@ -142,6 +142,12 @@ private:
     void setCurve(core::ObjectId id, const core::NurbsCurve& curve);
     core::ObjectId insertCurve(int index, core::CurveObject curve); // keeps curve.id if set
     core::CurveObject removeCurve(core::ObjectId id);
+    // An import: appended with one notification (not one per object: 11,000 faces), ids kept
+    // if set. Returns the ids; takeObjects removes them again and hands the objects back.
+    std::vector<core::ObjectId> appendObjects(std::vector<core::PatchObject> patches,
+                                              std::vector<core::MeshObject> meshes);
+    std::pair<std::vector<core::PatchObject>, std::vector<core::MeshObject>>
+    takeObjects(const std::vector<core::ObjectId>& ids);
 
     void touched() { m_snapshot.reset(); }
     core::PatchObject* findPatch(core::ObjectId id);

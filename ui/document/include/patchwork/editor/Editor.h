@@ -55,8 +55,10 @@ public:
     core::Result<core::ObjectId> addPatch(const core::BSplineSurface& surface,
                                           const QString& name);
     core::Result<core::ObjectId> duplicatePatch(core::ObjectId patch);
-    // Adds the patches of another scene (File > Import) as one step; refused when there are none.
-    core::Status importPatches(std::vector<core::PatchObject> patches, const QString& source);
+    // Adds the patches and meshes of another scene (File > Import; a CAD file's mesh fallbacks
+    // too: nothing read is dropped) as one step; refused when there are none.
+    core::Status importObjects(std::vector<core::PatchObject> patches,
+                               std::vector<core::MeshObject> meshes, const QString& source);
     core::Status removePatch(core::ObjectId patch);
     core::Status renamePatch(core::ObjectId patch, const QString& name);
     core::Status setMaterial(core::ObjectId patch, const core::Material& material,

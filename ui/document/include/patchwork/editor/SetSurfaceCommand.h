@@ -48,17 +48,20 @@ private:
     core::PatchObject m_patch;
 };
 
-// Adds several patches at the end (an import into the scene): one step.
-class AddPatchesCommand : public QUndoCommand {
+// Adds patches and meshes at the end (an import into the scene): one step. The objects live
+// in the document or in the command, never in both (an assembly is hundreds of MB).
+class AddObjectsCommand : public QUndoCommand {
 public:
-    AddPatchesCommand(Document* document, std::vector<core::PatchObject> patches,
-                      const QString& text);
+    AddObjectsCommand(Document* document, std::vector<core::PatchObject> patches,
+                      std::vector<core::MeshObject> meshes, const QString& text);
     void undo() override;
     void redo() override;
 
 private:
     Document* m_document;
     std::vector<core::PatchObject> m_patches;
+    std::vector<core::MeshObject> m_meshes;
+    std::vector<core::ObjectId> m_ids;
 };
 
 class RemovePatchCommand : public QUndoCommand {
