@@ -245,3 +245,27 @@ TEST(S3dTrims, CrossingLoopsLoadWithAWarningNamingBothLines) {
     EXPECT_NE(read.warnings[0].find("crossing.s3d:15"), std::string::npos) << read.warnings[0];
     EXPECT_NE(read.warnings[0].find("line 8"), std::string::npos) << read.warnings[0];
 }
+
+TEST(S3dRoundTrip, AnEdgeToleranceBelongsToTheNextPatchOnlyAndReadsBackBitForBit) {
+    const std::string patch = "T 1 1 0\nk 0 0 0 1 1\nk 1 0 0 1 1\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nE 0 0 0\n";
+    const std::string mesh = "M 3 1 0\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\nE 0 0 0\n";
+    // A CAD file's stated accuracy of a face's trims, before its patch; a mesh between drops it.
+    const S3dReadResult r = readS3d("#@edge-tolerance 0.0019317\n" + patch + "#@edge-tolerance 1e-3\n" +
+                                        mesh + patch, "tolerances.s3d");
+    ASSERT_EQ(r.scene.patches.size(), 2u);
+    EXPECT_EQ(r.scene.patches[0].edgeTolerance, 0.0019317);
+    EXPECT_EQ(r.scene.patches[1].edgeTolerance, 0.0);
+    const std::string written = writeS3d(r.scene);
+    EXPECT_TRUE(readS3d(written, "written").scene == r.scene);
+    EXPECT_NE(written.find("#@edge-tolerance "), std::string::npos);
+    // Not a number >= 0: refused, naming the line and the field.
+    for (const char* bad : {"#@edge-tolerance -1\n", "#@edge-tolerance x\n", "#@edge-tolerance nan\n"}) {
+        try {
+            readS3d(bad + patch, "bad.s3d");
+            ADD_FAILURE() << bad;
+        } catch (const Error& e) {
+            EXPECT_EQ(e.line(), 1) << bad;
+            EXPECT_NE(e.message().find("edge tolerance"), std::string::npos) << e.message();
+        }
+    }
+}

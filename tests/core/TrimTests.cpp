@@ -340,3 +340,40 @@ TEST(TrimCurves, ClampingKeepsTheCurveAndClampsBothEnds) {
         }
     }
 }
+
+TEST(TrimRegion, PointsWithinTheDistanceOfTheRegionCountOnASurfaceOfAnySpeed) {
+    // A round hole of radius 0.25 on a plane stretched 40 x 10 (su, sv): a point at distance d
+    // outside the region (inside the hole) counts when d is within 0.92 of the distance asked,
+    // not beyond it; measured in world units, so the reach in (u, v) differs between u and v.
+    const TrimRegion region({TrimLoop{TrimLoop::Kind::Hole, {circle({0.5, 0.5}, 0.25)}}}, 0, 1, 0, 1);
+    const glm::dvec3 su(40, 0, 0), sv(0, 10, 0);
+    for (int k = 0; k < 64; ++k) {
+        const double a = 2 * M_PI * (k + 0.5) / 64;
+        const glm::dvec2 direction(std::cos(a), std::sin(a));
+        for (const double depth : {1e-5, 1e-4}) { // into the hole, in (u, v): within the reach cap
+            const glm::dvec2 q = glm::dvec2(0.5) + (0.25 - depth) * direction;
+            ASSERT_FALSE(region.contains(q.x, q.y));
+            // The world distance to the circle on the plane: samples, then golden sections.
+            auto distance = [&](double b) {
+                const glm::dvec2 d = glm::dvec2(0.5) + 0.25 * glm::dvec2(std::cos(b), std::sin(b)) - q;
+                return std::hypot(40 * d.x, 10 * d.y);
+            };
+            double nearest = 0;
+            for (int s = 0; s < 4096; ++s)
+                if (distance(2 * M_PI * s / 4096) < distance(nearest))
+                    nearest = 2 * M_PI * s / 4096;
+            double lo = nearest - 2 * M_PI / 4096, hi = nearest + 2 * M_PI / 4096;
+            for (int i = 0; i < 100; ++i) {
+                const double m1 = lo + 0.382 * (hi - lo), m2 = lo + 0.618 * (hi - lo);
+                (distance(m1) < distance(m2) ? hi : lo) = distance(m1) < distance(m2) ? m2 : m1;
+            }
+            const double world = distance(0.5 * (lo + hi));
+            EXPECT_TRUE(region.containsWithin(q.x, q.y, su, sv, world / 0.9)) << a << " " << depth;
+            EXPECT_FALSE(region.containsWithin(q.x, q.y, su, sv, world * 0.5)) << a << " " << depth;
+        }
+    }
+    // No distance, no reach; a vanishing speed (a pole) reaches a thousandth of the domain at most.
+    EXPECT_FALSE(region.containsWithin(0.5, 0.5, su, sv, 0));
+    EXPECT_FALSE(region.containsWithin(0.5, 0.5, glm::dvec3(1e-12, 0, 0), glm::dvec3(0, 1e-12, 0), 1));
+    EXPECT_TRUE(region.containsWithin(0.7495, 0.5, glm::dvec3(1e-12, 0, 0), glm::dvec3(0, 1e-12, 0), 1));
+}

@@ -3,6 +3,7 @@
 // reader finds is kept (exact patches plus mesh fallbacks, none lost), each face's area is
 // Open CASCADE's (BRepGProp; sorted lists, the orders may differ), and the model's extent is
 // Open CASCADE's. One test per file, named after it.
+#include "CadCorpusFiles.h"
 #include "CadTestSupport.h"
 #include "FileTestNames.h"
 #include "MeshMeasures.h"
@@ -23,26 +24,6 @@ using namespace cad_tests;
 using test_support::TempDir;
 
 namespace {
-
-const std::filesystem::path kCorpus = std::filesystem::path(PATCHWORK_SOURCE_DIR) / "tests/data/cad/corpus";
-
-std::vector<std::string> corpusFiles() {
-    std::vector<std::string> names;
-    for (const auto& entry : std::filesystem::directory_iterator(kCorpus))
-        if (entry.path().extension() == ".gz")
-            names.push_back(entry.path().stem().string());
-    std::sort(names.begin(), names.end());
-    return names;
-}
-
-// The corpus is kept gzipped (a fifth of the size); Open CASCADE reads plain files.
-std::string unpacked(const std::string& name, const TempDir& dir) {
-    const std::string out = (dir.path() / name).string();
-    const std::string command =
-        "gzip -dc '" + (kCorpus / (name + ".gz")).string() + "' > '" + out + "'";
-    EXPECT_EQ(std::system(command.c_str()), 0) << command;
-    return out;
-}
 
 double meshArea(const core::Mesh& mesh) {
     const std::vector<uint32_t> t = mesh.triangleIndices();

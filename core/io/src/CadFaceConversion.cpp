@@ -5,7 +5,10 @@
 #include "patchwork/core/Text.h"
 #include "patchwork/core/Trim.h"
 
+#include <BRep_Tool.hxx>
 #include <Standard_Failure.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
 
 #include <algorithm>
 #include <exception>
@@ -18,6 +21,8 @@ FaceOutcome convertOne(const TopoDS_Face& face) {
     FaceOutcome outcome;
     try {
         FacePatch patch = convertFace(face);
+        for (TopExp_Explorer e(face, TopAbs_EDGE); e.More(); e.Next())
+            patch.edgeTolerance = std::max(patch.edgeTolerance, BRep_Tool::Tolerance(TopoDS::Edge(e.Current())));
         const auto [u0, u1] = patch.surface.domain(core::ParamDir::U);
         const auto [v0, v1] = patch.surface.domain(core::ParamDir::V);
         if (const auto problem = core::trimLoopsProblem(patch.trims, u0, u1, v0, v1))

@@ -19,6 +19,7 @@ struct FacePatch {
     core::BSplineSurface surface;
     std::vector<core::TrimLoop> trims;
     std::vector<std::string> healed; // what was mended on the way, for the import's report
+    double edgeTolerance = 0;        // the largest of its edges' (core::PatchObject)
 };
 
 // Throws core::Error (an edge without a curve on the surface, trims far outside it) or

@@ -317,6 +317,7 @@ CadImportResult importCad(const std::string& path, const std::function<void(doub
         if (auto& patch = outcomes[index].patch) {
             const core::ObjectId id = result.scene.addPatch(std::move(patch->surface), material, name);
             result.scene.findPatch(id)->trims = std::move(patch->trims);
+            result.scene.findPatch(id)->edgeTolerance = patch->edgeTolerance;
             ++report.patches;
             if (!patch->healed.empty()) {
                 ++report.healed;

@@ -133,6 +133,7 @@ void S3dParser::patch(const Line& open) {
                 fail(trimLines[i], problem->message);
         const ObjectId id = m_result.scene.addPatch(std::move(surface), m_material,
                                                     std::exchange(m_pendingName, {}));
+        m_result.scene.findPatch(id)->edgeTolerance = std::exchange(m_pendingEdgeTolerance, 0.0);
         if (!trims.empty()) {
             m_result.scene.findPatch(id)->trims = std::move(trims);
             if (const auto crossing = findTrimCrossing(m_result.scene.findPatch(id)->trims)) {
@@ -276,6 +277,7 @@ void S3dParser::curve(const Line& open) {
         data.knots = clampedUniformKnots(data.degree, count);
     if (auto problem = curveProblem(data))
         fail(open.number, *problem);
+    m_pendingEdgeTolerance = 0; // a patch's only
     m_result.scene.addCurve(NurbsCurve(std::move(data)), std::exchange(m_pendingName, {}));
 }
 

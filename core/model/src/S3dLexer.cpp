@@ -13,6 +13,8 @@ namespace {
 
 // A name comment, written by Patchwork before a block: "#@name Left wing".
 constexpr std::string_view kNameComment = "#@name ";
+// How far a patch's trims may lie from the true edges: "#@edge-tolerance 0.0019".
+constexpr std::string_view kEdgeToleranceComment = "#@edge-tolerance ";
 
 bool isSpace(char c) {
     return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
@@ -40,6 +42,18 @@ bool S3dLexer::next(Line& line) {
             ++start;
         if (raw.substr(start).starts_with(kNameComment)) {
             m_pendingName = normalizedName(raw.substr(start + kNameComment.size()));
+            continue;
+        }
+        if (raw.substr(start).starts_with(kEdgeToleranceComment)) {
+            std::string_view value = raw.substr(start + kEdgeToleranceComment.size());
+            while (!value.empty() && isSpace(value.back()))
+                value.remove_suffix(1);
+            double tolerance = 0;
+            const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), tolerance);
+            if (error != std::errc() || end != value.data() + value.size() || !std::isfinite(tolerance) ||
+                tolerance < 0)
+                fail(m_lineNo, cat("edge tolerance '", value, "' is not a number >= 0"), "edge tolerance");
+            m_pendingEdgeTolerance = tolerance;
             continue;
         }
         if (const size_t hash = raw.find('#'); hash != std::string_view::npos)

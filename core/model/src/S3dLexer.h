@@ -39,8 +39,10 @@ protected:
 
     const std::string& file() const { return m_file; }
     size_t textSize() const { return m_text.size(); }
-    // The name of the last "#@name" comment, until a block takes it.
+    // The name of the last "#@name" comment, until a block takes it; likewise the last
+    // "#@edge-tolerance" (a patch's, written for trims read from CAD files).
     std::string m_pendingName;
+    double m_pendingEdgeTolerance = 0;
 
 private:
     std::string_view m_text;

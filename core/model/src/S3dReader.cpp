@@ -118,6 +118,7 @@ void S3dParser::polygon(const Line& open) {
     if (!extend) {
         Mesh mesh;
         mesh.kind = Mesh::Kind::Polygons;
+        m_pendingEdgeTolerance = 0; // a patch's only
         m_result.scene.addMesh(std::move(mesh), m_material, std::exchange(m_pendingName, {}));
     }
     Mesh& mesh = meshes.back().mesh;
@@ -150,6 +151,7 @@ void S3dParser::polyline(const Line& open) {
     if (mesh.positions.size() < 2)
         fail(open.number,
              cat("polyline has ", mesh.positions.size(), " vertices, needs at least 2"));
+    m_pendingEdgeTolerance = 0; // a patch's only
     m_result.scene.addMesh(std::move(mesh), m_material, std::exchange(m_pendingName, {}));
 }
 
@@ -208,6 +210,7 @@ void S3dParser::triangleMesh(const Line& open) {
              cat("mesh has ", mesh.positions.size(), " vertices, the header says ", nv));
     if (static_cast<int>(mesh.faceSizes.size()) != nf)
         fail(open.number, cat("mesh has ", mesh.faceSizes.size(), " faces, the header says ", nf));
+    m_pendingEdgeTolerance = 0; // a patch's only
     m_result.scene.addMesh(std::move(mesh), m_material, std::exchange(m_pendingName, {}));
 }
 

@@ -60,6 +60,8 @@ void writePatch(Writer& w, const PatchObject& patch) {
     const BSplineSurface& s = patch.surface;
     w.material(patch.material);
     w.name(patch.name);
+    if (patch.edgeTolerance > 0)
+        w.text("#@edge-tolerance " + formatExact(patch.edgeTolerance) + "\n");
     w.header('T', s.degree(ParamDir::U), s.degree(ParamDir::V));
     for (ParamDir dir : {ParamDir::U, ParamDir::V}) {
         std::string k = "k " + std::to_string(index(dir));

@@ -187,13 +187,11 @@ std::optional<TrimLoopsProblem> trimLoopsProblem(const std::vector<TrimLoop>& lo
 
 TrimRegion::TrimRegion(const std::vector<TrimLoop>& loops, double u0, double u1, double v0,
                        double v1)
-    : m_v0(v0), m_v1(v1) {
+    : m_u0(u0), m_u1(u1), m_v0(v0), m_v1(v1) {
     m_trimmed = !loops.empty();
     m_domainCounts = std::none_of(loops.begin(), loops.end(), [](const TrimLoop& l) {
         return l.kind == TrimLoop::Kind::Outer;
     });
-    (void)u0;
-    (void)u1;
     std::vector<std::vector<glm::dvec3>> pending;
     for (const TrimLoop& loop : loops)
         for (const TrimCurve& curve : loop.curves)
@@ -331,6 +329,26 @@ bool TrimRegion::contains(double u, double v) const {
             ++crossings;
     }
     return crossings % 2 == 1;
+}
+
+bool TrimRegion::containsWithin(double u, double v, const glm::dvec3& su, const glm::dvec3& sv,
+                                double distance) const {
+    if (contains(u, v))
+        return true;
+    const double speedU = std::sqrt(su.x * su.x + su.y * su.y + su.z * su.z);
+    const double speedV = std::sqrt(sv.x * sv.x + sv.y * sv.y + sv.z * sv.z);
+    // The surface is linear only near (u, v): a reach of a thousandth of the domain at most
+    // (near a pole, where the speed vanishes, distance / speed would span the domain).
+    const double du = speedU > 0 ? std::min(distance / speedU, 1e-3 * (m_u1 - m_u0)) : 0;
+    const double dv = speedV > 0 ? std::min(distance / speedV, 1e-3 * (m_v1 - m_v0)) : 0;
+    if (!(distance > 0) || (du == 0 && dv == 0))
+        return false;
+    constexpr double k = 0.70710678118654752;
+    constexpr double kProbes[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {k, k}, {k, -k}, {-k, k}, {-k, -k}};
+    for (const auto& p : kProbes)
+        if (contains(std::clamp(u + p[0] * du, m_u0, m_u1), std::clamp(v + p[1] * dv, m_v0, m_v1)))
+            return true;
+    return false;
 }
 
 bool TrimRegion::crossedBy(double u0, double u1, double v0, double v1) const {

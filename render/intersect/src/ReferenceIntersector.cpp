@@ -3,6 +3,9 @@
 #include "ReferenceSearch.h"
 
 #include "patchwork/render/RenderSettings.h"
+#include "patchwork/render/TrimTolerance.h"
+
+#include "patchwork/core/Evaluator.h"
 
 #include "patchwork/core/SurfaceEdits.h"
 
@@ -67,6 +70,7 @@ ReferenceIntersector::ReferenceIntersector(const core::Scene& scene, double tole
         const auto [u0, u1] = surface.domain(core::ParamDir::U);
         const auto [v0, v1] = surface.domain(core::ParamDir::V);
         m_regions.emplace_back(scene.patches[index].trims, u0, u1, v0, v1);
+        m_trimTolerances.push_back(trimTolerance(scene.patches[index], m_tolerance));
         for (reference::Piece& piece : reference::piecesOf(surface, int(index)))
             m_pieces.push_back(std::move(piece));
     }
@@ -125,7 +129,7 @@ std::optional<ReferenceHit> ReferenceIntersector::nearest(const core::Ray& ray, 
         if (!hit)
             break;
         const int patch = nets[hit->piece]->patch;
-        if (m_regions[size_t(patch)].contains(hit->u, hit->v)) {
+        if (m_regions[size_t(patch)].contains(hit->u, hit->v) || nearTrim(patch, hit->u, hit->v)) {
             best = ReferenceHit{hit->t, patch, -1, hit->u, hit->v, hit->certain, {}};
             break;
         }
@@ -134,6 +138,14 @@ std::optional<ReferenceHit> ReferenceIntersector::nearest(const core::Ray& ray, 
     if (stats)
         stats->boxes += boxes;
     return best;
+}
+
+bool ReferenceIntersector::nearTrim(int patch, double u, double v) const {
+    if (!m_regions[size_t(patch)].trimmed())
+        return false;
+    const core::SurfacePoint p =
+        core::evaluate(core::EvaluatorKind::DeBoor, m_surfaces[size_t(patch)], u, v);
+    return m_regions[size_t(patch)].containsWithin(u, v, p.du, p.dv, m_trimTolerances[size_t(patch)]);
 }
 
 } // namespace render

@@ -21,7 +21,10 @@ void keepInsideRegion(const GeometryRecord& g, unsigned primID, const PlaneRay& 
     // Past the rejected root by more than its distance can be off (grazing rays included).
     const double step = 64 * settings.tolerance;
     int iterations = r.iterations;
-    for (int tries = 0; r.hit && !g.region->contains(r.u, r.v); ++tries) {
+    auto inside = [&](const NewtonResult& hit) {
+        return g.region->containsWithin(hit.u, hit.v, hit.point.du, hit.point.dv, g.trimTolerance);
+    };
+    for (int tries = 0; r.hit && !inside(r); ++tries) {
         if (tries == 16) {
             r.hit = false;
             break;

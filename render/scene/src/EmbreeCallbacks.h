@@ -33,6 +33,7 @@ struct GeometryRecord {
     const PatchPieces* pieces = nullptr;
     const core::TrimRegion* region = nullptr;             // trimmed patches only
     const std::vector<uint8_t>* onTrimBoundary = nullptr; // per piece
+    double trimTolerance = 0; // world units: a hit this near the region counts as in it
     core::EvaluatorKind evaluator = core::EvaluatorKind::DeBoor;
     const NewtonSettings* newton = nullptr;
     float boxPadding = 0;

@@ -1,3 +1,4 @@
+#include "patchwork/render/TrimTolerance.h"
 #include "patchwork/render/RenderScene.h"
 
 #include "EmbreeCallbacks.h"
@@ -5,6 +6,7 @@
 
 #include "patchwork/tessellation/PatchTessellation.h"
 
+#include <cstdlib>
 #include <embree3/rtcore.h>
 
 #include <glm/geometric.hpp>
@@ -164,6 +166,7 @@ RenderScene::RenderScene(std::shared_ptr<const core::Scene> scene, const Geometr
             record->pieces = &g.pieces;
             record->region = g.region.get();
             record->onTrimBoundary = &g.onTrimBoundary;
+            record->trimTolerance = trimTolerance(patches[i], m_newton.tolerance);
             record->newton = &m_newton;
             record->boxPadding = static_cast<float>(1e-6 * m_sceneSize);
             RTCGeometry geom = rtcNewGeometry(m_embree->device, RTC_GEOMETRY_TYPE_USER);

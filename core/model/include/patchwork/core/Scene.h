@@ -50,9 +50,13 @@ struct PatchObject {
     BSplineSurface surface;
     Material material;
     std::vector<TrimLoop> trims; // in the surface's (u, v); none: the whole domain
+    // How far the trims may lie from the true edges (world units): a CAD file's edge tolerance
+    // (s3d `#@edge-tolerance`); 0 for trims made here, which are exact. Hits that near a trim
+    // count as inside, so faces that share an edge leave no gap between them.
+    double edgeTolerance = 0;
     bool operator==(const PatchObject& o) const {
         return name == o.name && surface == o.surface && material == o.material &&
-               trims == o.trims;
+               trims == o.trims && edgeTolerance == o.edgeTolerance;
     }
 };
 

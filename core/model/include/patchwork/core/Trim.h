@@ -100,6 +100,13 @@ public:
     TrimRegion(const std::vector<TrimLoop>& loops, double u0, double u1, double v0, double v1);
     bool trimmed() const { return m_trimmed; }
     bool contains(double u, double v) const;
+    // Inside, or within `distance` (world units) of the region on the surface whose partials
+    // at (u, v) are su and sv: probed in eight directions, so a point nearer than cos 22.5 deg
+    // = 0.92 of it counts. What a hit on an edge two faces share needs: on the curve itself the
+    // half-open rule may give it to neither face, and a CAD file's trims are only as close to
+    // the true edge as its stated tolerance.
+    bool containsWithin(double u, double v, const glm::dvec3& su, const glm::dvec3& sv,
+                        double distance) const;
     // Whether no curve can cross the rectangle (its region membership is then that of any of
     // its points), from the curve pieces' bounding boxes.
     bool crossedBy(double u0, double u1, double v0, double v1) const;
@@ -114,7 +121,7 @@ private:
     bool m_trimmed = false;
     bool m_domainCounts = false; // no outer loop: the domain's rectangle is one
     std::vector<Piece> m_pieces;
-    double m_v0 = 0, m_v1 = 1;
+    double m_u0 = 0, m_u1 = 1, m_v0 = 0, m_v1 = 1;
     std::vector<std::vector<int>> m_buckets; // pieces overlapping each band of v
     std::vector<glm::dvec4> m_boxes;         // (uLo, uHi, vLo, vHi) of every arc, level ones too
 };

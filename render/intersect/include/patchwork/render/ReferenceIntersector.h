@@ -63,6 +63,8 @@ public:
 private:
     std::vector<core::BSplineSurface> m_surfaces; // clamped patches, for the final polish
     std::vector<core::TrimRegion> m_regions;      // one per patch
+    std::vector<double> m_trimTolerances;         // one per patch (TrimTolerance.h)
+    bool nearTrim(int patch, double u, double v) const;
     std::vector<reference::Piece> m_pieces;
     std::vector<Triangle> m_triangles;
     core::Bounds m_triangleBounds;
