@@ -13,7 +13,7 @@ endif()
 option(PATCHWORK_BUILD_TESTS "Build the test suite" ON)
 option(PATCHWORK_BUILD_BENCHMARKS "Build the benchmarks in tests/bench (when Google Benchmark is found)" ON)
 option(PATCHWORK_BUILD_GUI "Build the Qt editor (ui/ and the patchwork app)" ON)
-option(PATCHWORK_FUZZ "Build only core and the s3d reader fuzzer (needs clang)" OFF)
+option(PATCHWORK_FUZZ "Build only core and the fuzzers (needs clang)" OFF)
 
 # Warnings apply to our targets only; third-party headers come in as SYSTEM.
 add_library(patchwork_warnings INTERFACE)
@@ -38,6 +38,7 @@ find_package(glm CONFIG REQUIRED)
 if(PATCHWORK_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  find_package(OpenCASCADE CONFIG QUIET) # the STEP and IGES import's fuzzer, if it is there
   add_subdirectory(core)
   add_subdirectory(tests/fuzz)
   return()

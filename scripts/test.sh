@@ -2,8 +2,8 @@
 # Builds Patchwork and runs every test: the Release suite (GUI tests under Xvfb), the render
 # farm on a single-node Slurm cluster, the suite again under AddressSanitizer +
 # UndefinedBehaviorSanitizer, the renderer's and io's tests under ThreadSanitizer in a build
-# without Open CASCADE (the optional build, built once), and the s3d and OBJ reader fuzzers for
-# 60 seconds each. PATCHWORK_QUICK=1 runs only the Release suite (quick local iterations; CI runs all).
+# without Open CASCADE (the optional build, built once), and the s3d and OBJ reader and STEP/IGES
+# import fuzzers for 60 seconds each. PATCHWORK_QUICK=1 runs only the Release suite (quick local iterations; CI runs all).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 stage() { echo "== $* (at $((SECONDS / 60)) min $((SECONDS % 60)) s)"; }
@@ -79,5 +79,7 @@ fuzz() { # fuzzer, dictionary, seed files...
 }
 fuzz s3d_reader_fuzz tests/fuzz/s3d.dict tests/fuzz/corpus/* scenes/*.s3d tests/data/malformed/*
 fuzz obj_reader_fuzz tests/fuzz/obj.dict tests/fuzz/obj-corpus/*
-echo "sanitizers and fuzzers: 4 passed, 0 failed"
+stage "Fuzzing the STEP and IGES import (libFuzzer in fork mode, 60 s; Open CASCADE's crashes told from ours)"
+bash scripts/fuzz-cad.sh build-fuzz/tests/fuzz/cad_import_fuzz 60
+echo "sanitizers and fuzzers: 5 passed, 0 failed"
 stage "done"

@@ -24,6 +24,7 @@ patchwork_add_library(io
   SOURCES
     src/AtomicFile.cpp
     src/CadImportProcess.cpp
+    src/FileKinds.cpp
     ${cad_sources}
     src/SceneFile.cpp
     src/ImageFile.cpp

@@ -14,3 +14,20 @@ target_include_directories(obj_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/core/io
 target_link_libraries(obj_reader_fuzz PRIVATE patchwork_core)
 target_compile_options(obj_reader_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_options(obj_reader_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+
+# The STEP and IGES import, its sources built in the same way (Open CASCADE is not instrumented:
+# its crashes show as SEGVs in its libraries, which scripts/fuzz-cad.sh tells from ours).
+if(OpenCASCADE_FOUND)
+  set(cad_dir ${PROJECT_SOURCE_DIR}/core/io/src)
+  add_executable(cad_import_fuzz CadImportFuzz.cpp ${cad_dir}/CadImport.cpp ${cad_dir}/CadFaces.cpp
+                 ${cad_dir}/CadFaceConversion.cpp ${cad_dir}/CadTrimLoops.cpp
+                 ${cad_dir}/CadMeshFallback.cpp ${cad_dir}/CadSession.cpp ${cad_dir}/FileReadWatch.cpp
+                 ${cad_dir}/FileKinds.cpp)
+  target_include_directories(cad_import_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/core/io/include ${cad_dir})
+  target_include_directories(cad_import_fuzz SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+  target_link_libraries(cad_import_fuzz PRIVATE patchwork_core TKXDESTEP TKXDEIGES TKXCAF TKVCAF
+                        TKLCAF TKCAF TKSTEP TKIGES TKXSBase TKBRep TKTopAlgo TKGeomAlgo TKGeomBase
+                        TKG3d TKG2d TKMath TKernel TKShHealing TKMesh)
+  target_compile_options(cad_import_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(cad_import_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+endif()

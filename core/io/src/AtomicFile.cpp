@@ -62,11 +62,4 @@ void writeThroughTemporary(const std::string& path, const WriteToPath& write) {
     }
 }
 
-std::string lowercaseExtension(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    return ext;
-}
-
 } // namespace io

@@ -212,8 +212,9 @@ FacePatch convertFace(const TopoDS_Face& original) {
     core::BSplineSurface patch = toSurface(surface);
     if (cut.offset != glm::dvec2(0.0))
         patch = translated(patch, -cut.offset);
-    const auto [u0, u1] = patch.domain(core::ParamDir::U);
-    const auto [v0, v1] = patch.domain(core::ParamDir::V);
+    // Plain names, not structured bindings: the lambda below captures them (clang 14 cannot).
+    const double u0 = patch.domain(core::ParamDir::U).first, u1 = patch.domain(core::ParamDir::U).second;
+    const double v0 = patch.domain(core::ParamDir::V).first, v1 = patch.domain(core::ParamDir::V).second;
     const double du = u1 - u0, dv = v1 - v0;
     const double rounding = 1e-9 * std::hypot(du, dv); // what core::trimLoopProblem lets pass
     if (!loops.empty() && (reach.lo.x < u0 - rounding || reach.hi.x > u1 + rounding ||

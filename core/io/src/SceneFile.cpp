@@ -13,16 +13,6 @@
 
 namespace io {
 
-bool isStepFile(const std::string& path) {
-    const std::string ext = lowercaseExtension(path);
-    return ext == ".step" || ext == ".stp";
-}
-
-bool isCadFile(const std::string& path) {
-    const std::string ext = lowercaseExtension(path);
-    return isStepFile(path) || ext == ".iges" || ext == ".igs";
-}
-
 bool isImportedFormat(const std::string& path) {
     return isCadFile(path) || lowercaseExtension(path) == ".obj";
 }
