@@ -117,8 +117,9 @@ int runRender(const QStringList& args) {
          "M", QString::fromUtf8(render::toString(geometry.method))},
         evaluatorOption(),
         {"size",
-         Arguments::withDefault("Image size", QStringLiteral("%1x%2").arg(render::kDefaultWidth)
-                                                  .arg(render::kDefaultHeight)),
+         QStringLiteral("Image size (default: the scene's render size, else %1x%2).")
+             .arg(render::kDefaultWidth)
+             .arg(render::kDefaultHeight),
          "WxH", QStringLiteral("%1x%2").arg(render::kDefaultWidth).arg(render::kDefaultHeight)},
         {"spp", Arguments::withDefault("Samples per pixel", number(defaults.samplesPerPixel)), "N",
          number(defaults.samplesPerPixel)},
@@ -156,11 +157,15 @@ int runRender(const QStringList& args) {
         return kSuccess;
     const std::string out = arguments.required("output", "-o OUT").toStdString();
 
+    const QString path = arguments.file(0);
+    auto scene = std::make_shared<const core::Scene>(loadScene(path));
     render::RenderJob job;
     auto& settings = job.settings;
     settings.geometry.method = arguments.method();
     settings.geometry.evaluator = arguments.evaluator();
     std::tie(job.width, job.height) = arguments.size("size", render::kMaxImageSide);
+    if (!arguments.isSet("size") && scene->renderSize) // the size the scene was saved with
+        std::tie(job.width, job.height) = std::pair{scene->renderSize->width, scene->renderSize->height};
     settings.samplesPerPixel = arguments.integer("spp", 1, render::kMaxSamplesPerPixel);
     settings.threads = arguments.integer("threads", 0, render::kMaxThreads);
     settings.geometry.tessellationLevel =
@@ -201,8 +206,6 @@ int runRender(const QStringList& args) {
         throw core::Error::usage("--shade renders whole frames (its colour range is the frame's)",
                                  "--crop");
 
-    const QString path = arguments.file(0);
-    auto scene = std::make_shared<const core::Scene>(loadScene(path));
     job.camera = scene->effectiveCamera(double(job.width) / job.height);
     if (frames)
         job.camera = core::turntable(job.camera, frame, frames);

@@ -269,3 +269,24 @@ TEST(S3dRoundTrip, AnEdgeToleranceBelongsToTheNextPatchOnlyAndReadsBackBitForBit
         }
     }
 }
+
+TEST(S3dRoundTrip, TheRenderSizeReadsBackAndBadOnesAreRefusedWithTheLine) {
+    const std::string camera = "C 40 0 0\nv 0 -5 0\nv 0 0 0\nv 0 0 1\nE 0 0 0\n";
+    const S3dReadResult r = readS3d("#@render-size 1920 1080\n" + camera, "sized.s3d");
+    ASSERT_TRUE(r.scene.renderSize);
+    EXPECT_EQ(r.scene.renderSize->width, 1920);
+    EXPECT_EQ(r.scene.renderSize->height, 1080);
+    EXPECT_TRUE(readS3d(writeS3d(r.scene), "written").scene == r.scene);
+    EXPECT_FALSE(readS3d(camera, "unsized.s3d").scene.renderSize);
+    for (const char* bad : {"#@render-size 0 10\n", "#@render-size 10\n", "#@render-size 10 20 30\n",
+                            "#@render-size 16385 10\n", "#@render-size a b\n",
+                            "#@render-size 10 10\n#@render-size 20 20\n"}) {
+        try {
+            readS3d(bad + camera, "bad.s3d");
+            ADD_FAILURE() << bad;
+        } catch (const Error& e) {
+            EXPECT_EQ(e.field(), "render size") << bad;
+            EXPECT_GE(e.line(), 1);
+        }
+    }
+}

@@ -16,9 +16,12 @@ function(patchwork_gui_test name)
   endif()
 endfunction()
 foreach(test DocumentEditingTests ViewportTests FileTests TrimEditingTests TransformTests
-             SurfaceMenuTests AnalysisGuiTests)
+             SurfaceMenuTests AnalysisGuiTests RenderWindowTests)
   patchwork_gui_test(${test})
 endforeach()
+# The render window's sized render against the command line's render of the saved scene.
+target_compile_definitions(RenderWindowTests PRIVATE PATCHWORK_CLI="$<TARGET_FILE:patchwork-cli>")
+add_dependencies(RenderWindowTests patchwork-cli)
 
 # The viewport's parts without GL (no display needed).
 add_executable(viewport_parts_tests ViewportPartsTests.cpp)

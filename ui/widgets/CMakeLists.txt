@@ -43,8 +43,10 @@ patchwork_add_library(ui
     src/views/ViewportRenderer.cpp
     src/windows/ImageView.cpp
     src/windows/MainWindow.cpp
+    src/windows/MainWindowViewMenu.cpp
     src/windows/RenderWindow.cpp
     src/windows/RenderWindowAnalysis.cpp
+    src/windows/RenderSizeBox.cpp
   PUBLIC patchwork_editor Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent)
 # Shaders and the icon, compiled in.
 qt_add_resources(patchwork_ui "patchwork_resources"

@@ -13,6 +13,9 @@ namespace {
 
 // A name comment, written by Patchwork before a block: "#@name Left wing".
 constexpr std::string_view kNameComment = "#@name ";
+// The scene's picture size: "#@render-size 1920 1080".
+constexpr std::string_view kRenderSizeComment = "#@render-size ";
+constexpr int kMaxRenderSide = 16384; // render::kMaxImageSide, which the model cannot see
 // How far a patch's trims may lie from the true edges: "#@edge-tolerance 0.0019".
 constexpr std::string_view kEdgeToleranceComment = "#@edge-tolerance ";
 
@@ -21,6 +24,28 @@ bool isSpace(char c) {
 }
 
 } // namespace
+
+void S3dLexer::readRenderSize(std::string_view fields) {
+    int size[2] = {0, 0};
+    const char* at = fields.data();
+    const char* end = fields.data() + fields.size();
+    for (int k = 0; k < 2; ++k) {
+        while (at < end && isSpace(*at))
+            ++at;
+        const auto [next, error] = std::from_chars(at, end, size[k]);
+        if (error != std::errc() || size[k] < 1 || size[k] > kMaxRenderSide)
+            fail(m_lineNo, cat("render size '", fields, "' is not two whole numbers 1 .. ", kMaxRenderSide),
+                 "render size");
+        at = next;
+    }
+    while (at < end && isSpace(*at))
+        ++at;
+    if (at != end)
+        fail(m_lineNo, cat("render size '", fields, "' has more than two numbers"), "render size");
+    if (m_renderSize)
+        fail(m_lineNo, "a second render size: a scene has one", "render size");
+    m_renderSize = std::pair{size[0], size[1]};
+}
 
 bool S3dLexer::next(Line& line) {
     while (m_pos < m_text.size()) {
@@ -42,6 +67,10 @@ bool S3dLexer::next(Line& line) {
             ++start;
         if (raw.substr(start).starts_with(kNameComment)) {
             m_pendingName = normalizedName(raw.substr(start + kNameComment.size()));
+            continue;
+        }
+        if (raw.substr(start).starts_with(kRenderSizeComment)) {
+            readRenderSize(raw.substr(start + kRenderSizeComment.size()));
             continue;
         }
         if (raw.substr(start).starts_with(kEdgeToleranceComment)) {

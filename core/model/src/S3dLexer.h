@@ -6,7 +6,9 @@
 
 #include <glm/vec3.hpp>
 
+#include <optional>
 #include <string>
+#include <utility>
 #include <string_view>
 #include <vector>
 
@@ -24,6 +26,7 @@ public:
 protected:
     using Line = S3dLine;
     bool next(Line& line); // the next line with a command; false at end of file
+    void readRenderSize(std::string_view fields);
     [[noreturn]] void fail(int line, const std::string& message,
                            const std::string& field = {}) const {
         throw Error::badInput(message, m_file, line, field);
@@ -43,6 +46,8 @@ protected:
     // "#@edge-tolerance" (a patch's, written for trims read from CAD files).
     std::string m_pendingName;
     double m_pendingEdgeTolerance = 0;
+    // "#@render-size W H": the scene's picture size, once a file.
+    std::optional<std::pair<int, int>> m_renderSize;
 
 private:
     std::string_view m_text;

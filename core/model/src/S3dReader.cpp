@@ -268,6 +268,8 @@ S3dReadResult S3dParser::parse() {
             fail(l.number, cat("unknown command '", c, "'"));
         }
     }
+    if (m_renderSize)
+        m_result.scene.renderSize = ImageSize{m_renderSize->first, m_renderSize->second};
     return std::move(m_result);
 }
 

@@ -1,6 +1,7 @@
 #include "patchwork/core/S3dWriter.h"
 
 #include "patchwork/core/S3dReader.h"
+#include "patchwork/core/Text.h"
 
 #include <cstdio>
 
@@ -159,6 +160,8 @@ std::string writeS3d(const Scene& scene) {
     w.text("# Patchwork s3d\n");
     if (scene.ambient)
         w.line('a', {scene.ambient->x, scene.ambient->y, scene.ambient->z});
+    if (scene.renderSize)
+        w.text(cat("#@render-size ", scene.renderSize->width, " ", scene.renderSize->height, "\n"));
     if (scene.camera) {
         if (scene.camera->orthographic())
             w.line('C', {0, 1, scene.camera->orthographicHeight});

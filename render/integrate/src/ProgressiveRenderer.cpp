@@ -35,11 +35,12 @@ void ProgressiveRenderer::start(std::shared_ptr<const core::Scene> scene, const 
     run->generation = ++m_generation;
     run->job = job;
     run->snapshot = std::move(scene);
-    run->film = Film(job.width, job.height);
+    const PixelWindow window = job.window(); // a crop renders its pixels as the frame would
+    run->film = Film(window.width, window.height, window.x, window.y);
     run->lighting = core::effectiveLighting(*run->snapshot, job.camera);
     const int threads = effectiveThreads(job.settings.threads);
     m_pool.setMaxThreadCount(threads);
-    run->tiles = makeTiles(job.width, job.height, threads);
+    run->tiles = makeTiles(Tile{window.x, window.y, window.width, window.height}, threads);
     run->passes = makePasses(job.settings.samplesPerPixel, true);
     m_run = run;
     std::shared_ptr<const RenderScene> previous = m_lastScene;

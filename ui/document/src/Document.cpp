@@ -361,6 +361,12 @@ Document::takeObjects(const std::vector<core::ObjectId>& ids) {
     return out;
 }
 
+void Document::setRenderSize(std::optional<core::ImageSize> size) {
+    m_scene.renderSize = size;
+    touched();
+    emit renderSizeChanged();
+}
+
 void Document::setCurrentCurve(core::ObjectId id) {
     if (id == m_currentCurve && (id == 0 || m_currentPatch == 0))
         return;

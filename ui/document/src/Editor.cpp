@@ -3,6 +3,8 @@
 #include "patchwork/editor/MoveControlPointsCommand.h"
 #include "patchwork/editor/SetSurfaceCommand.h"
 
+#include "patchwork/render/RenderSettings.h"
+
 #include "patchwork/core/S3dReader.h"
 #include "patchwork/core/SurfaceEdits.h"
 
@@ -228,6 +230,16 @@ core::Status Editor::importObjects(std::vector<core::PatchObject> patches,
     const int count = int(patches.size() + meshes.size());
     m_document->push(new AddObjectsCommand(m_document, std::move(patches), std::move(meshes),
                                            tr("Import %n object(s) from %1", nullptr, count).arg(source)));
+    return {};
+}
+
+core::Status Editor::setRenderSize(std::optional<core::ImageSize> size) {
+    if (size && (size->width < 1 || size->height < 1 || size->width > render::kMaxImageSide ||
+                 size->height > render::kMaxImageSide))
+        return refuse(tr("Refused: a render is 1 to %1 pixels a side").arg(render::kMaxImageSide), "size");
+    if (size == m_document->scene().renderSize)
+        return {};
+    m_document->push(new SetRenderSizeCommand(m_document, size));
     return {};
 }
 

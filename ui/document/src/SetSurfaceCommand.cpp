@@ -63,6 +63,20 @@ void AddObjectsCommand::undo() {
     std::tie(m_patches, m_meshes) = m_document->takeObjects(m_ids);
 }
 
+SetRenderSizeCommand::SetRenderSizeCommand(Document* document, std::optional<core::ImageSize> size)
+    : m_document(document), m_before(document->scene().renderSize), m_after(size) {
+    setText(size ? tr("Render Size %1 x %2").arg(size->width).arg(size->height)
+                 : tr("Render Size of the View"));
+}
+
+void SetRenderSizeCommand::redo() {
+    m_document->setRenderSize(m_after);
+}
+
+void SetRenderSizeCommand::undo() {
+    m_document->setRenderSize(m_before);
+}
+
 RemovePatchCommand::RemovePatchCommand(Document* document, core::ObjectId patch)
     : m_document(document), m_id(patch) {
     const auto* p = document->patch(patch);

@@ -12,6 +12,7 @@
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QPainter>
+#include <QPainterPath>
 #include <QWheelEvent>
 
 #include <glm/geometric.hpp>
@@ -39,6 +40,7 @@ Viewport::Viewport(editor::Editor* editor, std::shared_ptr<DisplayMeshCache> cac
             m_gl->forgetMeshes();
     };
     connect(m_document, &editor::Document::sceneReset, this, everything);
+    connect(m_document, &editor::Document::renderSizeChanged, this, qOverload<>(&Viewport::update));
     // A new scene: the orthographic views look at all of it.
     connect(m_document, &editor::Document::sceneReset, this, [this] {
         if (m_kind != editor::StandardView::Perspective)
@@ -198,6 +200,7 @@ void Viewport::paintGL() {
                    m_showTrimCurves, m_allPatchOverlays, gridPlaneOf(m_kind), m_continuityEdges},
                   bounds, radius, overlays);
     drawTools(viewProjection, overlays.lines);
+    paintRenderFrame();
     paintLegendAndTitle(overlays.boxes);
 }
 
@@ -211,6 +214,31 @@ void Viewport::drawTools(const glm::mat4& viewProjection, LineList& sceneLines) 
         m_gl->drawLines(viewProjection, tools.handles, {}, {});
         glEnable(GL_DEPTH_TEST);
     }
+}
+
+std::optional<QRectF> Viewport::renderFrame() const {
+    const auto size = m_document->scene().renderSize;
+    if (!size)
+        return std::nullopt;
+    const double w = height() * double(size->width) / size->height;
+    return QRectF((width() - w) / 2, 0, w, height());
+}
+
+void Viewport::paintRenderFrame() {
+    const auto frame = renderFrame();
+    if (!m_showRenderFrame || !frame)
+        return;
+    QPainter painter(this);
+    QPainterPath outside;
+    outside.addRect(rect());
+    outside.addRect(*frame); // odd-even: the frame stays clear
+    painter.fillPath(outside, QColor(0, 0, 0, 110));
+    painter.setPen(QPen(QColor(255, 255, 255, 170), 1, Qt::DashLine));
+    painter.drawRect(frame->adjusted(0.5, 0.5, -0.5, -0.5));
+    const auto size = *m_document->scene().renderSize;
+    painter.drawText(frame->intersected(QRectF(rect())).adjusted(6, 0, -6, -6), Qt::AlignRight | Qt::AlignBottom,
+                     tr("%1 x %2%3").arg(size.width).arg(size.height)
+                         .arg(frame->width() > width() + 0.5 ? tr(" (wider than this view)") : QString()));
 }
 
 void Viewport::paintLegendAndTitle(size_t boxes) {

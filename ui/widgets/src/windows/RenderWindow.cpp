@@ -1,6 +1,9 @@
 #include "patchwork/ui/windows/RenderWindow.h"
 
 #include "patchwork/ui/views/ViewLayout.h"
+#include "patchwork/ui/windows/RenderSizeBox.h"
+
+#include "patchwork/editor/Editor.h"
 #include "patchwork/ui/views/Viewport.h"
 
 #include "patchwork/io/ImageFile.h"
@@ -28,8 +31,8 @@
 
 namespace ui {
 
-RenderWindow::RenderWindow(editor::Document* document, ViewLayout* views, QWidget* parent)
-    : QWidget(parent, Qt::Window), m_document(document), m_views(views) {
+RenderWindow::RenderWindow(editor::Editor* editor, ViewLayout* views, QWidget* parent)
+    : QWidget(parent, Qt::Window), m_document(editor->document()), m_views(views) {
     const render::RenderSettings defaults; // every default comes from render::RenderSettings
     setWindowTitle(tr("Render — Patchwork"));
     auto* layout = new QHBoxLayout(this);
@@ -72,6 +75,8 @@ RenderWindow::RenderWindow(editor::Document* document, ViewLayout* views, QWidge
     m_depth->setValue(defaults.geometry.subdivision.maxDepth);
     m_depth->setObjectName("depth");
     m_depth->setToolTip(tr("Subdivision depth bound (direct method)"));
+    m_size = new RenderSizeBox(editor, this);
+    form->addRow(tr("Size"), m_size);
     form->addRow(tr("Method"), m_method);
     form->addRow(tr("Evaluator"), m_evaluator);
     form->addRow(tr("Samples"), m_spp);
@@ -200,6 +205,11 @@ RenderWindow::RenderWindow(editor::Document* document, ViewLayout* views, QWidge
     connect(m_document, &editor::Document::structureChanged, this, edited);
     connect(m_document, &editor::Document::sceneReset, this, edited);
     connect(m_views, &ViewLayout::activeCameraChanged, this, edited);
+    connect(m_document, &editor::Document::renderSizeChanged, this, edited);
+    connect(m_view, &ImageView::regionChanged, this, [this](const QRect& region) {
+        if (!region.isEmpty() && !analysis())
+            startRender(); // the region now, at full quality
+    });
 
     m_displayTimer.setSingleShot(true);
     m_displayTimer.setInterval(40);
@@ -209,7 +219,10 @@ RenderWindow::RenderWindow(editor::Document* document, ViewLayout* views, QWidge
     });
     connect(&m_renderer, &render::ProgressiveRenderer::tileFinished, this, &RenderWindow::onTile);
     connect(&m_renderer, &render::ProgressiveRenderer::progressChanged, this,
-            [this](quint64, double f) { m_progress->setValue(int(std::lround(f * 1000))); });
+            [this](quint64, double f) {
+                m_fraction = f;
+                m_progress->setValue(int(std::lround(f * 1000)));
+            });
     connect(&m_renderer, &render::ProgressiveRenderer::finished, this, [this](quint64) {
         m_view->setImage(m_image);
         m_progress->setValue(1000);
@@ -253,8 +266,14 @@ void RenderWindow::startRender() {
     render::RenderJob job;
     const Viewport* view = m_views->activeView(); // what the user looks at, as it shows it
     job.camera = view->camera();
-    job.width = std::max(1, view->width());
-    job.height = std::max(1, view->height());
+    const auto size = m_document->scene().renderSize;
+    job.width = size ? size->width : std::max(1, view->width());
+    job.height = size ? size->height : std::max(1, view->height());
+    // A region marked on this frame re-renders alone, through the farm's crop path: its pixels
+    // are the whole frame's, bit for bit.
+    const QRect region = m_view->region();
+    if (!region.isEmpty() && m_image.size() == QSize(job.width, job.height) && !analysis())
+        job.crop = render::PixelWindow{region.x(), region.y(), region.width(), region.height()};
     job.settings = settings();
     if (const auto a = analysis()) {
         startAnalysis(job, *a);
@@ -268,7 +287,9 @@ void RenderWindow::startRender() {
     if (m_image.size() != QSize(job.width, job.height)) {
         m_image = QImage(job.width, job.height, QImage::Format_RGB888);
         m_image.fill(QColor(30, 31, 34));
+        m_frame = io::RgbImage{job.width, job.height, std::vector<float>(size_t(job.width) * job.height * 3)};
     }
+    m_fraction = 0;
     m_renderer.start(m_document->snapshot(), job);
     m_stopButton->setEnabled(true);
     m_saveButton->setEnabled(false);
@@ -290,12 +311,22 @@ void RenderWindow::onTile(quint64 generation, int, int x, int y, int w, int h) {
         uchar* line = m_image.scanLine(row);
         for (int col = x; col < x + w; ++col) {
             const glm::vec3 c = film->pixel(col, row);
-            for (int k = 0; k < 3; ++k)
+            float* linear = &m_frame.linear[3 * (size_t(row) * m_frame.width + col)];
+            for (int k = 0; k < 3; ++k) {
                 line[3 * col + k] = uchar(std::lround(core::linearToSrgb(c[k]) * 255.0));
+                linear[k] = c[k];
+            }
         }
     }
     if (!m_displayTimer.isActive())
         m_displayTimer.start();
+}
+
+// Time left from the share done so far (passes cost alike: each traces every pixel once more).
+QString RenderWindow::timeLeft(double elapsed) const {
+    if (m_fraction <= 0.02 || m_fraction >= 1 || !isRendering())
+        return {};
+    return tr(", about %1 s left").arg(elapsed * (1 - m_fraction) / m_fraction, 0, 'f', 1);
 }
 
 void RenderWindow::updateStats() {
@@ -303,8 +334,9 @@ void RenderWindow::updateStats() {
     const render::RenderJob* job = m_renderer.job();
     if (!job)
         return;
-    QString text = tr("<b>%1</b>, %2<br>%3 x %4, %5 spp, %6 thread(s)<br>"
-                      "elapsed %7 s (build %8 ms)<br>%9 Mrays/s, %10 rays")
+    const render::PixelWindow w = job->window();
+    QString text = tr("<b>%1</b>, %2<br>%3 x %4%11, %5 spp, %6 thread(s)<br>"
+                      "elapsed %7 s%12 (build %8 ms)<br>%9 Mrays/s, %10 rays")
                        .arg(m_method->currentText(), m_evaluator->currentText())
                        .arg(job->width)
                        .arg(job->height)
@@ -313,7 +345,10 @@ void RenderWindow::updateStats() {
                        .arg(s.seconds, 0, 'f', 3)
                        .arg(s.buildSeconds * 1e3, 0, 'f', 1)
                        .arg(s.raysPerSecond() * 1e-6, 0, 'f', 2)
-                       .arg(qulonglong(s.rays.rays));
+                       .arg(qulonglong(s.rays.rays))
+                       .arg(job->crop ? tr(" (region %1 x %2 at %3, %4)").arg(w.width).arg(w.height).arg(w.x).arg(w.y)
+                                      : QString())
+                       .arg(timeLeft(s.seconds));
     if (job->settings.geometry.method == render::Method::Direct)
         text += tr("<br>%1 boxes, %2 Newton iterations per call, %3 failures")
                     .arg(s.boxes)
@@ -332,9 +367,8 @@ void RenderWindow::saveImage() {
     const bool analysed = analysis() && !m_analysisImage.linear.empty();
     if (path.isEmpty() || (!analysed && !m_renderer.film()))
         return;
-    try {
-        io::writeImage(path.toStdString(),
-                       analysed ? m_analysisImage : render::toImage(*m_renderer.film()));
+    try { // the whole frame, whatever region was rendered last
+        io::writeImage(path.toStdString(), analysed ? m_analysisImage : m_frame);
     } catch (const core::Error& e) {
         QMessageBox::warning(this, tr("Save Image"), QString::fromStdString(e.what()));
         return;

@@ -78,6 +78,13 @@ struct CurveObject {
     bool operator==(const CurveObject& o) const { return name == o.name && curve == o.curve; }
 };
 
+// The picture's size in pixels, when the scene asks for one (s3d `#@render-size`): the camera's
+// vertical field of view covers its height, the aspect widens or narrows the framing.
+struct ImageSize {
+    int width = 0, height = 0;
+    bool operator==(const ImageSize&) const = default;
+};
+
 class Scene {
 public:
     std::vector<PatchObject> patches; // in file order: index i is the i-th T block
@@ -86,11 +93,12 @@ public:
     std::optional<Camera> camera;
     std::vector<PointLight> lights;
     std::optional<glm::dvec3> ambient;
+    std::optional<ImageSize> renderSize; // none: the window's or the command's own size
 
     // Content equality: ids and the id counter are not content.
     bool operator==(const Scene& o) const {
         return patches == o.patches && meshes == o.meshes && curves == o.curves && camera == o.camera &&
-               lights == o.lights && ambient == o.ambient;
+               lights == o.lights && ambient == o.ambient && renderSize == o.renderSize;
     }
 
     ObjectId addPatch(BSplineSurface surface, Material material, std::string name = {});

@@ -111,6 +111,7 @@ signals:
     void structureChanged(); // patches added, removed, renamed, shown, hidden
     void selectionChanged();
     void viewCameraChanged();
+    void renderSizeChanged(); // the scene's picture size (none: the view's)
     void editRefused(const QString& reason);
     void modifiedChanged(bool modified);
     void filePathChanged(const QString& path);
@@ -123,6 +124,7 @@ private:
     friend class AddPatchCommand;
     friend class RemovePatchCommand;
     friend class AddObjectsCommand;
+    friend class SetRenderSizeCommand;
     friend class RenamePatchCommand;
     friend class SetTrimsCommand;
     friend class PatchEditCommand;
@@ -142,6 +144,7 @@ private:
     void setCurve(core::ObjectId id, const core::NurbsCurve& curve);
     core::ObjectId insertCurve(int index, core::CurveObject curve); // keeps curve.id if set
     core::CurveObject removeCurve(core::ObjectId id);
+    void setRenderSize(std::optional<core::ImageSize> size);
     // An import: appended with one notification (not one per object: 11,000 faces), ids kept
     // if set. Returns the ids; takeObjects removes them again and hands the objects back.
     std::vector<core::ObjectId> appendObjects(std::vector<core::PatchObject> patches,

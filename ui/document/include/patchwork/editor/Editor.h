@@ -60,6 +60,9 @@ public:
     core::Status importObjects(std::vector<core::PatchObject> patches,
                                std::vector<core::MeshObject> meshes, const QString& source);
     core::Status removePatch(core::ObjectId patch);
+    // The picture size saved with the scene (none: the active view's), one undo step; refused
+    // outside 1 .. render::kMaxImageSide a side.
+    core::Status setRenderSize(std::optional<core::ImageSize> size);
     core::Status renamePatch(core::ObjectId patch, const QString& name);
     core::Status setMaterial(core::ObjectId patch, const core::Material& material,
                              const QString& what);

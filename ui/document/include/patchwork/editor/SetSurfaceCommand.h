@@ -64,6 +64,18 @@ private:
     std::vector<core::ObjectId> m_ids;
 };
 
+// The scene's picture size (the render window's Size), saved with it.
+class SetRenderSizeCommand : public QUndoCommand {
+public:
+    SetRenderSizeCommand(Document* document, std::optional<core::ImageSize> size);
+    void undo() override;
+    void redo() override;
+
+private:
+    Document* m_document;
+    std::optional<core::ImageSize> m_before, m_after;
+};
+
 class RemovePatchCommand : public QUndoCommand {
 public:
     RemovePatchCommand(Document* document, core::ObjectId patch);

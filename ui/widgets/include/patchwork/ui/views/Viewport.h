@@ -71,6 +71,11 @@ public:
     void setContinuityEdges(std::vector<ContinuityEdgeMark> edges) { m_continuityEdges = std::move(edges), update(); }
     // The view's name in its corner and the active view's outline (off for clean grabs).
     void setShowTitle(bool show) { m_showTitle = show, update(); }
+    // View > Render Frame: what a render at the scene's render size covers of this view (the
+    // camera's vertical field of view spans the height; the aspect sets the width), the rest
+    // dimmed. Its rectangle in widget pixels, nullopt without a render size.
+    void setShowRenderFrame(bool show) { m_showRenderFrame = show, update(); }
+    std::optional<QRectF> renderFrame() const;
     void setSubdivision(const render::SubdivisionSettings& settings) { m_cache.setSubdivision(settings), update(); }
     const render::SubdivisionSettings& subdivision() const { return m_cache.subdivision(); }
     size_t boxCount(); // boxes of the visible patches under the current subdivision
@@ -141,6 +146,7 @@ private:
     ToolInput input(const QMouseEvent* event);
     void drawTools(const glm::mat4& viewProjection, LineList& sceneLines);
     void paintLegendAndTitle(size_t boxes);
+    void paintRenderFrame();
 
     editor::Editor* m_editor;
     editor::Document* m_document;
@@ -156,6 +162,7 @@ private:
     bool m_showBoxes = false, m_showWireframe = false, m_showTrimCurves = true;
     bool m_allPatchOverlays = true; // OverlayOptions::allPatches
     bool m_showTitle = true;
+    bool m_showRenderFrame = true;
     std::vector<ContinuityEdgeMark> m_continuityEdges;
     OverlayGeometry m_overlays; // the last frame's lines and points: their buffers are reused
     AnalysisShading m_analysis;

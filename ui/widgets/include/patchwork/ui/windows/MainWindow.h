@@ -73,6 +73,7 @@ protected:
 
 private:
     void createActions();
+    void createViewMenu(); // MainWindowViewMenu.cpp
     void updateTitle();
     void showMessage(const QString& text, int timeout = 5000);
 

@@ -1,5 +1,6 @@
 #pragma once
-// Ray-traces the document from the active view's camera at its size: tiles fill in as
+// Ray-traces the document from the active view's camera at the scene's render size (or the
+// view's; RenderSizeBox): tiles fill in as
 // they finish, with progress, timing and rays per second. "Live" re-renders on every edit.
 // Shading: lighting, or analysis from the exact surface (curvature with a legend in real
 // units, zebra, isophotes, normals; render/Analysis.h) on a worker thread, cancellable.
@@ -29,21 +30,25 @@ class QSpinBox;
 namespace ui {
 
 class ViewLayout;
+class RenderSizeBox;
 
 class RenderWindow : public QWidget {
     Q_OBJECT
 public:
-    RenderWindow(editor::Document* document, ViewLayout* views, QWidget* parent = nullptr);
+    RenderWindow(editor::Editor* editor, ViewLayout* views, QWidget* parent = nullptr);
     ~RenderWindow() override;
 
     void startRender();
     void stopRender();
     bool isRendering() const { return m_renderer.isRunning() || m_analysisRunning; }
     const QImage& image() const { return m_image; }
+    const io::RgbImage& frame() const { return m_frame; }
+    ImageView* imageView() const { return m_view; }
     render::RenderSettings settings() const;
     render::ProgressiveRenderer& renderer() { return m_renderer; }
     void setLive(bool live);
     QComboBox* methodBox() const { return m_method; }
+    RenderSizeBox* sizeBox() const { return m_size; }
     QComboBox* shadingBox() const { return m_shading; }
     // The analysis settings chosen, or nullopt for lighting.
     std::optional<render::AnalysisSettings> analysis() const;
@@ -58,6 +63,7 @@ protected:
 private:
     void onTile(quint64 generation, int pass, int x, int y, int w, int h);
     void updateStats();
+    QString timeLeft(double elapsed) const;
     void saveImage();
     void startAnalysis(const render::RenderJob& job, const render::AnalysisSettings& analysis);
     void cancelAnalysis();
@@ -66,8 +72,11 @@ private:
 
     editor::Document* m_document;
     ViewLayout* m_views;
+    RenderSizeBox* m_size;
     render::ProgressiveRenderer m_renderer;
-    QImage m_image;
+    QImage m_image;        // the whole frame as shown (sRGB)
+    io::RgbImage m_frame;  // the whole frame, linear: what Save Image writes (regions included)
+    double m_fraction = 0; // of the render under way, for the estimate of the time left
     QTimer m_liveTimer;    // coalesces edits into one restart
     QTimer m_displayTimer; // throttles repaints while tiles stream in
     ImageView* m_view;
