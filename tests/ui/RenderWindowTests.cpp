@@ -18,6 +18,12 @@ using namespace ui;
 class RenderWindowTest : public GuiFixture {
     Q_OBJECT
 
+    // PATCHWORK_SHOTS=DIR: the windows as a user sees them, for looking at (not compared).
+    static void shoot(QWidget* w, const QString& name) {
+        if (qEnvironmentVariableIsSet("PATCHWORK_SHOTS"))
+            w->grab().save(qEnvironmentVariable("PATCHWORK_SHOTS") + "/" + name + ".png");
+    }
+
     void renderAndWait(RenderWindow* rw) {
         QSignalSpy done(rw, &RenderWindow::renderFinished);
         rw->startRender();
@@ -110,6 +116,8 @@ private slots:
         QVERIFY(std::abs(frame->height() - v->height()) < 1e-9);
         QVERIFY(std::abs(frame->width() - v->height() * 0.5) < 1e-9);
         QVERIFY2(frame->width() < v->width(), "the view is narrower than half its height");
+        if (qEnvironmentVariableIsSet("PATCHWORK_SHOTS")) // a GL view grabs its own frame
+            v->grabFramebuffer().save(qEnvironmentVariable("PATCHWORK_SHOTS") + "/viewport-render-frame.png");
         // Outside the frame is dimmed: darker than the background.
         const QRgb side = v->grabFramebuffer().pixel(1, v->height() / 2);
         QVERIFY(qGray(side) < qGray(backgroundPixel()));
@@ -148,6 +156,7 @@ private slots:
         rw->resize(900, 600);
         QVERIFY(edits()->setRenderSize(core::ImageSize{1920, 1080}));
         renderAndWait(rw);
+        shoot(rw, "render-window-1920x1080-fitted");
         ImageView* iv = rw->imageView();
         QVERIFY(iv->fitted());
         QVERIFY(iv->zoom() < 1); // a 1920-wide film in a smaller window: all of it, reduced
