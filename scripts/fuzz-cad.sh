@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzes the STEP and IGES import (tests/fuzz/CadImportFuzz.cpp) for SECONDS, starting from the
-# corpus's small real files, the hostile files and the inputs kept in tests/fuzz/cad-corpus.
+# corpus's small real files, the hostile files (less those that crash or hang Open CASCADE
+# itself: tests/fuzz/cad-seed-skip.txt) and the inputs kept in tests/fuzz/cad-corpus.
 # Open CASCADE crashes on many malformed files; in the program the import helper process
 # isolates that (tests/io/CadHostileTests.cpp). So libFuzzer runs in fork mode and goes on past
 # crashes, and each finding is judged by its first frame outside the sanitizer and libFuzzer:
@@ -17,6 +18,7 @@ for f in tests/data/cad/corpus/*.gz; do
   [ "$(wc -c <"$work/seeds/$name")" -lt 60000 ] || rm "$work/seeds/$name"
 done
 cp tests/data/cad/hostile/*.stp tests/data/cad/hostile/*.igs "$work/seeds/"
+grep -v '^#' tests/fuzz/cad-seed-skip.txt | while read -r skip; do rm -f "$work/seeds/$skip"; done
 cp tests/fuzz/cad-corpus/* "$work/seeds/" 2>/dev/null || true
 export ASAN_OPTIONS=detect_leaks=0 # Open CASCADE keeps its handles to the end
 "$fuzzer" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 -max_total_time="$seconds" \
