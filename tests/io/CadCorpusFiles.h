@@ -13,6 +13,16 @@
 
 namespace cad_tests {
 
+// Under the sanitizers the import itself is what is checked (every file converted with ASan and
+// UBSan watching, faces counted); what is measured against Open CASCADE (areas, extents, rays)
+// the Release suite checks, at a tenth of the time: measured to convergence under ASan the
+// areas alone cost 25 minutes of CPU.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+inline constexpr bool kMeasure = false;
+#else
+inline constexpr bool kMeasure = true;
+#endif
+
 inline const std::filesystem::path kCorpus =
     std::filesystem::path(PATCHWORK_SOURCE_DIR) / "tests/data/cad/corpus";
 

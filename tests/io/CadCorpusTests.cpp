@@ -110,15 +110,6 @@ bool agree(std::vector<double> ours, const std::vector<double>& theirs, double r
     return true;
 }
 
-// Under the sanitizers the import itself is what is checked (every file converted with ASan and
-// UBSan watching, faces counted); the areas and extents are numbers the Release suite checks,
-// at a tenth of the time: measured to convergence under ASan they cost 25 minutes of CPU.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kMeasure = false;
-#else
-constexpr bool kMeasure = true;
-#endif
-
 class CadCorpus : public ::testing::TestWithParam<std::string> {};
 
 } // namespace
@@ -137,11 +128,7 @@ TEST_P(CadCorpus, EveryFaceKeptWithOpenCascadesAreaAndExtent) {
     }
 
     // Open CASCADE's own reader, in the unit the import kept.
-    STEPControl_Controller::Init();
-    IGESControl_Controller::Init();
-    ASSERT_TRUE(Interface_Static::SetCVal("xstep.cascade.unit", r.report.lengthUnit.c_str()));
-    const TopoDS_Shape shape = readWithOpenCascade(path);
-    Interface_Static::SetCVal("xstep.cascade.unit", "MM");
+    const TopoDS_Shape shape = readWithOpenCascade(path, r.report.lengthUnit);
     std::vector<double> theirs;
     for (TopExp_Explorer f(shape, TopAbs_FACE); f.More(); f.Next()) {
         GProp_GProps props;
@@ -184,12 +171,9 @@ TEST_P(CadCorpus, EveryFaceKeptWithOpenCascadesAreaAndExtent) {
     if (known != kKnownAreaDefects.end()) {
         EXPECT_LE(worst, known->second) << "a known area defect got worse";
     }
-    Bnd_Box box;
-    BRepBndLib::AddOptimal(shape, box, false, false);
-    double x0, y0, z0, x1, y1, z1;
-    box.Get(x0, y0, z0, x1, y1, z1);
-    const glm::dvec3 lo(x0, y0, z0), hi(x1, y1, z1);
-    const double diagonal = glm::length(hi - lo);
+    const ShapeBox box = optimalBox(shape);
+    const glm::dvec3 lo = box.lo, hi = box.hi;
+    const double diagonal = box.diagonal();
     // The extent of sampled points: a curved face's top may fall between them.
     const double off = std::max(glm::length(extent.lo - lo), glm::length(extent.hi - hi));
     EXPECT_LT(off, 1e-3 * diagonal) << "extent (" << extent.lo.x << ", " << extent.lo.y << ", "

@@ -167,12 +167,6 @@ const std::map<std::string, size_t> kKnownEdgeGaps = {
     {"917_fusee.stp", 3}, {"918_pump_carter_sup_21_03_2006.stp", 3}, {"SampleCrankshaft4A.stp", 1},
     {"Zylkopf.stp", 1},   {"component4.step", 2}};
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kMeasure = false; // the import is what runs under the sanitizers (io_tests)
-#else
-constexpr bool kMeasure = true;
-#endif
-
 class CadCorpusRays : public ::testing::TestWithParam<std::string> {};
 
 } // namespace
@@ -184,17 +178,10 @@ TEST_P(CadCorpusRays, SharedEdgesHaveNoGapAndCoverageIsOpenCascadesMesh) {
     const std::string path = unpacked(GetParam(), dir);
     const io::CadImportResult imported = io::importCad(path);
     ASSERT_GT(imported.report.faces, 0u);
-    STEPControl_Controller::Init();
-    IGESControl_Controller::Init();
-    ASSERT_TRUE(Interface_Static::SetCVal("xstep.cascade.unit", imported.report.lengthUnit.c_str()));
-    const TopoDS_Shape shape = readWithOpenCascade(path);
-    Interface_Static::SetCVal("xstep.cascade.unit", "MM");
-    Bnd_Box box;
-    BRepBndLib::AddOptimal(shape, box, false, false);
-    double x0, y0, z0, x1, y1, z1;
-    box.Get(x0, y0, z0, x1, y1, z1);
-    const glm::dvec3 lo(x0, y0, z0), hi(x1, y1, z1);
-    const double diagonal = glm::length(hi - lo);
+    const TopoDS_Shape shape = readWithOpenCascade(path, imported.report.lengthUnit);
+    const ShapeBox box = optimalBox(shape);
+    const glm::dvec3 lo = box.lo, hi = box.hi;
+    const double diagonal = box.diagonal();
 
     const render::RenderScene ours(std::make_shared<const core::Scene>(imported.scene),
                                    render::GeometrySettings{});

@@ -8,6 +8,8 @@
 #include "patchwork/core/Evaluator.h"
 
 #include <BRepAlgoAPI_Cut.hxx>
+#include <BRepBndLib.hxx>
+#include <Bnd_Box.hxx>
 #include <BRepGProp.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
@@ -123,6 +125,30 @@ inline TopoDS_Shape readWithOpenCascade(const std::string& path) {
     EXPECT_EQ(reader.ReadFile(path.c_str()), IFSelect_RetDone) << path;
     reader.TransferRoots();
     return reader.OneShape();
+}
+
+// The file as Open CASCADE reads it in `unit` (the one the import kept), the session's unit
+// set back to millimetres after.
+inline TopoDS_Shape readWithOpenCascade(const std::string& path, const std::string& unit) {
+    STEPControl_Controller::Init();
+    IGESControl_Controller::Init();
+    EXPECT_TRUE(Interface_Static::SetCVal("xstep.cascade.unit", unit.c_str()));
+    const TopoDS_Shape shape = readWithOpenCascade(path);
+    Interface_Static::SetCVal("xstep.cascade.unit", "MM");
+    return shape;
+}
+
+// Open CASCADE's tight bounding box of a shape.
+struct ShapeBox {
+    glm::dvec3 lo, hi;
+    double diagonal() const { return glm::length(hi - lo); }
+};
+inline ShapeBox optimalBox(const TopoDS_Shape& shape) {
+    Bnd_Box box;
+    BRepBndLib::AddOptimal(shape, box, false, false);
+    double x0, y0, z0, x1, y1, z1;
+    box.Get(x0, y0, z0, x1, y1, z1);
+    return {{x0, y0, z0}, {x1, y1, z1}};
 }
 
 // A sphere of radius 8 with its top cut off by the plane z = 13 (its centre at z = 10): a
